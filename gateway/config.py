@@ -1,0 +1,202 @@
+"""The gateway's configuration: one TOML file, validated at start-up.
+
+Every key is declared once below with its type, default and allowed range, so
+an error can name the offending key (`supervision.heartbeat_timeout_s`) and say
+what was expected, and an unknown key is an error that lists the known ones, not
+a silently ignored typo.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from collections.abc import Mapping
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+PAYLOADS = ("heavy", "light", "none")
+FRICTION_MODES = ("none", "compensated")
+LOGICAL_BUSES = ("base", "end", "tool")
+
+
+class ConfigError(ValueError):
+    """A configuration value is wrong: names the key and what was expected."""
+
+    def __init__(self, key: str, detail: str, source: str | None = None):
+        self.key = key
+        where = f"{source}: " if source else ""
+        super().__init__(f"{where}{key}: {detail}")
+
+
+@dataclass(frozen=True)
+class Limits:
+    joint_speed: tuple[float, ...] = (0.15, 0.15, 0.15, 0.3, 0.3, 0.4)  # rad/s (m/s for J3)
+    cartesian_speed_m_s: float = 0.25
+    cartesian_rate_rad_s: float = 0.3
+    force_setpoint_n: float = 250_000.0
+    torque_setpoint_nm: float = 40_000.0
+
+
+@dataclass(frozen=True)
+class Supervision:
+    heartbeat_timeout_s: float = 0.35  # 3.5 heartbeat periods of 100 ms
+    feedback_stale_cycles: int = 5
+    hold_before_disable_s: float = 0.5
+    startup_timeout_s: float = 10.0
+    max_e2e_errors_per_s: float = 50.0
+
+
+@dataclass(frozen=True)
+class Controller:
+    payload: str = "heavy"
+    rate_hz: float = 1000.0
+    friction: str = "compensated"
+    bandwidth_hz: float | None = None  # None: scheduled from the payload (0.5 / 0.9 Hz)
+    damping_ratio: float = 0.7
+    model: str | None = None  # MJCF path; None: the packaged model for the payload
+
+
+@dataclass(frozen=True)
+class GatewayConfig:
+    buses: dict[str, str] = field(default_factory=lambda: {b: f"heavylift:{b}" for b in LOGICAL_BUSES})
+    controller: Controller = field(default_factory=Controller)
+    limits: Limits = field(default_factory=Limits)
+    supervision: Supervision = field(default_factory=Supervision)
+    capture: str | None = None
+    source: str | None = None
+
+
+_RANGES: dict[str, tuple[float, float]] = {
+    "controller.rate_hz": (10.0, 10_000.0),
+    "controller.bandwidth_hz": (0.05, 5.0),
+    "controller.damping_ratio": (0.3, 2.0),
+    "limits.cartesian_speed_m_s": (0.0, 2.0),
+    "limits.cartesian_rate_rad_s": (0.0, 3.0),
+    "limits.force_setpoint_n": (1.0, 400_000.0),
+    "limits.torque_setpoint_nm": (1.0, 50_000.0),
+    "supervision.heartbeat_timeout_s": (0.01, 60.0),
+    "supervision.feedback_stale_cycles": (1, 1000),
+    "supervision.hold_before_disable_s": (0.0, 60.0),
+    "supervision.startup_timeout_s": (0.1, 600.0),
+    "supervision.max_e2e_errors_per_s": (0.0, 1e6),
+}
+_CHOICES = {"controller.payload": PAYLOADS, "controller.friction": FRICTION_MODES}
+
+
+def _check_value(key: str, value: Any, default: Any, source: str | None) -> Any:
+    expected = type(default) if default is not None else None
+    if key == "controller.bandwidth_hz" or key == "controller.model":
+        expected = float if key.endswith("_hz") else str
+    if isinstance(default, tuple):
+        if not isinstance(value, list) or len(value) != len(default):
+            raise ConfigError(key, f"expected a list of {len(default)} numbers, got {value!r}", source)
+        out = []
+        for i, v in enumerate(value):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
+                raise ConfigError(f"{key}[{i}]", f"expected a positive number, got {v!r}", source)
+            out.append(float(v))
+        return tuple(out)
+    if expected is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(key, f"expected a number, got {value!r}", source)
+        value = float(value)
+    elif expected is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ConfigError(key, f"expected an integer, got {value!r}", source)
+    elif expected is str:
+        if not isinstance(value, str):
+            raise ConfigError(key, f"expected a string, got {value!r}", source)
+    if key in _CHOICES and value not in _CHOICES[key]:
+        raise ConfigError(key, f"expected one of {list(_CHOICES[key])}, got {value!r}", source)
+    if key in _RANGES:
+        lo, hi = _RANGES[key]
+        if not lo <= value <= hi:
+            raise ConfigError(key, f"{value!r} is outside [{lo}, {hi}]", source)
+    return value
+
+
+def _section(cls, table: Mapping[str, Any], prefix: str, source: str | None):
+    if not isinstance(table, Mapping):
+        raise ConfigError(prefix, f"expected a table, got {table!r}", source)
+    known = {f.name: f for f in fields(cls)}
+    for key in table:
+        if key not in known:
+            raise ConfigError(f"{prefix}.{key}", f"unknown key; [{prefix}] takes {sorted(known)}", source)
+    defaults = cls()
+    values = {name: _check_value(f"{prefix}.{name}", table[name], getattr(defaults, name), source)
+              for name in known if name in table}
+    return cls(**values)
+
+
+def parse_config(data: Mapping[str, Any], source: str | None = None) -> GatewayConfig:
+    """Validate a parsed TOML document into a GatewayConfig."""
+    sections = {"buses", "controller", "limits", "supervision", "capture"}
+    for key in data:
+        if key not in sections:
+            raise ConfigError(key, f"unknown section; the file takes {sorted(sections)}", source)
+    buses = dict(GatewayConfig().buses)
+    for name, spec in data.get("buses", {}).items():
+        if name not in LOGICAL_BUSES:
+            raise ConfigError(f"buses.{name}", f"unknown bus; the protocol has {list(LOGICAL_BUSES)}", source)
+        parse_bus_spec(spec, key=f"buses.{name}", source=source)
+        buses[name] = spec
+    capture = data.get("capture", {})
+    if not isinstance(capture, Mapping) or set(capture) - {"path"}:
+        raise ConfigError("capture", "expected a table with the single key 'path'", source)
+    path = capture.get("path")
+    if path is not None and not isinstance(path, str):
+        raise ConfigError("capture.path", f"expected a file path string, got {path!r}", source)
+    return GatewayConfig(
+        buses=buses,
+        controller=_section(Controller, data.get("controller", {}), "controller", source),
+        limits=_section(Limits, data.get("limits", {}), "limits", source),
+        supervision=_section(Supervision, data.get("supervision", {}), "supervision", source),
+        capture=path or None,
+        source=source,
+    )
+
+
+def load_config(path: str | Path) -> GatewayConfig:
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as e:
+        raise ConfigError("file", f"cannot read {path}: {e.strerror}") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise ConfigError("file", f"{path} is not valid TOML: {e}") from None
+    return parse_config(data, source=str(path))
+
+
+def parse_bus_spec(spec: Any, key: str = "--bus", source: str | None = None) -> tuple[str, str]:
+    """'interface:channel' -> (interface, channel), e.g. 'socketcan:vcan0'."""
+    if not isinstance(spec, str) or ":" not in spec:
+        raise ConfigError(key, f"expected 'INTERFACE:CHANNEL' (e.g. 'socketcan:can0', 'heavylift:base'), got {spec!r}", source)
+    interface, channel = spec.split(":", 1)
+    if not interface or not channel:
+        raise ConfigError(key, f"expected 'INTERFACE:CHANNEL', got {spec!r}", source)
+    return interface, channel
+
+
+def parse_bus_arguments(values: list[str] | None) -> dict[str, str]:
+    """`--bus` options: 'NAME=INTERFACE:CHANNEL' each, or one 'INTERFACE:CHANNEL' for all buses.
+
+    A single channel for every logical bus is accepted for bench tests at reduced
+    rate; `heavylift busload` shows why the full 1 kHz schedule needs three buses.
+    """
+    if not values:
+        return {}
+    if len(values) == 1 and "=" not in values[0]:
+        parse_bus_spec(values[0])
+        return {b: values[0] for b in LOGICAL_BUSES}
+    out = {}
+    for v in values:
+        name, sep, spec = v.partition("=")
+        if not sep:
+            raise ConfigError("--bus", f"with several --bus options each must be NAME=INTERFACE:CHANNEL, got {v!r}")
+        if name not in LOGICAL_BUSES:
+            raise ConfigError("--bus", f"unknown bus {name!r}; the protocol has {list(LOGICAL_BUSES)}")
+        parse_bus_spec(spec)
+        out[name] = spec
+    return out

@@ -1,0 +1,77 @@
+"""The gateway's outgoing frames, built purely: values in, (bus, can.Message) out.
+
+Sending is someone else's job (the daemon's I/O loop, or a test that only checks
+the bytes). Each message keeps its own alive counter, as the E2E profile needs.
+Values are clamped to the configured limits and to the DBC range before encoding,
+and every clamp is counted: an out-of-range number never reaches the bus.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import can
+
+from dbc import AliveCounter, Protocol
+
+SETPOINT_SIGNAL = {"LA_A": "ForceSetpoint", "LA_B": "ForceSetpoint", "LA_J3": "ForceSetpoint",
+                   "DD_J4": "TorqueSetpoint", "DD_J5": "TorqueSetpoint", "DD_J6": "TorqueSetpoint"}
+
+
+class FrameBuilder:
+    def __init__(self, protocol: Protocol, *, force_limit_n: float, torque_limit_nm: float):
+        self.protocol = protocol
+        self._counters: dict[tuple[str, str], AliveCounter] = {}
+        self._limits = {}
+        for drive, signal in SETPOINT_SIGNAL.items():
+            spec = protocol.by_name(f"SP_{drive}").signal(signal)
+            own = force_limit_n if signal == "ForceSetpoint" else torque_limit_nm
+            self._limits[drive] = min(own, spec.maximum, -spec.minimum)
+        self.clamped: Counter[str] = Counter()
+        self._heartbeat_counter = 0
+
+    def _message(self, name: str, values: dict, bus: str) -> tuple[str, can.Message]:
+        codec = self.protocol.by_name(name)
+        if codec.e2e:
+            # one counter per (message, bus): receivers check each bus separately
+            counter = self._counters.get((name, bus))
+            if counter is None:
+                counter = self._counters[(name, bus)] = AliveCounter()
+            data = codec.encode_e2e(values, counter.next())
+        else:
+            data = codec.encode(values)
+        return bus, can.Message(arbitration_id=codec.frame_id, data=data, is_extended_id=codec.is_extended,
+                                is_fd=codec.is_fd, bitrate_switch=codec.brs, check=False)
+
+    def setpoints(self, setpoints: dict[str, float], state_request: int) -> list[tuple[str, can.Message]]:
+        """SP_<drive> for each drive: force (N) for LA_*, torque (N*m) for DD_*."""
+        frames = []
+        for drive, value in setpoints.items():
+            limit = self._limits[drive]
+            if not -limit <= value <= limit:  # also catches NaN
+                self.clamped[drive] += 1
+                value = 0.0 if value != value else max(-limit, min(limit, value))
+            codec = self.protocol.by_name(f"SP_{drive}")
+            frames.append(self._message(codec.name, {SETPOINT_SIGNAL[drive]: value, "StateRequest": state_request},
+                                        codec.buses[0]))
+        return frames
+
+    def drive_command(self, drive: str, command: int) -> tuple[str, can.Message]:
+        codec = self.protocol.by_name(f"DRIVE_CMD_{drive}")
+        return self._message(codec.name, {"Command": command}, codec.buses[0])
+
+    def heartbeats(self, node_state: int) -> list[tuple[str, can.Message]]:
+        counter = self._heartbeat_counter
+        self._heartbeat_counter = (counter + 1) & 0xFF
+        codec = self.protocol.by_name("HB_GATEWAY")
+        return [self._message(codec.name, {"NodeState": node_state, "HeartbeatCounter": counter}, bus)
+                for bus in codec.buses]
+
+    def status(self, values: dict) -> list[tuple[str, can.Message]]:
+        codec = self.protocol.by_name("CTRL_STATUS")
+        return [self._message(codec.name, values, bus) for bus in codec.buses]
+
+    def estop(self, active: bool, source_node: int) -> list[tuple[str, can.Message]]:
+        codec = self.protocol.by_name("ESTOP")
+        return [self._message(codec.name, {"EStopActive": int(active), "EStopSource": source_node}, bus)
+                for bus in codec.buses]

@@ -1,0 +1,204 @@
+"""The gateway's supervisor: start-up, mode changes and the safe reaction to bad data.
+
+A pure state machine, stepped once per control cycle with what the input store
+and heartbeat monitor know. It decides the drives' requested state, the
+management commands to send, and the control mode; it never touches a bus.
+
+    WAIT_NODES --every heartbeat and feedback stream present--> ENABLING
+    ENABLING  --every drive ENABLED--> RUNNING (mode HOLD: hold position)
+    RUNNING   --stale feedback, lost heartbeat, drive fault, e-stop--> SAFE_HOLD
+    SAFE_HOLD --hold_before_disable_s--> DISABLED (drives disabled)
+    SAFE_HOLD/DISABLED --faults cleared for recovery_s--> ENABLING
+      (after an emergency stop only once it is released AND the operator asks
+       for a mode again: a ship's crane never restarts by itself after an e-stop)
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+
+DRIVES = ("LA_A", "LA_B", "LA_J3", "DD_J4", "DD_J5", "DD_J6")
+DRIVE_BUS = {"LA_A": "base", "LA_B": "base", "LA_J3": "base", "DD_J4": "end", "DD_J5": "end", "DD_J6": "end"}
+
+# DBC choices (dbc/heavylift.dbc), named here once for readability
+DRIVE_DISABLED, DRIVE_ENABLED, DRIVE_HOLD, DRIVE_FAULT, DRIVE_TIMEOUT = range(5)
+REQUEST_DISABLE, REQUEST_OPERATE, REQUEST_HOLD = range(3)
+CMD_ENABLE, CMD_DISABLE, CMD_RESET_FAULT = 1, 2, 3
+MODE_NONE, MODE_POSITION, MODE_INSERTION, MODE_HOLD = range(4)
+
+
+class Phase(enum.Enum):
+    WAIT_NODES = "wait_nodes"
+    ENABLING = "enabling"
+    RUNNING = "running"
+    SAFE_HOLD = "safe_hold"
+    DISABLED = "disabled"
+
+
+class ControlMode(enum.Enum):
+    HOLD = "hold"
+    POSITION = "position"
+    INSERTION = "insertion"
+
+
+@dataclass(frozen=True)
+class SupervisorInputs:
+    now: float
+    nodes_alive: dict[str, bool]
+    drive_states: dict[str, int | None]
+    feedback_fresh: dict[str, bool]
+    estop: bool
+    mode_request: int = MODE_NONE
+
+
+@dataclass(frozen=True)
+class SupervisorOutputs:
+    phase: Phase
+    mode: ControlMode
+    state_request: int
+    drive_commands: tuple[tuple[str, int], ...]
+    faults: frozenset[str]
+    events: tuple[str, ...] = ()
+
+
+@dataclass
+class Supervisor:
+    hold_before_disable_s: float = 0.5
+    recovery_s: float = 0.5
+    command_retry_s: float = 0.05
+    phase: Phase = Phase.WAIT_NODES
+    mode: ControlMode = ControlMode.HOLD
+    estop_latched: bool = False
+    _since: float = 0.0
+    _comms_ok_since: float | None = None
+    _last_command: dict[str, float] = field(default_factory=dict)
+    _operator_asked: bool = False
+    shutting_down: bool = False
+
+    def force_safe_hold(self, now: float) -> None:
+        """Shutdown: hold, then disable, and never recover."""
+        if not self.shutting_down:
+            self.shutting_down = True
+            if self.phase in (Phase.ENABLING, Phase.RUNNING, Phase.WAIT_NODES):
+                self._enter(Phase.SAFE_HOLD, now, [], {"shutdown"})
+
+    def step(self, inp: SupervisorInputs) -> SupervisorOutputs:
+        events: list[str] = []
+        faults = self._faults(inp)
+        if inp.estop and not self.estop_latched:
+            self.estop_latched = True
+            self._operator_asked = False
+            events.append("emergency stop")
+        if self.estop_latched and not inp.estop and inp.mode_request != MODE_NONE:
+            self._operator_asked = True
+        if self.estop_latched:
+            faults = faults | {"estop"}
+        comms_ok = all(inp.nodes_alive.values()) and all(inp.feedback_fresh.values()) and not inp.estop
+        if not comms_ok:
+            self._comms_ok_since = None
+        elif self._comms_ok_since is None:
+            self._comms_ok_since = inp.now
+
+        commands: list[tuple[str, int]] = []
+        if self.phase is Phase.WAIT_NODES:
+            if all(inp.nodes_alive.values()) and all(inp.feedback_fresh.values()) and not inp.estop:
+                self._enter(Phase.ENABLING, inp.now, events)
+        elif self.phase is Phase.ENABLING:
+            if faults - {"drive"}:
+                self._enter(Phase.SAFE_HOLD, inp.now, events, faults)
+            elif all(inp.drive_states.get(d) == DRIVE_ENABLED for d in DRIVES):
+                self._enter(Phase.RUNNING, inp.now, events)
+                self.mode = ControlMode.HOLD
+            else:
+                commands = self._enable_commands(inp)
+        elif self.phase is Phase.RUNNING:
+            if faults:
+                self._enter(Phase.SAFE_HOLD, inp.now, events, faults)
+            else:
+                self._follow_operator(inp.mode_request, events)
+        elif self.phase is Phase.SAFE_HOLD:
+            if inp.now - self._since >= self.hold_before_disable_s:
+                self._enter(Phase.DISABLED, inp.now, events)
+            elif self._may_recover(inp):
+                self._enter(Phase.ENABLING, inp.now, events)
+        elif self.phase is Phase.DISABLED:
+            commands = self._disable_commands(inp)
+            if self._may_recover(inp):
+                self._enter(Phase.ENABLING, inp.now, events)
+
+        request = {
+            Phase.WAIT_NODES: REQUEST_DISABLE,
+            Phase.ENABLING: REQUEST_OPERATE,
+            Phase.RUNNING: REQUEST_OPERATE,
+            Phase.SAFE_HOLD: REQUEST_HOLD,
+            Phase.DISABLED: REQUEST_DISABLE,
+        }[self.phase]
+        mode = self.mode if self.phase is Phase.RUNNING else ControlMode.HOLD
+        return SupervisorOutputs(self.phase, mode, request, tuple(commands), frozenset(faults), tuple(events))
+
+    # -------------------------------------------------------------------------
+    def _faults(self, inp: SupervisorInputs) -> set[str]:
+        faults = set()
+        if self.phase is Phase.WAIT_NODES:
+            return {"estop"} if inp.estop else faults
+        if not all(inp.feedback_fresh.values()):
+            faults.add("stale_feedback")
+        if not all(inp.nodes_alive.values()):
+            faults.add("heartbeat")
+        if any(inp.drive_states.get(d) in (DRIVE_FAULT, DRIVE_TIMEOUT) for d in DRIVES):
+            faults.add("drive")
+        if inp.estop:
+            faults.add("estop")
+        return faults
+
+    def _enter(self, phase: Phase, now: float, events: list[str], faults=None) -> None:
+        why = f" ({', '.join(sorted(faults))})" if faults else ""
+        events.append(f"{self.phase.value} -> {phase.value}{why}")
+        self.phase = phase
+        self._since = now
+        self._last_command.clear()
+        if phase is Phase.ENABLING:
+            self.estop_latched = False
+            self._operator_asked = False
+
+    def _may_recover(self, inp: SupervisorInputs) -> bool:
+        if self.shutting_down:
+            return False
+        if self.estop_latched and not self._operator_asked:
+            return False
+        # drive faults do not block recovery: the enabling sequence resets them
+        return self._comms_ok_since is not None and inp.now - self._comms_ok_since >= self.recovery_s
+
+    def _follow_operator(self, request: int, events: list[str]) -> None:
+        wanted = {MODE_POSITION: ControlMode.POSITION, MODE_INSERTION: ControlMode.INSERTION,
+                  MODE_HOLD: ControlMode.HOLD}.get(request)
+        if wanted is not None and wanted is not self.mode:
+            events.append(f"mode {self.mode.value} -> {wanted.value}")
+            self.mode = wanted
+
+    def _send_once_per_bus(self, now: float, wanted: dict[str, int]) -> list[tuple[str, int]]:
+        # one management frame per bus per cycle: the bus budget reserves exactly one
+        commands, used = [], set()
+        for drive, command in wanted.items():
+            bus = DRIVE_BUS[drive]
+            if bus in used or now - self._last_command.get(drive, -1e9) < self.command_retry_s:
+                continue
+            used.add(bus)
+            self._last_command[drive] = now
+            commands.append((drive, command))
+        return commands
+
+    def _enable_commands(self, inp: SupervisorInputs) -> list[tuple[str, int]]:
+        wanted = {}
+        for d in DRIVES:
+            state = inp.drive_states.get(d)
+            if state in (DRIVE_FAULT, DRIVE_TIMEOUT):
+                wanted[d] = CMD_RESET_FAULT
+            elif state in (DRIVE_DISABLED, DRIVE_HOLD):
+                wanted[d] = CMD_ENABLE
+        return self._send_once_per_bus(inp.now, wanted)
+
+    def _disable_commands(self, inp: SupervisorInputs) -> list[tuple[str, int]]:
+        wanted = {d: CMD_DISABLE for d in DRIVES if inp.drive_states.get(d) in (DRIVE_ENABLED, DRIVE_HOLD)}
+        return self._send_once_per_bus(inp.now, wanted)

@@ -1,0 +1,78 @@
+"""The gateway's input filter and its pure frame builders, checked on bytes."""
+
+import pytest
+
+from dbc import load_protocol
+from gateway.frames import FrameBuilder
+from gateway.inputs import InputStore
+
+
+@pytest.fixture(scope="module")
+def proto():
+    return load_protocol()
+
+
+def feedback(proto, counter, position=0.5, name="FB_DD_J5"):
+    codec = proto.by_name(name)
+    values = {s.name: 0 for s in codec.signals if s.name not in ("Counter", "CRC")}
+    values["Position"] = position
+    return codec.frame_id, codec.encode_e2e(values, counter)
+
+
+def test_valid_frames_are_stored_with_their_cycle(proto):
+    store = InputStore(proto)
+    fid, data = feedback(proto, 7)
+    assert store.accept("end", fid, data, cycle=3, timestamp=1.0) == "FB_DD_J5"
+    assert store.get("FB_DD_J5").values["Position"] == 0.5 and store.age_cycles("FB_DD_J5", 5) == 2
+
+
+def test_bad_frames_are_counted_by_reason_and_dropped(proto):
+    store = InputStore(proto)
+    fid, data = feedback(proto, 1)
+    store.accept("end", fid, data, cycle=0, timestamp=0)
+    assert store.accept("end", fid, data, cycle=1, timestamp=0) is None  # same counter again
+    corrupted = bytearray(feedback(proto, 2)[1])
+    corrupted[3] ^= 0x40
+    assert store.accept("end", fid, bytes(corrupted), cycle=1, timestamp=0) is None
+    assert store.accept("end", 0x5AB, b"\x00" * 8, cycle=1, timestamp=0) is None
+    assert store.accept("end", fid, data[:8], cycle=1, timestamp=0) is None
+    assert store.accept("base", *feedback(proto, 2), cycle=1, timestamp=0) is None  # J5 lives on 'end'
+    assert store.accept("end", fid, b"", cycle=1, timestamp=0, error_frame=True) is None
+    assert store.dropped == {"repeated": 1, "crc_error": 1, "unknown_id": 1, "wrong_length": 1,
+                             "wrong_bus": 1, "error_frame": 1}
+    assert store.get("FB_DD_J5").cycle == 0
+
+
+def test_a_node_sending_with_the_gateways_ids_is_detected_not_obeyed(proto):
+    store = InputStore(proto)
+    codec = proto.by_name("SP_LA_A")
+    assert store.accept("base", codec.frame_id, codec.encode_e2e({"ForceSetpoint": 5.0, "StateRequest": 1}, 0),
+                        cycle=0, timestamp=0) is None
+    assert store.collisions == {"SP_LA_A": 1} and store.get("SP_LA_A") is None
+
+
+def test_setpoints_are_clamped_counted_and_carry_fresh_counters(proto):
+    builder = FrameBuilder(proto, force_limit_n=100_000.0, torque_limit_nm=20_000.0)
+    frames = builder.setpoints({"LA_A": 150_000.0, "DD_J6": -1.0, "LA_B": float("nan")}, 1)
+    by_id = {m.arbitration_id: (bus, m) for bus, m in frames}
+    bus, msg = by_id[0x111]
+    assert bus == "base" and msg.is_fd and msg.bitrate_switch
+    decoded = proto.decode_frame(0x111, bytes(msg.data))
+    assert decoded.ok and decoded.values["ForceSetpoint"] == 100_000.0 and decoded.values["StateRequest"] == 1
+    assert proto.decode_frame(0x112, bytes(by_id[0x112][1].data)).values["ForceSetpoint"] == 0.0
+    assert by_id[0x116][0] == "end"
+    assert builder.clamped == {"LA_A": 1, "LA_B": 1}
+    again = {m.arbitration_id: m for _, m in builder.setpoints({"LA_A": 1.0}, 1)}
+    assert proto.by_name("SP_LA_A").counter_of(bytes(again[0x111].data)) == 1
+
+
+def test_status_and_heartbeat_go_on_every_bus_with_own_counters(proto):
+    builder = FrameBuilder(proto, force_limit_n=1e5, torque_limit_nm=1e4)
+    frames = builder.heartbeats(5)
+    assert sorted(bus for bus, _ in frames) == ["base", "end", "tool"]
+    assert all(bytes(m.data) == bytes([5, 0]) for _, m in frames)
+    values = {s.name: 0 for s in proto.by_name("CTRL_STATUS").signals if s.name not in ("Counter", "CRC")}
+    first, second = builder.status(values), builder.status(values)
+    codec = proto.by_name("CTRL_STATUS")
+    assert [codec.counter_of(bytes(m.data)) for _, m in first] == [0, 0, 0]
+    assert [codec.counter_of(bytes(m.data)) for _, m in second] == [1, 1, 1]

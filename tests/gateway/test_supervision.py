@@ -1,0 +1,91 @@
+"""The supervisor's start-up, fault reaction and recovery, cycle by cycle."""
+
+from gateway.supervision import (CMD_DISABLE, CMD_ENABLE, CMD_RESET_FAULT, DRIVE_DISABLED, DRIVE_ENABLED,
+                                 DRIVE_TIMEOUT, DRIVES, MODE_INSERTION, MODE_NONE, MODE_POSITION, REQUEST_DISABLE,
+                                 REQUEST_HOLD, REQUEST_OPERATE, ControlMode, Phase, Supervisor, SupervisorInputs)
+
+NODES = ("LA_A", "IMU")
+
+
+def inputs(now, *, alive=True, state=DRIVE_ENABLED, fresh=True, estop=False, mode=MODE_NONE, states=None):
+    return SupervisorInputs(now=now, nodes_alive={n: alive for n in NODES},
+                            drive_states=states or {d: state for d in DRIVES},
+                            feedback_fresh={d: fresh for d in DRIVES}, estop=estop, mode_request=mode)
+
+
+def run_to_running(sup):
+    assert sup.step(inputs(0.0, alive=False, state=DRIVE_DISABLED)).phase is Phase.WAIT_NODES
+    out = sup.step(inputs(0.001, state=DRIVE_DISABLED))
+    assert out.phase is Phase.ENABLING
+    out = sup.step(inputs(0.002, state=DRIVE_DISABLED))
+    assert out.state_request == REQUEST_OPERATE
+    out = sup.step(inputs(0.003))
+    assert out.phase is Phase.RUNNING and out.mode is ControlMode.HOLD
+    return 0.003
+
+
+def test_waits_for_every_node_then_enables_one_drive_per_bus_per_cycle():
+    sup = Supervisor()
+    out = sup.step(inputs(0.0, alive=False, state=DRIVE_DISABLED))
+    assert out.phase is Phase.WAIT_NODES and out.state_request == REQUEST_DISABLE and not out.drive_commands
+    sup.step(inputs(0.001, state=DRIVE_DISABLED))
+    out = sup.step(inputs(0.002, state=DRIVE_DISABLED))
+    assert sorted(out.drive_commands) == [("DD_J4", CMD_ENABLE), ("LA_A", CMD_ENABLE)]
+    out = sup.step(inputs(0.003, state=DRIVE_DISABLED))
+    assert sorted(out.drive_commands) == [("DD_J5", CMD_ENABLE), ("LA_B", CMD_ENABLE)]
+
+
+def test_latched_drives_are_reset_before_enable():
+    sup = Supervisor()
+    sup.step(inputs(0.0, state=DRIVE_TIMEOUT))
+    out = sup.step(inputs(0.001, state=DRIVE_TIMEOUT))
+    assert ("LA_A", CMD_RESET_FAULT) in out.drive_commands
+
+
+def test_operator_modes_follow_the_joystick():
+    sup = Supervisor()
+    t = run_to_running(sup)
+    assert sup.step(inputs(t + 0.001, mode=MODE_POSITION)).mode is ControlMode.POSITION
+    assert sup.step(inputs(t + 0.002)).mode is ControlMode.POSITION  # NONE keeps the mode
+    out = sup.step(inputs(t + 0.003, mode=MODE_INSERTION))
+    assert out.mode is ControlMode.INSERTION and "mode position -> insertion" in out.events
+
+
+def test_stale_feedback_holds_then_disables_then_recovers():
+    sup = Supervisor(hold_before_disable_s=0.5, recovery_s=0.1)
+    t = run_to_running(sup)
+    out = sup.step(inputs(t + 0.001, fresh=False))
+    assert out.phase is Phase.SAFE_HOLD and out.state_request == REQUEST_HOLD and "stale_feedback" in out.faults
+    out = sup.step(inputs(t + 0.6, fresh=False))
+    assert out.phase is Phase.DISABLED and out.state_request == REQUEST_DISABLE
+    out = sup.step(inputs(t + 0.601, fresh=False))
+    assert [c for _, c in out.drive_commands] == [CMD_DISABLE, CMD_DISABLE]
+    sup.step(inputs(t + 0.7, state=DRIVE_DISABLED))
+    out = sup.step(inputs(t + 0.85, state=DRIVE_DISABLED))
+    assert out.phase is Phase.ENABLING
+
+
+def test_lost_heartbeat_is_a_fault():
+    sup = Supervisor()
+    t = run_to_running(sup)
+    out = sup.step(inputs(t + 0.001, alive=False))
+    assert out.phase is Phase.SAFE_HOLD and "heartbeat" in out.faults
+
+
+def test_estop_needs_release_and_an_operator_request():
+    sup = Supervisor(recovery_s=0.0)
+    t = run_to_running(sup)
+    assert sup.step(inputs(t + 0.001, estop=True)).phase is Phase.SAFE_HOLD
+    for k in range(2, 10):
+        assert sup.step(inputs(t + 0.1 * k, state=DRIVE_DISABLED)).phase in (Phase.SAFE_HOLD, Phase.DISABLED)
+    out = sup.step(inputs(t + 2.0, state=DRIVE_DISABLED, mode=MODE_POSITION))
+    assert out.phase is Phase.ENABLING
+
+
+def test_shutdown_never_recovers():
+    sup = Supervisor(hold_before_disable_s=0.1, recovery_s=0.0)
+    t = run_to_running(sup)
+    sup.force_safe_hold(t)
+    assert sup.step(inputs(t + 0.001)).phase is Phase.SAFE_HOLD
+    assert sup.step(inputs(t + 0.2)).phase is Phase.DISABLED
+    assert sup.step(inputs(t + 5.0, state=DRIVE_DISABLED, mode=MODE_POSITION)).phase is Phase.DISABLED
