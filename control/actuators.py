@@ -1,0 +1,122 @@
+"""Joint torques <-> actuator forces for J1-J3.
+
+J1 (yaw) and J2 (pitch) are driven together by the two base linear actuators
+la_a, la_b. Actuator length L_i = |p_boom_i(q) - p_base_i| (base sites fixed),
+so dL_i/dq = u_i^T J_p,i(q) with u_i the unit vector base -> boom site and J_p,i
+the linear part of the boom site's (world-aligned) Jacobian. With the 2x2
+moment-arm matrix A = dL/d(q1, q2), virtual work F^T dL = tau^T dq gives
+
+    tau_12 = A^T F_ab      and      F_ab = A^-T tau_12
+
+F positive = pushing (lengthening), the MJCF tendon actuator convention. A is
+checked for conditioning every call: a near-singular A means the actuators
+cannot produce an arbitrary (yaw, pitch) torque and the geometry (or model) is
+wrong, so that is an error, not something to clip silently.
+
+J3 is prismatic with its actuator along the joint axis: F_j3 = tau_3.
+Screw transmission (paper): F_loadcell = tau_motor * 2 pi R_g / L.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .rigid_model import RigidModel, read_fixed_site_pose
+
+
+class ActuatorGeometryError(ValueError):
+    """The base actuator moment-arm matrix is (near) singular."""
+
+
+@dataclass(frozen=True)
+class ScrewTransmission:
+    lead: float  # m per screw revolution
+    gear_ratio: float  # motor revolutions per screw revolution
+
+    def force_from_motor_torque(self, tau_motor):
+        return np.asarray(tau_motor) * 2.0 * np.pi * self.gear_ratio / self.lead
+
+    def motor_torque_from_force(self, force):
+        return np.asarray(force) * self.lead / (2.0 * np.pi * self.gear_ratio)
+
+    @classmethod
+    def from_custom(cls, custom: dict, actuator: str) -> "ScrewTransmission":
+        try:
+            return cls(float(custom[f"{actuator}_lead"][0]), float(custom[f"{actuator}_gear_ratio"][0]))
+        except KeyError as exc:
+            raise ValueError(f"MJCF <custom> lacks {exc.args[0]!r} needed for actuator {actuator}") from None
+
+
+class BaseActuators:
+    """Geometry of la_a / la_b (J1, J2) and the j3 actuator."""
+
+    SITES = (("la_a_base", "la_a_boom"), ("la_b_base", "la_b_boom"))
+
+    def __init__(self, model: RigidModel, max_condition: float = 1e3):
+        self.model = model
+        self.max_condition = max_condition
+        q0 = model.nominal_q
+        # base sites are on the base body (fixed); pinocchio drops them, read the file
+        self._base_points = [read_fixed_site_pose(model.path, b)[0] for b, _ in self.SITES]
+        self._boom_names = [m for _, m in self.SITES]
+        self._cols = [model.joint_names.index("j1_yaw"), model.joint_names.index("j2_pitch")]
+
+    def lengths(self, q) -> np.ndarray:
+        booms = self.model.frame_points(q, self._boom_names)
+        return np.array([np.linalg.norm(b - a) for a, b in zip(self._base_points, booms)])
+
+    def moment_arms(self, q) -> np.ndarray:
+        """A[i, j] = dL_i / dq_j, i in (la_a, la_b), j in (j1, j2); metres per radian."""
+        a = np.empty((2, 2))
+        c1, c2 = self._cols
+        for i, (base, (boom, jac)) in enumerate(zip(self._base_points, self.model.frames_kinematics(q, self._boom_names))):
+            d = boom - base
+            u = d / np.sqrt(d @ d)
+            a[i, 0] = u @ jac[:3, c1]
+            a[i, 1] = u @ jac[:3, c2]
+        return a
+
+    def _checked(self, a: np.ndarray) -> np.ndarray:
+        # 2x2 condition number in closed form (np.linalg.cond costs ~10 us):
+        # smax^2 + smin^2 = |A|_F^2, smax * smin = |det A|
+        det = abs(a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0])
+        fro2 = float(np.sum(a * a))
+        smax2 = 0.5 * (fro2 + np.sqrt(max(fro2 * fro2 - 4.0 * det * det, 0.0)))
+        cond = smax2 / det if det > 0 else np.inf
+        if not cond < self.max_condition:
+            raise ActuatorGeometryError(
+                f"base actuator moment-arm matrix A = {a.tolist()} has condition {cond:.3g} "
+                f"(> {self.max_condition:.3g}); cannot map (j1, j2) torques onto la_a, la_b"
+            )
+        return a
+
+    def forces_from_torques(self, q, tau_12, arms=None) -> np.ndarray:
+        """[F_la_a, F_la_b] (N, push > 0) producing joint torques (tau_j1, tau_j2).
+        ``arms``: A already computed at q this cycle (saves the kinematics)."""
+        a = self._checked(self.moment_arms(q) if arms is None else arms)
+        t1, t2 = np.asarray(tau_12, dtype=float)
+        # solve A^T F = tau explicitly (2x2)
+        det = a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]
+        return np.array([a[1, 1] * t1 - a[1, 0] * t2, -a[0, 1] * t1 + a[0, 0] * t2]) / det
+
+    def torques_from_forces(self, q, forces_ab, arms=None) -> np.ndarray:
+        """(tau_j1, tau_j2) from load-cell forces [F_la_a, F_la_b]."""
+        a = self.moment_arms(q) if arms is None else arms
+        return a.T @ np.asarray(forces_ab, dtype=float)
+
+    def setpoints(self, q, joint_torque, arms=None) -> np.ndarray:
+        """[F_la_a, F_la_b, F_la_j3] for the first three joint torques/forces."""
+        tau = np.asarray(joint_torque, dtype=float)
+        f = np.empty(3)
+        f[:2] = self.forces_from_torques(q, tau[self._cols], arms)
+        f[2] = tau[2]
+        return f
+
+    def joint_torques(self, q, forces, arms=None) -> np.ndarray:
+        """(tau_j1, tau_j2, F_j3) from [F_la_a, F_la_b, F_la_j3] load cells."""
+        f = np.asarray(forces, dtype=float)
+        out = np.empty(3)
+        out[:2] = self.torques_from_forces(q, f[:2], arms)
+        out[2] = f[2]
+        return out

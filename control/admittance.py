@@ -1,0 +1,119 @@
+"""Insertion-mode admittance: wrench -> payload twist, M_a v_dot + D_a v = W.
+
+W = operator wrench at the handle + contact wrench on the payload, both moved to
+the payload site and expressed in the base (world-aligned) frame. Because the
+environment's reaction enters W with its own sign, pushing into a surface makes
+the contact force grow until it cancels the operator's force and the payload
+stops: the operator cannot drive the payload into the environment.
+
+Discretised with implicit Euler, v+ = (M v + dt W) / (M + dt D), stable for any
+dt, and exact in steady state (v = W / D). Twist and wrench ordering is
+[linear (3), angular (3)] as in pinocchio.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class AdmittanceParams:
+    """mass [kg, kg*m^2] and damping [N*s/m, N*m*s/rad] per twist axis (6),
+    force/torque deadband [N, N*m] on the input wrench (sensor offset, hand tremor),
+    max_linear_speed [m/s], max_angular_speed [rad/s] (norm limits on the output)."""
+
+    mass: np.ndarray
+    damping: np.ndarray
+    force_deadband: float = 5.0
+    torque_deadband: float = 1.0
+    max_linear_speed: float = 0.05
+    max_angular_speed: float = 0.1
+
+    def __post_init__(self):
+        for name in ("mass", "damping"):
+            value = np.broadcast_to(np.asarray(getattr(self, name), dtype=float), (6,)).copy()
+            if np.any(value <= 0) or not np.all(np.isfinite(value)):
+                raise ValueError(f"admittance {name} must be 6 finite values > 0, got {value}")
+            object.__setattr__(self, name, value)
+        for name in ("force_deadband", "torque_deadband", "max_linear_speed", "max_angular_speed"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"admittance {name} must be >= 0, got {getattr(self, name)}")
+
+
+def _cross(a, b) -> np.ndarray:
+    """3-vector cross product (np.cross costs ~15 us on 3-vectors)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
+def _deadband(vec: np.ndarray, width: float) -> np.ndarray:
+    """Norm deadband that is continuous: shrinks the vector by `width`."""
+    norm = float(np.linalg.norm(vec))
+    if norm <= width:
+        return np.zeros(3)
+    return vec * (1.0 - width / norm)
+
+
+def _limit_norm(vec: np.ndarray, limit: float) -> np.ndarray:
+    norm = float(np.linalg.norm(vec))
+    return vec * (limit / norm) if norm > limit else vec
+
+
+class Admittance:
+    def __init__(self, params: AdmittanceParams):
+        self.params = params
+        self._twist = np.zeros(6)
+
+    @property
+    def twist(self) -> np.ndarray:
+        return self._twist.copy()
+
+    def reset(self, twist=None) -> None:
+        """Bumpless entry: start from the payload's current commanded twist (or rest)."""
+        self._twist = np.zeros(6) if twist is None else np.asarray(twist, dtype=float).copy()
+
+    def step(self, dt: float, wrench) -> np.ndarray:
+        if not dt > 0:
+            raise ValueError(f"admittance dt must be > 0 s, got {dt}")
+        w = np.asarray(wrench, dtype=float)
+        if w.shape != (6,):
+            raise ValueError(f"wrench must have shape (6,) [force, torque], got {w.shape}")
+        p = self.params
+        w = np.concatenate([_deadband(w[:3], p.force_deadband), _deadband(w[3:], p.torque_deadband)])
+        v = (p.mass * self._twist + dt * w) / (p.mass + dt * p.damping)
+        v[:3] = _limit_norm(v[:3], p.max_linear_speed)
+        v[3:] = _limit_norm(v[3:], p.max_angular_speed)
+        self._twist = v
+        return v.copy()
+
+
+def shift_wrench(wrench, from_point, to_point) -> np.ndarray:
+    """Same wrench (world-aligned), moment taken about to_point instead of from_point."""
+    w = np.asarray(wrench, dtype=float)
+    force = w[:3]
+    torque = w[3:] + _cross(np.asarray(from_point) - np.asarray(to_point), force)
+    return np.concatenate([force, torque])
+
+
+def rotate_wrench(rotation, wrench) -> np.ndarray:
+    """Express a wrench given in a sensor frame in the world frame (R = world_R_sensor)."""
+    w = np.asarray(wrench, dtype=float)
+    return np.concatenate([rotation @ w[:3], rotation @ w[3:]])
+
+
+def contact_wrench(ft_wrench_world, payload_mass: float, payload_com_world, ft_point_world, gravity_world):
+    """Wrench the environment exerts on the payload, about the F/T sensor point.
+
+    ft_wrench_world: what the sensor reports, rotated into the world frame, with
+    the convention *wrench exerted by the sensor on the payload side* (about the
+    sensor point). Quasi-static balance of the payload,
+    W_sensor + W_gravity + W_contact = 0, gives W_contact = -W_sensor - W_gravity
+    where W_gravity = (m g, (c - p_ft) x m g). Dynamic (inertial) forces of the
+    payload are neglected: at insertion speeds (cm/s) they are far below the
+    contact forces of interest.
+    """
+    g = np.asarray(gravity_world, dtype=float)
+    weight = payload_mass * g
+    lever = np.asarray(payload_com_world, dtype=float) - np.asarray(ft_point_world, dtype=float)
+    gravity_wrench = np.concatenate([weight, _cross(lever, weight)])
+    return -np.asarray(ft_wrench_world, dtype=float) - gravity_wrench

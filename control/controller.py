@@ -1,0 +1,319 @@
+"""One control cycle: measurements -> commands (paper Fig. 5).
+
+    joystick / handle+contact --> [resolved rate | admittance -> resolved rate] --> q_des
+    q_des, q --> joint PID --> + gravity feed-forward (accelerometer) + friction compensation
+             --> torque limits --> J1/J2: base actuator forces, J3: force, J4-J6: motor torques
+
+Modes: HOLD (keep the captured desired position), POSITION (joystick: joint rates
+or payload twist, only while the deadman is held) and INSERTION (admittance on
+handle + contact wrench; runs without the deadman because the contact reaction
+must always be able to back the payload off). Mode changes are bumpless: the
+resolved-rate integrator restarts from the current desired joints and the PID
+integrators are never reset.
+
+Friction compensation is a plug-in (``FrictionCompensator``): ``NoFriction``
+or ``DirectDriveFriction`` (observer / feed-forward scheduler on J4-J6; J1-J3
+need none here because their drives close force loops on the load cells).
+"""
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+import pinocchio as pin
+
+from .actuators import BaseActuators
+from .admittance import Admittance, AdmittanceParams, contact_wrench, rotate_wrench, shift_wrench
+from .friction.observer import ObserverGains
+from .friction.scheduler import FrictionScheduler, SchedulerConfig
+from .gravity import DEFAULT_ACCEL_CUTOFF_HZ, GravityCompensation
+from .pid import JointPid
+from .resolved_rate import ResolvedRate, ResolvedRateParams
+from .rigid_model import PAYLOAD_FRAME, RigidModel, read_fixed_site_pose
+from .tuning import LoopDesign, design_for_payload
+
+END_JOINTS = slice(3, 6)  # J4-J6, the direct drives
+
+
+class Mode(enum.Enum):
+    HOLD = "hold"
+    POSITION = "position"
+    INSERTION = "insertion"
+
+
+class JoystickMode(enum.Enum):
+    JOINT = "joint"  # joystick axes are joint rates (rad/s, m/s for j3)
+    CARTESIAN = "cartesian"  # joystick axes are the payload twist [v, w] in the base frame
+
+
+@dataclass(frozen=True)
+class Measurements:
+    """Sensor values of one cycle. Conventions:
+
+    q, qd: active joints j1..j6. load_cells: [la_a, la_b, la_j3] N (push > 0).
+    motor_torques: j4..j6 measured N*m. ft_wrench: [F, T] in the ft_site frame, the
+    wrench the fork exerts on the payload (MuJoCo force/torque sensor reading:
+    +m*g up at rest). handle_wrench: [F, T] in the handle_site frame, applied by
+    the operator to the handle. accel: specific force in the imu_site frame (+9.81 z
+    at rest on a level deck). joystick: 6 axes, meaning set by joystick_mode.
+    """
+
+    q: np.ndarray
+    qd: np.ndarray
+    load_cells: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    motor_torques: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    ft_wrench: np.ndarray = field(default_factory=lambda: np.zeros(6))
+    handle_wrench: np.ndarray = field(default_factory=lambda: np.zeros(6))
+    accel: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 9.81]))
+    joystick: np.ndarray = field(default_factory=lambda: np.zeros(6))
+    joystick_mode: JoystickMode = JoystickMode.CARTESIAN
+    deadman: bool = False
+    mode: Mode = Mode.HOLD
+
+
+@dataclass(frozen=True)
+class Commands:
+    mode: Mode
+    q_des: np.ndarray
+    qd_des: np.ndarray
+    joint_torque: np.ndarray  # after limits, j1..j6 (N*m, N for j3)
+    actuator_forces: np.ndarray  # [la_a, la_b, la_j3] N setpoints for the drives' force loops
+    motor_torques: np.ndarray  # j4..j6 N*m setpoints
+    pid_torque: np.ndarray
+    gravity_torque: np.ndarray
+    friction_torque: np.ndarray  # j1..j6 (j1-j3 always 0 here)
+    friction_source: tuple
+    a_hat: np.ndarray  # observer estimates j4..j6
+    saturated: np.ndarray  # -1/0/+1 per joint
+    joint_error: np.ndarray  # q_des - q
+    tracking_error: float  # |payload position(q_des) - payload position(q)| m
+    contact_wrench: np.ndarray  # environment on payload, about payload_site, base frame
+    in_contact: bool
+    measured_torque_j13: np.ndarray  # (tau_j1, tau_j2, F_j3) from the load cells
+
+
+class FrictionCompensator(Protocol):
+    """Per-joint friction torque term added to PID + gravity."""
+
+    def torque(self, now, insertion_mode, contact_force, qd, tau_pid, inertia, motor_torques) -> np.ndarray: ...
+
+    @property
+    def a_hat(self) -> np.ndarray: ...
+
+    @property
+    def sources(self) -> tuple: ...
+
+
+class NoFriction:
+    def torque(self, now, insertion_mode, contact_force, qd, tau_pid, inertia, motor_torques):
+        return np.zeros(6)
+
+    @property
+    def a_hat(self):
+        return np.zeros(3)
+
+    @property
+    def sources(self):
+        return ("none",) * 3
+
+    in_contact = False
+
+
+class DirectDriveFriction:
+    """J4-J6 through a FrictionScheduler; refits inline when due (a few ms, once
+    per refit_period) unless refit_inline is False (then call scheduler.refit)."""
+
+    def __init__(self, config: SchedulerConfig, refit_inline: bool = True):
+        if len(config.observer_gains) != 3:
+            raise ValueError(f"need observer gains for j4, j5, j6 (3), got {len(config.observer_gains)}")
+        self.scheduler = FrictionScheduler(config)
+        self.refit_inline = refit_inline
+
+    def torque(self, now, insertion_mode, contact_force, qd, tau_pid, inertia, motor_torques):
+        out = np.zeros(6)
+        out[END_JOINTS] = self.scheduler.step(
+            now, insertion_mode, contact_force, qd[END_JOINTS], tau_pid[END_JOINTS], inertia[END_JOINTS], motor_torques
+        )
+        if self.refit_inline and self.scheduler.refit_due(now):
+            self.scheduler.refit(now)
+        return out
+
+    @property
+    def a_hat(self):
+        return self.scheduler.a_hat
+
+    @property
+    def sources(self):
+        return tuple(self.scheduler.sources)
+
+    @property
+    def in_contact(self):
+        return self.scheduler.contact.in_contact
+
+
+def default_observer_gains() -> tuple[ObserverGains, ...]:
+    # mu = 1: constant adaptation rate k (time constant 1/k = 20 ms), no singular
+    # power near rest; cut-off 5 mrad/s (half the fit's 0.01 rad/s threshold).
+    return tuple(ObserverGains(k=50.0, mu=1.0, v_cutoff=0.005, max_rate=500.0, sign_smoothing=0.002) for _ in range(3))
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    mjcf_path: str
+    payload: str = "heavy"  # gain schedule: heavy / light / none
+    friction_compensation: str = "compensated"  # or "none"
+    qd_max: tuple = (0.1, 0.1, 0.1, 0.3, 0.3, 0.3)  # rad/s (m/s for j3)
+    accel_cutoff_hz: float = DEFAULT_ACCEL_CUTOFF_HZ
+    admittance: AdmittanceParams = field(
+        default_factory=lambda: AdmittanceParams(mass=[200.0] * 3 + [50.0] * 3, damping=[4000.0] * 3 + [2000.0] * 3)
+    )
+    observer_gains: tuple = field(default_factory=default_observer_gains)
+    scheduler: SchedulerConfig | None = None  # overrides observer_gains if given
+    integral_torque_fraction: float = 0.3  # i_limit as a fraction of each joint's torque limit
+    clik_gain: float = 5.0
+    force_limits: tuple | None = None  # [la_a, la_b, la_j3] N; default from the MJCF custom numerics
+    torque_limits: tuple | None = None  # [j4, j5, j6] N*m; default from the MJCF custom numerics
+
+
+class Controller:
+    def __init__(self, config: ControllerConfig):
+        self.config = config
+        self.model = RigidModel(config.mjcf_path)
+        m = self.model
+        custom = m.custom
+        self.force_limits = np.array(config.force_limits or [custom[f"{a}_max_force"][0] for a in ("la_a", "la_b", "la_j3")])
+        self.torque_limits = np.array(config.torque_limits or [custom[f"j{i}_max_torque"][0] for i in (4, 5, 6)])
+        self.payload_mass = float(custom.get("payload_mass", [0.0])[0])
+        self.actuators = BaseActuators(m)
+        # joint-space torque bounds for i_limit: j1/j2 from the actuator moment arms at nominal
+        a_nom = np.abs(self.actuators.moment_arms(m.nominal_q))
+        joint_limits = np.concatenate([a_nom.T @ self.force_limits[:2], [self.force_limits[2]], self.torque_limits])
+        gains, self.design = design_for_payload(
+            m.effective_inertia(m.nominal_q), config.payload, i_limit=config.integral_torque_fraction * joint_limits
+        )
+        self.pid = JointPid(gains)
+        self.gravity = GravityCompensation(m, config.accel_cutoff_hz, read_fixed_site_pose(m.path, "imu_site")[1])
+        self.rate = ResolvedRate(
+            ResolvedRateParams(m.q_lower, m.q_upper, np.array(config.qd_max, dtype=float), clik_gain=config.clik_gain),
+            lambda q: m.kinematics(q, PAYLOAD_FRAME),
+        )
+        self.admittance = Admittance(config.admittance)
+        if config.friction_compensation == "none":
+            self.friction: FrictionCompensator = NoFriction()
+        elif config.friction_compensation == "compensated":
+            self.friction = DirectDriveFriction(config.scheduler or SchedulerConfig(tuple(config.observer_gains)))
+        else:
+            raise ValueError(f"friction_compensation must be 'none' or 'compensated', got {config.friction_compensation!r}")
+        self.mode = Mode.HOLD
+        self._last_now: float | None = None
+        self._saturated = np.zeros(6)
+
+    def set_friction_compensator(self, compensator: FrictionCompensator) -> None:
+        self.friction = compensator
+
+    def _contact_at_payload(self, q, ft_wrench, g_base):
+        """Environment wrench on the payload about payload_site, base frame; and the
+        handle wrench moved to the same point."""
+        m = self.model
+        m.frame_pose(q, PAYLOAD_FRAME)  # runs forward kinematics once
+        poses = {}
+        for name in ("ft_site", "handle_site", PAYLOAD_FRAME):
+            oMf = pin.updateFramePlacement(m.model, m.data, m.frame_id(name))
+            poses[name] = (oMf.translation.copy(), oMf.rotation.copy())
+        p_ft, r_ft = poses["ft_site"]
+        p_pl, _ = poses[PAYLOAD_FRAME]
+        contact_ft = contact_wrench(rotate_wrench(r_ft, ft_wrench), self.payload_mass, p_pl, p_ft, g_base)
+        return shift_wrench(contact_ft, p_ft, p_pl), poses
+
+    def step(self, now: float, meas: Measurements) -> Commands:
+        q = np.asarray(meas.q, dtype=float)
+        qd = np.asarray(meas.qd, dtype=float)
+        if q.shape != (6,) or qd.shape != (6,):
+            raise ValueError(f"measurements q, qd must have shape (6,), got {q.shape}, {qd.shape}")
+        first = self._last_now is None
+        if first:
+            dt = 1e-3  # only used to seed filters; nothing integrates on the first cycle
+            self.rate.seed(q)
+        else:
+            dt = now - self._last_now
+            if not dt > 0:
+                raise ValueError(f"controller time must increase: now={now}, previous={self._last_now}")
+        self._last_now = now
+
+        tau_g = self.gravity.step(dt, q, meas.accel)
+        g_base = self.gravity.g_base
+        inertia = self.model.effective_inertia(q)
+        contact, poses = self._contact_at_payload(q, np.asarray(meas.ft_wrench, dtype=float), g_base)
+
+        if meas.mode != self.mode:  # bumpless: restart integration from the current desired
+            self.rate.seed(self.rate.q_des)
+            self.admittance.reset()
+            self.mode = meas.mode
+
+        if first or self.mode == Mode.HOLD:
+            q_des = self.rate.hold()
+        elif self.mode == Mode.POSITION:
+            if not meas.deadman:
+                q_des = self.rate.hold()
+            elif meas.joystick_mode == JoystickMode.JOINT:
+                q_des = self.rate.step_joint(dt, meas.joystick)
+            else:
+                q_des = self.rate.step_twist(dt, meas.joystick)
+        else:  # INSERTION
+            p_h, r_h = poses["handle_site"]
+            p_pl = poses[PAYLOAD_FRAME][0]
+            handle = shift_wrench(rotate_wrench(r_h, meas.handle_wrench), p_h, p_pl)
+            q_des = self.rate.step_twist(dt, self.admittance.step(dt, handle + contact))
+        qd_des = self.rate.qd_des
+
+        tau_pid = self.pid.step(dt, q_des, q, qd, qd_des, self._saturated)
+        tau_fc = self.friction.torque(
+            now, self.mode == Mode.INSERTION, float(np.linalg.norm(contact[:3])), qd, tau_pid, inertia,
+            np.asarray(meas.motor_torques, dtype=float),
+        )
+        tau_request = tau_pid + tau_g + tau_fc
+        arms = self.actuators.moment_arms(q)
+        forces, tau, saturated = self._limit(q, tau_request, arms)
+        self._saturated = saturated
+
+        x_des = self.model.frame_pose(q_des, PAYLOAD_FRAME)[0]
+        return Commands(
+            mode=self.mode,
+            q_des=q_des,
+            qd_des=qd_des,
+            joint_torque=tau,
+            actuator_forces=forces,
+            motor_torques=tau[END_JOINTS].copy(),
+            pid_torque=tau_pid,
+            gravity_torque=tau_g,
+            friction_torque=tau_fc,
+            friction_source=self.friction.sources,
+            a_hat=self.friction.a_hat,
+            saturated=saturated,
+            joint_error=q_des - q,
+            tracking_error=float(np.linalg.norm(x_des - poses[PAYLOAD_FRAME][0])),
+            contact_wrench=contact,
+            in_contact=bool(getattr(self.friction, "in_contact", False)),
+            measured_torque_j13=self.actuators.joint_torques(q, meas.load_cells, arms),
+        )
+
+    def _limit(self, q, tau_request, arms):
+        """Clip actuator forces / motor torques; return (forces, achieved joint torques, saturation signs)."""
+        forces = self.actuators.setpoints(q, tau_request, arms)
+        clipped = np.clip(forces, -self.force_limits, self.force_limits)
+        tau = tau_request.copy()
+        tau[:3] = self.actuators.joint_torques(q, clipped, arms)
+        tau[END_JOINTS] = np.clip(tau_request[END_JOINTS], -self.torque_limits, self.torque_limits)
+        diff = tau_request - tau
+        saturated = np.where(np.abs(diff) > 1e-9 * (1.0 + np.abs(tau_request)), np.sign(diff), 0.0)
+        return clipped, tau, saturated
+
+    @property
+    def gains(self):
+        return self.pid.gains
+
+    @property
+    def loop_design(self) -> LoopDesign:
+        return self.design

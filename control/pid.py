@@ -1,0 +1,122 @@
+"""Joint PID with derivative on measurement and conditional-integration anti-windup.
+
+One instance drives a vector of joints (element-wise gains). Why these choices:
+
+* Derivative on measurement (D acts on -qd, optionally plus a weighted desired
+  velocity): a step in the desired position does not kick the drive, and the
+  reference-to-position transfer function stays the plain second-order
+  ``wn^2 / (s^2 + 2 zeta wn s + wn^2)`` that ``tuning`` designs for.
+* The velocity used by D is low-pass filtered (first order, exact discretisation
+  for any dt) because encoder-differentiated velocity is noisy and the structure
+  resonates at 5-9 Hz, a decade above the loop bandwidth.
+* Anti-windup: the integrator freezes whenever the (externally) saturated output
+  would be pushed further into saturation, and its contribution is clamped to
+  ``i_limit``. The caller reports saturation through ``saturated`` because the
+  final torque limit applies to PID + gravity + friction, not to the PID alone.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class PidGains:
+    """Per-joint gains (arrays of length n_joints).
+
+    kp [N*m/rad or N/m], ki [N*m/(rad*s)], kd [N*m*s/rad], i_limit: bound on the
+    integral torque |ki * integral| in output units, d_cutoff_hz: cutoff of the
+    low-pass on the velocity used by the D term (inf = unfiltered),
+    velocity_weight: weight c of the desired velocity in the D term
+    ``kd * (c * qd_des - qd)``; c = 0 is pure derivative-on-measurement.
+    """
+
+    kp: np.ndarray
+    ki: np.ndarray
+    kd: np.ndarray
+    i_limit: np.ndarray
+    d_cutoff_hz: float = np.inf
+    velocity_weight: float = 0.0
+
+    def __post_init__(self):
+        n = np.size(self.kp)
+        for name in ("kp", "ki", "kd", "i_limit"):
+            value = np.asarray(getattr(self, name), dtype=float)
+            if value.shape != (n,):
+                raise ValueError(f"PidGains.{name} has shape {value.shape}, expected ({n},) like kp")
+            if np.any(np.isnan(value)) or np.any(value < 0) or (name != "i_limit" and not np.all(np.isfinite(value))):
+                raise ValueError(f"PidGains.{name} must be >= 0 (finite, except i_limit may be inf), got {value}")
+            object.__setattr__(self, name, value)
+        if not self.d_cutoff_hz > 0:
+            raise ValueError(f"PidGains.d_cutoff_hz must be > 0 (inf for no filter), got {self.d_cutoff_hz}")
+
+    @property
+    def n(self) -> int:
+        return self.kp.size
+
+
+class JointPid:
+    """Vector PID; ``step(dt, q_des, q, qd, ...) -> torque``."""
+
+    def __init__(self, gains: PidGains):
+        self._gains = gains
+        self._integral = np.zeros(gains.n)  # integral of position error [rad*s]
+        self._qd_filtered: np.ndarray | None = None
+
+    @property
+    def gains(self) -> PidGains:
+        return self._gains
+
+    def set_gains(self, gains: PidGains) -> None:
+        """Swap gains (payload change) keeping the integral *torque* continuous."""
+        if gains.n != self._gains.n:
+            raise ValueError(f"new gains are for {gains.n} joints, this PID has {self._gains.n}")
+        old_torque = self._gains.ki * self._integral
+        with np.errstate(divide="ignore", invalid="ignore"):
+            self._integral = np.where(gains.ki > 0, old_torque / gains.ki, 0.0)
+        self._gains = gains
+
+    @property
+    def integral_torque(self) -> np.ndarray:
+        return self._gains.ki * self._integral
+
+    def reset(self) -> None:
+        self._integral[:] = 0.0
+        self._qd_filtered = None
+
+    def step(self, dt: float, q_des, q, qd, qd_des=None, saturated=None) -> np.ndarray:
+        """One control period.
+
+        saturated: optional array of -1/0/+1 per joint, the sign in which the final
+        command was clipped during the *previous* period; integration that would
+        deepen that saturation is skipped.
+        """
+        if not dt > 0:
+            raise ValueError(f"PID dt must be > 0 s, got {dt}")
+        g = self._gains
+        q_des = np.asarray(q_des, dtype=float)
+        q = np.asarray(q, dtype=float)
+        qd = np.asarray(qd, dtype=float)
+        error = q_des - q
+
+        if self._qd_filtered is None or not np.isfinite(g.d_cutoff_hz):
+            self._qd_filtered = qd.copy()
+        else:
+            alpha = 1.0 - np.exp(-2.0 * np.pi * g.d_cutoff_hz * dt)
+            self._qd_filtered += alpha * (qd - self._qd_filtered)
+        velocity_term = -self._qd_filtered
+        if qd_des is not None and g.velocity_weight != 0.0:
+            velocity_term = velocity_term + g.velocity_weight * np.asarray(qd_des, dtype=float)
+
+        # Conditional integration: do not integrate in the direction of a saturation.
+        increment = error * dt
+        if saturated is not None:
+            sat = np.sign(np.asarray(saturated, dtype=float))
+            increment = np.where(sat * increment > 0, 0.0, increment)
+        self._integral += increment
+        with np.errstate(divide="ignore", invalid="ignore"):
+            bound = np.where(g.ki > 0, g.i_limit / g.ki, 0.0)
+        np.clip(self._integral, -bound, bound, out=self._integral)
+
+        return g.kp * error + g.ki * self._integral + g.kd * velocity_term

@@ -1,0 +1,221 @@
+"""Resolved-rate motion: payload twist (or joint rates) -> desired joint positions.
+
+Twist convention: [v (3), w (3)] of payload_site in the base frame, matching the
+LOCAL_WORLD_ALIGNED Jacobian of the rigid model.
+
+* Damped least squares, qd = V diag(s/(s^2 + lam^2)) U^T v, with the damping
+  switched on only near a singularity: lam^2 = lam_max^2 (1 - (s_min/eps)^2) when
+  the smallest singular value s_min < eps (Maciejewski-Klein). Away from
+  singularities the solution is the exact inverse; at one the joint rates are
+  bounded by |v| / (2 lam_max).
+* The Jacobian is evaluated at the *desired* joints being integrated, so the
+  desired trajectory is a consistent kinematic path independent of tracking error.
+* Optional closed-loop correction (CLIK): a reference pose is integrated from
+  the commanded twist and the pose error of q_des is fed back with clik_gain, so
+  the O(dt) drift of pure integration does not accumulate (straight lines stay
+  straight). The stored error is capped at max_drift so an unreachable
+  reference (singularity, limit) cannot cause a lurch later.
+* Limits: a joint whose next step would cross its position limit is driven
+  exactly onto the limit and removed from the solve (the other joints take over
+  the task as well as they can); then all rates are scaled by one common factor
+  so each |qd_i| <= qd_max_i, which keeps the Cartesian direction.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+# kinematics(q) -> (position (3,), rotation (3,3), jacobian (6,n)) of the tracked point
+Kinematics = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]
+
+
+@dataclass(frozen=True)
+class ResolvedRateParams:
+    q_lower: np.ndarray
+    q_upper: np.ndarray
+    qd_max: np.ndarray
+    damping_max: float = 0.05  # lam_max, in twist units
+    singular_threshold: float = 0.05  # eps on the smallest singular value
+    clik_gain: float = 5.0  # 1/s, 0 disables the pose feedback
+    max_drift: float = 0.02  # m (and rad) cap on stored reference error
+
+    def __post_init__(self):
+        lo, hi, vm = (np.asarray(getattr(self, k), dtype=float) for k in ("q_lower", "q_upper", "qd_max"))
+        if not (lo.shape == hi.shape == vm.shape and lo.ndim == 1):
+            raise ValueError(f"q_lower, q_upper, qd_max must be 1-D and equal length, got {lo.shape}, {hi.shape}, {vm.shape}")
+        if np.any(lo > hi):
+            raise ValueError(f"q_lower must be <= q_upper, got {lo} > {hi}")
+        if np.any(vm <= 0):
+            raise ValueError(f"qd_max must be > 0, got {vm}")
+        if self.damping_max <= 0 or self.singular_threshold <= 0:
+            raise ValueError("damping_max and singular_threshold must be > 0")
+        object.__setattr__(self, "q_lower", lo)
+        object.__setattr__(self, "q_upper", hi)
+        object.__setattr__(self, "qd_max", vm)
+
+
+def damped_pseudo_inverse_solve(jacobian: np.ndarray, twist: np.ndarray, damping_max: float, threshold: float):
+    """qd minimising |J qd - v|^2 + lam^2 |qd|^2, lam from the smallest singular value."""
+    u, s, vt = np.linalg.svd(jacobian, full_matrices=False)
+    s_min = s[-1] if s.size else 0.0
+    lam2 = damping_max**2 * (1.0 - (s_min / threshold) ** 2) if s_min < threshold else 0.0
+    gain = s / (s * s + lam2) if lam2 > 0 else np.where(s > 0, 1.0 / np.where(s > 0, s, 1.0), 0.0)
+    return vt.T @ (gain * (u.T @ twist)), float(s_min), float(np.sqrt(lam2))
+
+
+def _rotation_log(r: np.ndarray) -> np.ndarray:
+    """so(3) log as a rotation vector (robust near 0 and pi)."""
+    cos = np.clip((np.trace(r) - 1.0) * 0.5, -1.0, 1.0)
+    angle = np.arccos(cos)
+    w = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]])
+    if angle < 1e-6:
+        return 0.5 * w
+    if np.pi - angle < 1e-4:
+        # axis from the diagonal of R = I + 2 sin^2(angle/2) K^2 ... use eigenvector
+        vals, vecs = np.linalg.eigh(0.5 * (r + r.T))
+        axis = vecs[:, np.argmax(vals)]
+        if axis @ w < 0:
+            axis = -axis
+        return angle * axis
+    return angle / (2.0 * np.sin(angle)) * w
+
+
+def _rotation_exp(w: np.ndarray) -> np.ndarray:
+    angle = float(np.linalg.norm(w))
+    k = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
+    if angle < 1e-9:
+        return np.eye(3) + k
+    k /= angle
+    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * (k @ k)
+
+
+@dataclass
+class RateStatus:
+    sigma_min: float = float("nan")
+    damping: float = 0.0
+    scale: float = 1.0
+    at_limit: np.ndarray | None = None
+
+
+class ResolvedRate:
+    def __init__(self, params: ResolvedRateParams, kinematics: Kinematics):
+        self.params = params
+        self._kinematics = kinematics
+        n = params.q_lower.size
+        self._q_des = np.zeros(n)
+        self._qd_des = np.zeros(n)
+        self._ref_pos: np.ndarray | None = None
+        self._ref_rot: np.ndarray | None = None
+        self.status = RateStatus()
+
+    @property
+    def q_des(self) -> np.ndarray:
+        return self._q_des.copy()
+
+    @property
+    def qd_des(self) -> np.ndarray:
+        return self._qd_des.copy()
+
+    def seed(self, q_des) -> None:
+        """Bumpless (re)start from the current desired joints; clears the pose reference."""
+        q = np.asarray(q_des, dtype=float)
+        if q.shape != self._q_des.shape:
+            raise ValueError(f"seed q_des has shape {q.shape}, expected {self._q_des.shape}")
+        self._q_des = np.clip(q, self.params.q_lower, self.params.q_upper)
+        self._qd_des = np.zeros_like(self._q_des)
+        self._ref_pos = self._ref_rot = None
+
+    def hold(self) -> np.ndarray:
+        """No motion this cycle (deadman released): keep q_des, zero rate."""
+        self._qd_des[:] = 0.0
+        self._ref_pos = self._ref_rot = None
+        return self._q_des.copy()
+
+    def step_joint(self, dt: float, qd_cmd) -> np.ndarray:
+        """Direct joint-rate mode."""
+        _check_dt(dt)
+        qd = np.asarray(qd_cmd, dtype=float)
+        if qd.shape != self._q_des.shape:
+            raise ValueError(f"joint rate command has shape {qd.shape}, expected {self._q_des.shape}")
+        self._ref_pos = self._ref_rot = None
+        return self._integrate(dt, self._limit_to_range(dt, qd.copy()))
+
+    def step_twist(self, dt: float, twist) -> np.ndarray:
+        """Cartesian mode: payload twist [v, w] in the base frame."""
+        _check_dt(dt)
+        p = self.params
+        v = np.asarray(twist, dtype=float)
+        if v.shape != (6,):
+            raise ValueError(f"twist must have shape (6,) [v, w], got {v.shape}")
+        pos, rot, jac = self._kinematics(self._q_des)
+        if self._ref_pos is None:
+            self._ref_pos, self._ref_rot = np.array(pos, dtype=float), np.array(rot, dtype=float)
+        v_cmd = v
+        if p.clik_gain > 0:
+            err = np.concatenate([self._ref_pos - pos, _rotation_log(self._ref_rot @ rot.T)])
+            for sl in (slice(0, 3), slice(3, 6)):  # cap stored error: move the reference
+                norm = float(np.linalg.norm(err[sl]))
+                if norm > p.max_drift:
+                    err[sl] *= p.max_drift / norm
+            self._ref_pos = pos + err[:3]
+            self._ref_rot = _rotation_exp(err[3:]) @ rot
+            v_cmd = v + p.clik_gain * err
+
+        qd = self._solve_with_limits(dt, jac, v_cmd)
+        scale = self.status.scale
+        # the reference moves with the twist actually achievable this cycle
+        self._ref_pos = self._ref_pos + scale * v[:3] * dt
+        self._ref_rot = _rotation_exp(scale * v[3:] * dt) @ self._ref_rot
+        return self._integrate(dt, qd)
+
+    def _solve_with_limits(self, dt, jac, twist):
+        p = self.params
+        n = self._q_des.size
+        free = np.ones(n, dtype=bool)
+        qd = np.zeros(n)
+        residual = twist.copy()
+        sigma, lam = float("nan"), 0.0
+        for _ in range(n):
+            if not free.any():
+                break
+            sol, sigma, lam = damped_pseudo_inverse_solve(jac[:, free], residual, p.damping_max, p.singular_threshold)
+            qd[free] = sol
+            nxt = self._q_des + qd * dt
+            over = free & ((nxt > p.q_upper) | (nxt < p.q_lower))
+            if not over.any():
+                break
+            target = np.clip(nxt, p.q_lower, p.q_upper)
+            qd[over] = (target[over] - self._q_des[over]) / dt
+            residual = residual - jac[:, over] @ qd[over]
+            free &= ~over
+        at_limit = ~free
+        scale = _common_scale(qd, p.qd_max)
+        self.status = RateStatus(sigma_min=sigma, damping=lam, scale=scale, at_limit=at_limit)
+        return qd * scale
+
+    def _limit_to_range(self, dt, qd):
+        p = self.params
+        scale = _common_scale(qd, p.qd_max)
+        qd *= scale
+        nxt = np.clip(self._q_des + qd * dt, p.q_lower, p.q_upper)
+        at_limit = nxt != self._q_des + qd * dt
+        qd = (nxt - self._q_des) / dt
+        self.status = RateStatus(scale=scale, at_limit=at_limit)
+        return qd
+
+    def _integrate(self, dt, qd):
+        self._qd_des = qd
+        self._q_des = np.clip(self._q_des + qd * dt, self.params.q_lower, self.params.q_upper)
+        return self._q_des.copy()
+
+
+def _common_scale(qd, qd_max) -> float:
+    ratio = np.max(np.abs(qd) / qd_max) if qd.size else 0.0
+    return 1.0 / ratio if ratio > 1.0 else 1.0
+
+
+def _check_dt(dt):
+    if not dt > 0:
+        raise ValueError(f"resolved-rate dt must be > 0 s, got {dt}")

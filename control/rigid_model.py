@@ -1,0 +1,203 @@
+"""The controller's own rigid-body model of the manipulator (pinocchio).
+
+Built from the same MJCF as the plant, with every passive ``flex_*`` joint locked
+at 0 (the plant's flex springref makes 0 the loaded static shape at the nominal
+pose) and no friction. The base frame is pinocchio's world frame (the base is
+fixed to the vehicle). Joint order is ``ACTIVE_JOINTS`` whatever the MJCF order.
+
+Frames: every Jacobian here is LOCAL_WORLD_ALIGNED: the linear part is the
+velocity of the frame's origin and the angular part the angular velocity, both
+in base-frame coordinates, so Cartesian teleoperation twists need no rotation.
+
+Actuator inertia: pinocchio reads joint ``armature`` (j3: reflected screw+motor
+mass; j4-j6: rotor inertia) but not tendon armature (la_a, la_b). The load cells
+of J1-J3 sit *after* the screws and their drives close a force loop on them, so
+the reflected motor mass of J1-J3 is inside that loop and invisible to the
+joint PID; by default it is therefore removed (``j1_j3_inertia_behind_force_loop``).
+Direct-drive rotor inertia (j4-j6) is real inertia at the joint and is kept.
+
+All pinocchio data are allocated once; each query costs a few microseconds.
+"""
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+ACTIVE_JOINTS = ("j1_yaw", "j2_pitch", "j3_extend", "j4_pitch", "j5_yaw", "j6_roll")
+PAYLOAD_FRAME = "payload_site"
+LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+
+
+def read_custom_numerics(mjcf_path) -> dict[str, np.ndarray]:
+    """``<custom><numeric name data>`` of an MJCF file (pinocchio ignores them)."""
+    root = ET.parse(mjcf_path).getroot()
+    out = {}
+    for node in root.iter("numeric"):
+        name = node.get("name")
+        data = node.get("data", "")
+        out[name] = np.array([float(x) for x in data.split()])
+    return out
+
+
+def _quat_matrix(wxyz) -> np.ndarray:
+    w, x, y, z = np.asarray(wxyz, dtype=float) / np.linalg.norm(wxyz)
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def read_fixed_site_pose(mjcf_path, site: str):
+    """World pose of a site on a joint-free body chain, read from the MJCF.
+
+    Pinocchio's MJCF parser drops sites of bodies welded to the world (the base
+    here: imu_site, la_*_base), so they are read from the file. Supports pos and
+    quat (MuJoCo defaults: radian angles irrelevant); other orientation
+    attributes are refused rather than misread.
+    """
+    root = ET.parse(mjcf_path).getroot()
+    parents = {child: parent for parent in root.iter() for child in parent}
+    node = next((s for s in root.iter("site") if s.get("name") == site), None)
+    if node is None:
+        raise ValueError(f"site {site!r} not found in {mjcf_path}")
+    chain = []
+    while node is not None and node.tag in ("site", "body"):
+        if node.tag == "body" and node.find("joint") is not None or node.find("freejoint") is not None:
+            raise ValueError(f"site {site!r} is not fixed to the base: body {node.get('name')!r} has a joint")
+        for attr in ("euler", "axisangle", "xyaxes", "zaxis"):
+            if node.get(attr) is not None:
+                raise ValueError(f"{node.tag} {node.get('name')!r} uses {attr}=; only pos/quat are supported here")
+        chain.append(node)
+        node = parents.get(node)
+    pos, rot = np.zeros(3), np.eye(3)
+    for n in reversed(chain):  # from the world down to the site
+        local_p = np.array([float(x) for x in n.get("pos", "0 0 0").split()])
+        local_r = _quat_matrix([float(x) for x in n.get("quat", "1 0 0 0").split()])
+        pos = pos + rot @ local_p
+        rot = rot @ local_r
+    return pos, rot
+
+
+class RigidModel:
+    def __init__(self, mjcf_path, active_joints=ACTIVE_JOINTS, j1_j3_inertia_behind_force_loop: bool = True):
+        path = Path(mjcf_path)
+        if not path.is_file():
+            raise FileNotFoundError(f"MJCF model not found: {path}")
+        self.path = path
+        full = pin.buildModelFromMJCF(str(path))
+        names = list(full.names)[1:]
+        missing = [j for j in active_joints if j not in names]
+        if missing:
+            raise ValueError(f"MJCF {path.name} lacks active joints {missing}; it has {names}")
+        lock_ids = [full.getJointId(n) for n in names if n not in active_joints]
+        unexpected = [n for n in names if n not in active_joints and not n.startswith("flex_")]
+        if unexpected:
+            raise ValueError(f"MJCF {path.name} has joints {unexpected} that are neither active nor flex_*")
+        q_lock = pin.neutral(full)  # flex joints are hinges: neutral = 0
+        self.model = pin.buildReducedModel(full, lock_ids, q_lock) if lock_ids else full
+        self.data = self.model.createData()
+        self.joint_names = tuple(active_joints)
+        # index maps between our (ACTIVE_JOINTS) order and pinocchio's q/v order
+        reduced = list(self.model.names)[1:]
+        if any(self.model.joints[self.model.getJointId(n)].nq != 1 for n in reduced):
+            raise ValueError("every active joint must be 1-DOF (hinge or slide)")
+        self._to_pin = np.array([self.model.joints[self.model.getJointId(n)].idx_q for n in active_joints])
+        self._identity_order = bool(np.all(self._to_pin == np.arange(len(active_joints))))
+        self.n = len(active_joints)
+
+        self.custom = read_custom_numerics(path)
+        if j1_j3_inertia_behind_force_loop:
+            for n in active_joints[:3]:
+                self.model.armature[self.model.joints[self.model.getJointId(n)].idx_v] = 0.0
+        self.q_lower = self._from_pin(self.model.lowerPositionLimit)
+        self.q_upper = self._from_pin(self.model.upperPositionLimit)
+        self.nominal_q = self.custom.get("nominal_q", np.zeros(self.n)).copy()
+        if self.nominal_q.shape != (self.n,):
+            raise ValueError(f"custom nominal_q has {self.nominal_q.size} values, expected {self.n}")
+        self._frame_ids: dict[str, int] = {}
+        self._q = np.zeros(self.model.nq)
+        self._jac = np.zeros((6, self.model.nv))
+        self._payload_id = self.frame_id(PAYLOAD_FRAME)
+
+    # --- ordering helpers -------------------------------------------------
+    def _pin_q(self, q) -> np.ndarray:
+        q = np.asarray(q, dtype=float)
+        if q.shape != (self.n,):
+            raise ValueError(f"joint vector has shape {q.shape}, expected ({self.n},) in order {self.joint_names}")
+        if self._identity_order:
+            return q
+        self._q[self._to_pin] = q
+        return self._q
+
+    def _from_pin(self, v) -> np.ndarray:
+        return np.array(v)[self._to_pin] if not self._identity_order else np.array(v)
+
+    def frame_id(self, name: str) -> int:
+        if name not in self._frame_ids:
+            if not self.model.existFrame(name):
+                raise ValueError(f"frame/site {name!r} not in model {self.path.name}")
+            self._frame_ids[name] = self.model.getFrameId(name)
+        return self._frame_ids[name]
+
+    # --- dynamics ----------------------------------------------------------
+    def gravity_torque(self, q, gravity_base) -> np.ndarray:
+        """Joint torques/forces that hold the arm against ``gravity_base`` (m/s^2,
+        base frame; from the accelerometer g = -f so tilt and heave are included)."""
+        self.model.gravity.linear = np.asarray(gravity_base, dtype=float)
+        return self._from_pin(pin.computeGeneralizedGravity(self.model, self.data, self._pin_q(q)))
+
+    def mass_matrix(self, q) -> np.ndarray:
+        pin.crba(self.model, self.data, self._pin_q(q))
+        m = self.data.M
+        m = np.triu(m) + np.triu(m, 1).T  # crba fills the upper triangle only
+        return m if self._identity_order else m[np.ix_(self._to_pin, self._to_pin)]
+
+    def effective_inertia(self, q) -> np.ndarray:
+        """M_ii(q): inertia of everything beyond joint i about (along) its axis,
+        the other joints held; the observer's J and the tuning's nominal J."""
+        pin.crba(self.model, self.data, self._pin_q(q))
+        return self._from_pin(np.diag(self.data.M))
+
+    # --- kinematics --------------------------------------------------------
+    def frame_pose(self, q, name: str = PAYLOAD_FRAME):
+        """(position (3,), rotation (3,3)) of a frame in the base frame."""
+        fid = self.frame_id(name)
+        pin.forwardKinematics(self.model, self.data, self._pin_q(q))
+        oMf = pin.updateFramePlacement(self.model, self.data, fid)
+        return oMf.translation.copy(), oMf.rotation.copy()
+
+    def frame_jacobian(self, q, name: str = PAYLOAD_FRAME) -> np.ndarray:
+        """6 x n LOCAL_WORLD_ALIGNED Jacobian [v; w] of a frame (columns in our joint order)."""
+        jac = pin.computeFrameJacobian(self.model, self.data, self._pin_q(q), self.frame_id(name), LWA)
+        return jac.copy() if self._identity_order else jac[:, self._to_pin]
+
+    def kinematics(self, q, name: str = PAYLOAD_FRAME):
+        """(position, rotation, 6xn LWA Jacobian) of a frame in one pass."""
+        fid = self.frame_id(name)
+        jac = pin.computeFrameJacobian(self.model, self.data, self._pin_q(q), fid, LWA)
+        oMf = pin.updateFramePlacement(self.model, self.data, fid)
+        jac = jac.copy() if self._identity_order else jac[:, self._to_pin]
+        return oMf.translation.copy(), oMf.rotation.copy(), jac
+
+    def frame_points(self, q, names) -> list[np.ndarray]:
+        """Positions of several frames after one forward-kinematics pass."""
+        pin.forwardKinematics(self.model, self.data, self._pin_q(q))
+        return [pin.updateFramePlacement(self.model, self.data, self.frame_id(n)).translation.copy() for n in names]
+
+    def frames_kinematics(self, q, names):
+        """[(position, 6xn LWA Jacobian)] of several frames after one pass."""
+        pin.computeJointJacobians(self.model, self.data, self._pin_q(q))
+        out = []
+        for n in names:
+            fid = self.frame_id(n)
+            pos = pin.updateFramePlacement(self.model, self.data, fid).translation.copy()
+            jac = pin.getFrameJacobian(self.model, self.data, fid, LWA)
+            out.append((pos, jac.copy() if self._identity_order else jac[:, self._to_pin]))
+        return out
+
+    def payload_kinematics(self, q):
+        return self.kinematics(q, PAYLOAD_FRAME)

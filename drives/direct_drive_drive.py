@@ -1,0 +1,85 @@
+"""Direct-drive motor node (DD_J4, DD_J5, DD_J6).
+
+Consumes SP_x (TorqueSetpoint, N m), produces FB_x with the joint encoder and the
+motor torque from the drive's current measurement, and each physics step passes
+the applied setpoint (or the safe action's torque) through the motor model
+(`direct_drive`: current-loop lag, torque limit, optional ripple). The returned
+ActuatorCommand.motor_torque is the torque the plant applies to the joint.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from dbc import Protocol
+from drives.direct_drive import MotorModel, MotorModelConfig
+from drives.io import ActuatorCommand, DirectDriveSensors
+from drives.node import DriveNode, NodeConfig
+from drives.safe_action import PositionHoldConfig
+
+DIRECT_DRIVES = ("DD_J4", "DD_J5", "DD_J6")
+
+
+@dataclass(frozen=True)
+class DirectDriveConfig:
+    """motor: limits and current-loop lag; rotor_inertia [kg m^2] (for the default
+    hold gains: the hold only has to move the rotor plus what it carries, so it is
+    scaled by load_inertia when given); node: bus-side settings."""
+
+    motor: MotorModelConfig
+    rotor_inertia: float = 1.0
+    load_inertia: float | None = None
+    node: NodeConfig = field(default_factory=NodeConfig)
+
+    @classmethod
+    def from_numbers(cls, max_torque: float, *, rotor_inertia: float = 1.0, load_inertia: float | None = None,
+                     node: NodeConfig | None = None, **motor) -> "DirectDriveConfig":
+        return cls(MotorModelConfig(max_torque=max_torque, **motor), rotor_inertia, load_inertia, node or NodeConfig())
+
+    @classmethod
+    def from_mujoco(cls, model, name: str, **overrides) -> "DirectDriveConfig":
+        """Read `jN_max_torque`, `jN_rotor_inertia` (N from DD_JN) from a mujoco.MjModel."""
+        prefix = name.split("_")[-1].lower()
+        numbers = {}
+        for key in ("max_torque", "rotor_inertia"):
+            if key in overrides:
+                continue
+            try:
+                numbers[key] = float(model.numeric(f"{prefix}_{key}").data[0])
+            except KeyError:
+                raise KeyError(f"MJCF has no <numeric name=\"{prefix}_{key}\"> for drive {name}") from None
+        numbers.update(overrides)
+        return cls.from_numbers(**numbers)
+
+
+class DirectDriveDrive(DriveNode):
+    SETPOINT_SIGNAL = "TorqueSetpoint"
+    EFFORT_SIGNAL = "MotorTorque"
+
+    def __init__(self, name: str, protocol: Protocol, config: DirectDriveConfig):
+        if name not in DIRECT_DRIVES:
+            raise ValueError(f"{name!r} is not a direct drive; those are {DIRECT_DRIVES}")
+        inertia = config.rotor_inertia + (config.load_inertia or 0.0)
+        hold = config.node.hold or PositionHoldConfig.for_inertia(inertia, frequency_hz=5.0)
+        super().__init__(name, protocol, config.node, hold)
+        self.config = config
+        self.motor = MotorModel(config.motor)
+        self._command = ActuatorCommand(0.0, True)
+
+    def measured_effort(self) -> float:
+        return self.motor.measured_torque
+
+    def control_step(self, now: float, sensors: DirectDriveSensors) -> ActuatorCommand:
+        dt = self._begin_step(now, sensors)
+        if self.machine.follows_setpoint and self.setpoint is not None:
+            self._start_following()
+            wanted, brake = self.setpoint, False
+        else:
+            wanted, brake = self._safe_effort(sensors, sensors.position, sensors.velocity, self.motor.measured_torque)
+        out = self.motor.step(dt, wanted, sensors.position if sensors.finite else 0.0)
+        self._flag_overload |= out.limited
+        self._command = ActuatorCommand(out.torque, brake)
+        return self._command
+
+    @property
+    def command(self) -> ActuatorCommand:
+        return self._command

@@ -1,0 +1,107 @@
+"""Linear-actuator drive node (LA_A, LA_B, LA_J3): gear-motor + roller screw + load cell.
+
+Consumes SP_x (ForceSetpoint, N at the load cell), produces FB_x with the joint
+encoder and the load-cell force, and each physics step turns the applied setpoint
+into a motor torque through the PI force loop (`force_loop`). In every state but
+ENABLED it takes the safe action (default: brake on, zero torque).
+
+Transmission numbers come from the plant's MJCF custom numerics (`la_a_lead`,
+`la_a_gear_ratio`, `la_a_max_force`, `la_a_reflected_mass`, ...) through
+`LinearActuatorConfig.from_mujoco`, or are passed directly to `from_numbers`.
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+from dbc import Protocol
+from drives.force_loop import ForceLoop, ForceLoopConfig
+from drives.io import ActuatorCommand, LinearActuatorSensors
+from drives.node import DriveNode, NodeConfig
+from drives.safe_action import PositionHoldConfig
+
+LINEAR_ACTUATORS = ("LA_A", "LA_B", "LA_J3")
+
+
+@dataclass(frozen=True)
+class LinearActuatorConfig:
+    """reflected_mass [kg]: motor + screw inertia seen at the nut (for the hold
+    gains); force_loop: transmission, limits and gains; node: bus-side settings."""
+
+    force_loop: ForceLoopConfig
+    reflected_mass: float = 10_000.0
+    node: NodeConfig = field(default_factory=NodeConfig)
+
+    @classmethod
+    def from_numbers(cls, lead_m: float, gear_ratio: float, max_force: float, *, reflected_mass: float = 10_000.0,
+                     load_mass: float | None = None, node: NodeConfig | None = None, **force_loop) -> "LinearActuatorConfig":
+        """load_mass [kg]: the arm's inertia reflected to this actuator, if known; it
+        sets the force loop's design plant gain m_load / (m_load + m_reflected),
+        the share of the nut force that reaches the load cell while accelerating."""
+        if load_mass is not None and "plant_gain" not in force_loop:
+            force_loop["plant_gain"] = load_mass / (load_mass + reflected_mass)
+        loop = ForceLoopConfig(lead_m=lead_m, gear_ratio=gear_ratio, max_force=max_force, **force_loop)
+        return cls(force_loop=loop, reflected_mass=reflected_mass, node=node or NodeConfig())
+
+    @classmethod
+    def from_mujoco(cls, model, name: str, **overrides) -> "LinearActuatorConfig":
+        """Read `<prefix>_lead`, `_gear_ratio`, `_max_force`, `_reflected_mass` from
+        a mujoco.MjModel's custom numerics (prefix = name.lower(), e.g. la_a).
+        Missing numerics raise KeyError naming them; keyword overrides win."""
+        prefix = name.lower()
+        numbers = {}
+        for key, arg in (("lead", "lead_m"), ("gear_ratio", "gear_ratio"), ("max_force", "max_force"),
+                         ("reflected_mass", "reflected_mass")):
+            if arg in overrides:
+                continue
+            try:
+                numbers[arg] = float(model.numeric(f"{prefix}_{key}").data[0])
+            except KeyError:
+                raise KeyError(f"MJCF has no <numeric name=\"{prefix}_{key}\"> for drive {name}") from None
+        numbers.update(overrides)
+        return cls.from_numbers(**numbers)
+
+
+class LinearActuatorDrive(DriveNode):
+    SETPOINT_SIGNAL = "ForceSetpoint"
+    EFFORT_SIGNAL = "LoadCellForce"
+
+    def __init__(self, name: str, protocol: Protocol, config: LinearActuatorConfig):
+        if name not in LINEAR_ACTUATORS:
+            raise ValueError(f"{name!r} is not a linear actuator; those are {LINEAR_ACTUATORS}")
+        hold = config.node.hold or PositionHoldConfig.for_inertia(config.reflected_mass, frequency_hz=5.0)
+        super().__init__(name, protocol, config.node, hold)
+        self.config = config
+        self.loop = ForceLoop(config.force_loop)
+        self._command = ActuatorCommand(0.0, True)
+
+    def measured_effort(self) -> float:
+        return self._sensors.load_cell_force if self._sensors is not None else 0.0
+
+    def control_step(self, now: float, sensors: LinearActuatorSensors) -> ActuatorCommand:
+        dt = self._begin_step(now, sensors)
+        if self.machine.follows_setpoint and self.setpoint is not None:
+            if self._start_following():
+                self.loop.reset(sensors.load_cell_force)
+            if dt > 0:
+                out = self.loop.step(dt, self.setpoint, sensors.load_cell_force, sensors.stroke_velocity)
+                self._flag_overload |= out.force_limited or out.torque_limited
+                self._flag_rate |= out.rate_limited
+            self._command = ActuatorCommand(self.loop.torque, False)
+            return self._command
+        force, brake = self._safe_effort(sensors, sensors.stroke, sensors.stroke_velocity, sensors.load_cell_force)
+        c = self.config.force_loop
+        torque = force * c.torque_per_newton
+        self._flag_overload |= abs(torque) > c.max_torque
+        torque = max(-c.max_torque, min(c.max_torque, torque))
+        self._command = ActuatorCommand(torque, brake)
+        return self._command
+
+    @property
+    def command(self) -> ActuatorCommand:
+        return self._command
+
+
+def replace_node(config: LinearActuatorConfig, **node_changes) -> LinearActuatorConfig:
+    """A copy of config with some NodeConfig fields changed (e.g. safe_action)."""
+    return dataclasses.replace(config, node=dataclasses.replace(config.node, **node_changes))

@@ -1,0 +1,88 @@
+"""Acceptance of received frames: decode, CRC, alive counter, value checks.
+
+A drive listens to SYNC, ESTOP, its SP_x and its DRIVE_CMD_x. Everything else is
+ignored (a hardware acceptance filter would drop it), except IDs the protocol does
+not know at all, which are counted. For its own IDs every failure is counted by
+reason and the frame is never applied: wrong length / format and CRC come from
+the codec (`Protocol.decode_frame`), repeated and wrong-sequence counters from one
+`E2EReceiver` per message. SYNC carries no E2E (its cycle counter is its content).
+
+ESTOP exception: an ESTOP that says ACTIVE with a correct CRC is applied even if
+its counter is repeated or out of sequence, because stopping is always safe and a
+gateway may repeat its stop frame; the anomaly is still counted. A RELEASE is
+applied only with a valid counter, since a replayed old RELEASE must not let a
+RESET through while the stop is really active.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from dbc import DecodeStatus, E2EReceiver, E2EStatus, Protocol
+from drives.diagnostics import DriveDiagnostics, RejectReason
+from drives.state_machine import Command, StateRequest
+
+_DECODE_REASONS = {DecodeStatus.WRONG_LENGTH: RejectReason.WRONG_LENGTH,
+                   DecodeStatus.WRONG_FORMAT: RejectReason.WRONG_FORMAT,
+                   DecodeStatus.CRC_ERROR: RejectReason.CRC,
+                   DecodeStatus.UNKNOWN_ID: RejectReason.UNKNOWN_ID}
+_COUNTER_REASONS = {E2EStatus.REPEATED: RejectReason.REPEATED, E2EStatus.WRONG_SEQUENCE: RejectReason.WRONG_SEQUENCE}
+
+
+@dataclass(frozen=True)
+class Received:
+    kind: str  # "SYNC", "ESTOP", "SP", "CMD"
+    values: dict
+
+
+class FrameGate:
+    def __init__(self, protocol: Protocol, node: str, diagnostics: DriveDiagnostics, max_delta: int = 3):
+        self._protocol = protocol
+        self._diag = diagnostics
+        sp, cmd = protocol.by_name(f"SP_{node}"), protocol.by_name(f"DRIVE_CMD_{node}")
+        estop, sync = protocol.by_name("ESTOP"), protocol.by_name("SYNC")
+        self._kinds = {sync.frame_id: "SYNC", estop.frame_id: "ESTOP", sp.frame_id: "SP", cmd.frame_id: "CMD"}
+        self._counters = {fid: E2EReceiver(max_delta=max_delta) for fid in (estop.frame_id, sp.frame_id, cmd.frame_id)}
+        self._max_delta = max_delta
+
+    @property
+    def frame_ids(self) -> frozenset[int]:
+        return frozenset(self._kinds)
+
+    def reset_counters(self) -> None:
+        """Forget the senders' counters (e.g. after RESET_FAULT, the gateway may restart)."""
+        for r in self._counters.values():
+            r.reset()
+
+    def receive(self, frame_id: int, data: bytes, is_fd: bool | None = None) -> Received | None:
+        kind = self._kinds.get(frame_id)
+        if kind is None:
+            if self._protocol.by_id(frame_id) is None:
+                self._diag.reject(None, RejectReason.UNKNOWN_ID)
+            else:
+                self._diag.ignored += 1
+            return None
+        decoded = self._protocol.decode_frame(frame_id, bytes(data), is_fd=is_fd)
+        name = decoded.codec.name if decoded.codec else None
+        if not decoded.ok:
+            self._diag.reject(name, _DECODE_REASONS.get(decoded.status, RejectReason.UNKNOWN_ID))
+            return None
+        values = decoded.values
+        if frame_id in self._counters:
+            status = self._counters[frame_id].check(int(values["Counter"]))
+            if not status.accepted:
+                self._diag.reject(name, _COUNTER_REASONS[status])
+                if not (kind == "ESTOP" and values["EStopActive"] == 1):
+                    return None
+        if not self._values_ok(kind, values):
+            self._diag.reject(name, RejectReason.BAD_VALUE)
+            return None
+        self._diag.accepted[name] += 1
+        return Received(kind, values)
+
+    @staticmethod
+    def _values_ok(kind: str, values: dict) -> bool:
+        if kind == "SP":
+            return values["StateRequest"] in StateRequest._value2member_map_
+        if kind == "CMD":
+            return values["Command"] in Command._value2member_map_
+        return True

@@ -1,0 +1,222 @@
+"""One gateway cycle: received frames in, frames to send out. No I/O.
+
+`on_frame` files every received frame in the input store. A SYNC with a new cycle
+number (from whichever bus carries it first) runs the cycle: the latest valid
+feedback becomes the controller's measurements, the supervisor decides what the
+drives may do, and the result is a list of (bus, can.Message) to send within the
+cycle. The gateway's clock is the SYNC cycle count, so simulated and real runs
+compute identically and tests need no sleeps.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections import Counter
+from dataclasses import dataclass, field
+
+import can
+import numpy as np
+
+from control.controller import Commands, Controller, JoystickMode, Measurements, Mode
+from dbc import Protocol
+from gateway.config import GatewayConfig
+from gateway.frames import FrameBuilder
+from gateway.inputs import InputStore
+from gateway.supervision import (DRIVES, MODE_NONE, ControlMode, Phase, Supervisor, SupervisorInputs,
+                                 SupervisorOutputs)
+
+log = logging.getLogger("heavylift.gateway")
+
+JOINT_FEEDBACK = ("FB_LA_A", "FB_LA_B", "FB_LA_J3", "FB_DD_J4", "FB_DD_J5", "FB_DD_J6")  # J1..J6 encoders
+SENSOR_NODES = ("IMU", "JOYSTICK", "HANDLE", "FTS")
+STATUS_EVERY = 10  # cycles: CTRL_STATUS at 100 Hz with a 1 kHz cycle
+HEARTBEAT_EVERY = 100  # cycles: 10 Hz heartbeats
+NODE_OPERATIONAL = 5
+MODE_CODE = {ControlMode.POSITION: 1, ControlMode.INSERTION: 2, ControlMode.HOLD: 3}
+FRICTION_CODE = {"none": 0, "observer": 1, "feedforward": 2}
+_CONTROL_MODE = {ControlMode.HOLD: Mode.HOLD, ControlMode.POSITION: Mode.POSITION, ControlMode.INSERTION: Mode.INSERTION}
+
+
+@dataclass
+class CycleStats:
+    cycles: int = 0
+    missed_cycles: int = 0  # SYNC numbers skipped
+    not_computed: int = 0  # cycles without a full set of valid measurements
+    events: list[tuple[float, str]] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class CycleResult:
+    frames: list[tuple[str, can.Message]]
+    supervisor: SupervisorOutputs
+    commands: Commands | None
+    measurements: Measurements | None
+
+
+class GatewayCycle:
+    def __init__(self, protocol: Protocol, config: GatewayConfig, controller: Controller):
+        self.protocol = protocol
+        self.config = config
+        self.controller = controller
+        self.rate_hz = config.controller.rate_hz
+        sup = config.supervision
+        self.store = InputStore(protocol)
+        self.supervisor = Supervisor(hold_before_disable_s=sup.hold_before_disable_s)
+        self.frames = FrameBuilder(protocol, force_limit_n=config.limits.force_setpoint_n,
+                                   torque_limit_nm=config.limits.torque_setpoint_nm)
+        self.stats = CycleStats()
+        self.cycle: int | None = None
+        self.stop_requested = False
+        self._heartbeat_cycles = max(1, round(sup.heartbeat_timeout_s * self.rate_hz))
+        self._stale_cycles = sup.feedback_stale_cycles
+        self._nodes = tuple(n for n in protocol.nodes if n not in ("GATEWAY",))
+        self._estop_frame = False
+        self._last_phase = Phase.WAIT_NODES
+        self._last_commands: Commands | None = None
+        self.drop_log: Counter[str] = Counter()
+
+    # -- input -----------------------------------------------------------------
+    def on_frame(self, bus: str, msg: can.Message) -> CycleResult | None:
+        """File one received frame; a new SYNC runs the cycle and returns its result."""
+        cycle = self.cycle if self.cycle is not None else -1
+        name = self.store.accept(bus, msg.arbitration_id, bytes(msg.data), cycle=cycle, timestamp=msg.timestamp,
+                                 extended=msg.is_extended_id, is_fd=msg.is_fd, error_frame=msg.is_error_frame,
+                                 remote=msg.is_remote_frame)
+        if name == "ESTOP":
+            self._estop_frame = bool(self.store.latest["ESTOP"].values["EStopActive"])
+        elif name == "SYNC":
+            number = self.store.latest["SYNC"].values["SyncCycle"]
+            if self.cycle is None or number > self.cycle:
+                if self.cycle is not None and number > self.cycle + 1:
+                    self.stats.missed_cycles += number - self.cycle - 1
+                self.cycle = number
+                return self.run_cycle(number)
+        return None
+
+    # -- the cycle ---------------------------------------------------------------
+    def run_cycle(self, number: int) -> CycleResult:
+        now = number / self.rate_hz
+        self.stats.cycles += 1
+        joystick = self._fresh("JOYSTICK", number, max(self._stale_cycles, round(0.05 * self.rate_hz)))
+        estop = self._estop_frame or bool(joystick and joystick["EStopButton"])
+        inputs = SupervisorInputs(
+            now=now,
+            nodes_alive={n: self._alive(n, number) for n in self._nodes},
+            drive_states={d: self._drive_state(d) for d in DRIVES},
+            feedback_fresh={d: self._fresh(f"FB_{d}", number, self._stale_cycles) is not None for d in DRIVES},
+            estop=estop,
+            mode_request=joystick["ModeRequest"] if joystick else MODE_NONE,
+        )
+        if self.stop_requested:
+            self.supervisor.force_safe_hold(now)
+        sup = self.supervisor.step(inputs)
+        for event in sup.events:
+            self.stats.events.append((now, event))
+            log.info("cycle %d: %s", number, event)
+
+        meas = self._measurements(number, sup, joystick)
+        commands = None
+        if meas is not None:
+            if sup.phase is Phase.RUNNING and self._last_phase is not Phase.RUNNING:
+                self.controller.rate.seed(meas.q)  # bumpless: hold where the arm is
+            commands = self.controller.step(now, meas)
+            self._last_commands = commands
+        else:
+            self.stats.not_computed += 1
+        self._last_phase = sup.phase
+
+        frames = self.frames.setpoints(self._setpoints(commands), sup.state_request)
+        for drive, command in sup.drive_commands:
+            frames.append(self.frames.drive_command(drive, command))
+        if number % STATUS_EVERY == 0:
+            frames += self.frames.status(self._status_values(number, sup, commands))
+        if number % HEARTBEAT_EVERY == 0:
+            frames += self.frames.heartbeats(NODE_OPERATIONAL)
+        return CycleResult(frames, sup, commands, meas)
+
+    # -- helpers -------------------------------------------------------------------
+    def _fresh(self, name: str, number: int, max_age: int) -> dict | None:
+        latest = self.store.get(name)
+        if latest is None or number - latest.cycle > max_age:
+            return None
+        return latest.values
+
+    def _alive(self, node: str, number: int) -> bool:
+        return self._fresh(f"HB_{node}", number, self._heartbeat_cycles) is not None
+
+    def drive_states(self) -> dict[str, int | None]:
+        return {d: self._drive_state(d) for d in DRIVES}
+
+    def _drive_state(self, drive: str) -> int | None:
+        latest = self.store.get(f"FB_{drive}")
+        return None if latest is None else latest.values["DriveState"]
+
+    def _measurements(self, number: int, sup: SupervisorOutputs, joystick: dict | None) -> Measurements | None:
+        fb = [self.store.get(n) for n in JOINT_FEEDBACK]
+        imu = self.store.get("IMU_ACCEL")
+        if any(f is None for f in fb) or imu is None:
+            return None
+        ft = self._fresh("FT_WRENCH", number, self._stale_cycles)
+        handle = self._fresh("HANDLE_WRENCH", number, self._stale_cycles)
+        v = [f.values for f in fb]
+        axes = np.zeros(6)
+        space = JoystickMode.CARTESIAN
+        deadman = False
+        if joystick is not None:
+            axes = np.array([joystick["LinVelX"], joystick["LinVelY"], joystick["LinVelZ"],
+                             joystick["AngVelX"], joystick["AngVelY"], joystick["AngVelZ"]])
+            space = JoystickMode.JOINT if joystick["ControlSpace"] else JoystickMode.CARTESIAN
+            deadman = bool(joystick["DeadMan"])
+        mode = _CONTROL_MODE[sup.mode]
+        if mode is Mode.INSERTION and (ft is None or handle is None):
+            mode = Mode.HOLD  # no insertion on stale contact or operator forces
+        return Measurements(
+            q=np.array([x["Position"] for x in v]),
+            qd=np.array([x["Velocity"] for x in v]),
+            load_cells=np.array([v[0]["LoadCellForce"], v[1]["LoadCellForce"], v[2]["LoadCellForce"]]),
+            motor_torques=np.array([v[3]["MotorTorque"], v[4]["MotorTorque"], v[5]["MotorTorque"]]),
+            ft_wrench=_wrench(ft),
+            handle_wrench=_wrench(handle),
+            accel=np.array([imu.values["AccelX"], imu.values["AccelY"], imu.values["AccelZ"]]),
+            joystick=axes,
+            joystick_mode=space,
+            deadman=deadman,
+            mode=mode,
+        )
+
+    def _setpoints(self, commands: Commands | None) -> dict[str, float]:
+        if commands is None:
+            return {d: 0.0 for d in DRIVES}
+        f, t = commands.actuator_forces, commands.motor_torques
+        return {"LA_A": float(f[0]), "LA_B": float(f[1]), "LA_J3": float(f[2]),
+                "DD_J4": float(t[0]), "DD_J5": float(t[1]), "DD_J6": float(t[2])}
+
+    def _status_values(self, number: int, sup: SupervisorOutputs, commands: Commands | None) -> dict:
+        if sup.phase is Phase.WAIT_NODES or sup.phase is Phase.ENABLING:
+            mode = 0
+        elif sup.phase is Phase.DISABLED:
+            mode = 4
+        elif sup.phase is Phase.SAFE_HOLD:
+            mode = 5
+        else:
+            mode = MODE_CODE[sup.mode]
+        f = sup.faults
+        source = commands.friction_source[-1] if commands is not None and commands.friction_source else "none"
+        tracking = min(commands.tracking_error, 6.5535) if commands is not None else 0.0
+        return {
+            "Mode": mode, "Cycle": number & 0xFFFFFFFF,
+            "FaultStaleFeedback": int("stale_feedback" in f), "FaultHeartbeat": int("heartbeat" in f),
+            "FaultEStop": int("estop" in f), "FaultE2E": int(self.store.dropped.total() > 0),
+            "FaultDrive": int("drive" in f), "FaultOverrun": 0,
+            "FaultLimit": int(commands is not None and bool(np.any(commands.saturated))),
+            "FaultContact": int(commands is not None and commands.in_contact),
+            "FrictionMode": FRICTION_CODE.get(str(source), 0),
+            "TrackingError": tracking,
+        }
+
+
+def _wrench(values: dict | None) -> np.ndarray:
+    if values is None:
+        return np.zeros(6)
+    return np.array([values["ForceX"], values["ForceY"], values["ForceZ"],
+                     values["TorqueX"], values["TorqueY"], values["TorqueZ"]])

@@ -1,0 +1,110 @@
+"""Controller cycle closed around the MuJoCo plant model (no friction in the plant)."""
+import time
+
+import mujoco
+import numpy as np
+import pytest
+
+from control.controller import Commands, Controller, ControllerConfig, JoystickMode, Measurements, Mode
+from control.rigid_model import ACTIVE_JOINTS
+
+ACTUATORS = ("la_a", "la_b", "la_j3", "dd_j4", "dd_j5", "dd_j6")
+
+
+class Plant:
+    def __init__(self, path, q0):
+        self.m = mujoco.MjModel.from_xml_path(path)
+        self.d = mujoco.MjData(self.m)
+        self.qa = [self.m.joint(n).qposadr[0] for n in ACTIVE_JOINTS]
+        self.va = [self.m.joint(n).dofadr[0] for n in ACTIVE_JOINTS]
+        self.act = [self.m.actuator(n).id for n in ACTUATORS]
+        self.d.qpos[self.qa] = q0
+        mujoco.mj_forward(self.m, self.d)
+
+    def measure(self, **kw):
+        d = self.d
+        return Measurements(
+            q=d.qpos[self.qa].copy(), qd=d.qvel[self.va].copy(),
+            ft_wrench=np.concatenate([d.sensor("ft_force").data, d.sensor("ft_torque").data]),
+            accel=d.sensor("imu_acc").data.copy(), **kw)
+
+    def apply(self, cmd: Commands):
+        self.d.ctrl[self.act] = np.concatenate([cmd.actuator_forces, cmd.motor_torques])
+        mujoco.mj_step(self.m, self.d)
+
+
+@pytest.mark.parametrize("friction", ["compensated", "none"])
+def test_hold_move_hold_tracks_within_spec(heavy_path, friction):
+    ctl = Controller(ControllerConfig(heavy_path, payload="heavy", friction_compensation=friction))
+    plant = Plant(heavy_path, ctl.model.nominal_q)
+    now, dt = 0.0, 1e-3
+    errors, q_des_prev, jumps = [], None, []
+    schedule = [(Mode.HOLD, np.zeros(6), 1000), (Mode.POSITION, np.array([0.0, 0.02, 0.03, 0, 0, 0.0]), 2000),
+                (Mode.HOLD, np.zeros(6), 1000)]
+    t0 = time.perf_counter()
+    steps = 0
+    for mode, twist, n in schedule:
+        for _ in range(n):
+            cmd = ctl.step(now, plant.measure(mode=mode, joystick=twist, deadman=True,
+                                              joystick_mode=JoystickMode.CARTESIAN))
+            if q_des_prev is not None:
+                jumps.append(np.max(np.abs(cmd.q_des - q_des_prev)))
+            q_des_prev = cmd.q_des
+            plant.apply(cmd)
+            errors.append(cmd.tracking_error)
+            now += dt
+            steps += 1
+            if steps > 1:  # step 0: the plant starts with zero actuator force (free fall)
+                assert np.linalg.norm(cmd.contact_wrench[:3]) < 0.05 * 1350 * 9.81  # free space: no contact
+    per_step = (time.perf_counter() - t0) / steps
+    print(f"controller+plant per step: {per_step * 1e6:.0f} us")
+    assert max(errors) < 0.025  # 2.5 cm tracking spec while maneuvering
+    # settling 1 s after the move: slow here because this bare plant has no drive force
+    # loops, so the J1-J3 reflected screw mass (excluded from the tuning inertia) is felt
+    assert errors[-1] < 0.8 * max(errors)
+    assert max(jumps) < 1e-3  # bumpless across mode changes
+    x_end = ctl.model.frame_pose(plant.d.qpos[plant.qa])[0]
+    x_start = ctl.model.frame_pose(ctl.model.nominal_q)[0]
+    assert x_end - x_start == pytest.approx([0.0, 0.04, 0.06], abs=0.02)  # still settling, see above
+
+
+def test_insertion_mode_moves_with_handle_force_and_contact_freezes_observer(heavy_path):
+    ctl = Controller(ControllerConfig(heavy_path, payload="heavy"))
+    plant = Plant(heavy_path, ctl.model.nominal_q)
+    now = 0.0
+    for _ in range(500):
+        cmd = ctl.step(now, plant.measure(mode=Mode.INSERTION, handle_wrench=np.array([0, 200.0, 0, 0, 0, 0])))
+        plant.apply(cmd)
+        now += 1e-3
+    assert cmd.mode == Mode.INSERTION
+    # moves along the handle force at up to (force - deadband) / damping; less because the heavy
+    # payload's own inertial force while the arm accelerates shows up in the F/T "contact" estimate
+    v = ctl.admittance.twist[:3]
+    assert 0.5 * (200.0 - 5.0) / 4000.0 < v[1] <= 1.01 * (200.0 - 5.0) / 4000.0
+    assert abs(v[0]) < 0.1 * v[1] and abs(v[2]) < 0.1 * v[1]
+    assert cmd.friction_source == ("frozen_observer",) * 3  # insertion: observer frozen, no fit yet
+    a_hat = cmd.a_hat.copy()
+    cmd = ctl.step(now, plant.measure(mode=Mode.INSERTION))
+    assert np.array_equal(cmd.a_hat, a_hat)
+
+
+def test_controller_step_cost(heavy_path):
+    ctl = Controller(ControllerConfig(heavy_path))
+    q = ctl.model.nominal_q
+    meas = Measurements(q=q, qd=np.full(6, 0.02), mode=Mode.POSITION, deadman=True, joystick=np.full(6, 0.01))
+    ctl.step(0.0, meas)
+    n = 1000
+    t0 = time.perf_counter()
+    for k in range(1, n + 1):
+        ctl.step(k * 1e-3, meas)
+    cost = (time.perf_counter() - t0) / n
+    print(f"controller step: {cost * 1e6:.0f} us")
+    assert cost < 1e-3  # fits a 1 ms cycle
+
+
+def test_bad_measurements_are_named(heavy_path):
+    ctl = Controller(ControllerConfig(heavy_path))
+    with pytest.raises(ValueError, match="shape"):
+        ctl.step(0.0, Measurements(q=np.zeros(5), qd=np.zeros(6)))
+    with pytest.raises(ValueError, match="friction_compensation"):
+        Controller(ControllerConfig(heavy_path, friction_compensation="magic"))

@@ -1,0 +1,171 @@
+"""`HeavyliftBus`: the python-can interface (entry point `can.interface: heavylift`).
+
+Two ways to join a bus, chosen by the `network` keyword:
+
+- in process:  `can.Bus(interface="heavylift", channel="base", network=net, node="gateway")`
+  (or `net.bus("base", node="gateway")`); lockstep with the network's simulated
+  clock, `recv` never blocks.
+- across processes: `can.Bus(interface="heavylift", channel="base")` connects to
+  `heavylift bus serve --channel base` over a local Unix socket; fails at once with
+  how to start one if none runs.
+
+Like SocketCAN: the sender gets its own frames back only with
+`receive_own_messages=True` (then with `is_rx=False`); error frames are received
+unless `ignore_rx_error_frames=True` and bypass the ID filters. Unlike
+python-can's socketcan default, FD frames are on (`fd=True`); with `fd=False` a
+node neither sends nor sees FD frames.
+"""
+
+from __future__ import annotations
+
+import logging
+
+import can
+from can import BusState, CanProtocol, Message
+
+from virtual_bus.medium import DEFAULT_RX_LIMIT, DEFAULT_TX_LIMIT, TransmitQueueFull
+from virtual_bus.socketcan_frame import FrameFormatError
+from virtual_bus.statistics import BusStatistics
+
+LOG = logging.getLogger(__name__)
+
+
+class HeavyliftBus(can.BusABC):
+    """A node's socket on a heavylift virtual CAN bus."""
+
+    def __init__(
+        self,
+        channel: str | None = None,
+        can_filters=None,
+        *,
+        network=None,
+        node: str | None = None,
+        receive_own_messages: bool = False,
+        reaction_delay: float = 0.0,
+        fd: bool = True,
+        bitrate: int | None = None,
+        data_bitrate: int | None = None,
+        ignore_rx_error_frames: bool = False,
+        rx_limit: int = DEFAULT_RX_LIMIT,
+        tx_limit: int = DEFAULT_TX_LIMIT,
+        connect_timeout: float = 5.0,
+        **kwargs: object,  # python-can passes generic options (single_handle, timing, ...)
+    ):
+        if channel is None:
+            raise can.CanInitializationError("the heavylift interface needs a channel, e.g. channel='base'")
+        self.channel = channel
+        self.node = node
+        self._listen_only = False
+        self._fd = fd
+        if network is not None:
+            try:
+                self._check_bitrates(network.medium(channel), bitrate, data_bitrate)
+                self._link = network.link(
+                    channel,
+                    node=node or f"{channel}-node{len(network.medium(channel).ports) + 1}",
+                    reaction_delay=reaction_delay,
+                    receive_own_messages=receive_own_messages,
+                    receive_error_frames=not ignore_rx_error_frames,
+                    fd=fd,
+                    rx_limit=rx_limit,
+                    tx_limit=tx_limit,
+                )
+            except ValueError as error:
+                raise can.CanInitializationError(str(error)) from error
+            # lockstep fast path: recv reads the port's queue directly
+            self._local_rx = self._link.rx
+            self.channel_info = f"heavylift bus {channel!r} (in process, node {self._link.port.node!r})"
+        else:
+            from virtual_bus.client import RemoteLink  # sockets only when asked for
+
+            if reaction_delay:
+                raise can.CanInitializationError("reaction_delay applies only in process (network=...)")
+            self._link = RemoteLink(
+                channel,
+                node=node,
+                receive_own_messages=receive_own_messages,
+                receive_error_frames=not ignore_rx_error_frames,
+                fd=fd,
+                connect_timeout=connect_timeout,
+            )
+            self._check_bitrates(self._link, bitrate, data_bitrate)
+            self._local_rx = None
+            self.channel_info = f"heavylift bus {channel!r} (server {self._link.address_text}, clock {self._link.clock})"
+        self._can_protocol = CanProtocol.CAN_FD if fd else CanProtocol.CAN_20
+        super().__init__(channel, can_filters=can_filters, **kwargs)
+
+    @staticmethod
+    def _check_bitrates(medium, bitrate, data_bitrate) -> None:
+        # the bus sets the bitrate; a node asking for another would be a wiring error
+        for name, asked, actual in (("bitrate", bitrate, medium.bitrate), ("data_bitrate", data_bitrate, medium.data_bitrate)):
+            if asked is not None and float(asked) != float(actual):
+                raise can.CanInitializationError(
+                    f"bus {medium.channel!r} runs at {name}={actual:.0f} bit/s; this node asked for {asked}"
+                )
+
+    # -- python-can contract ------------------------------------------------------------
+
+    def send(self, msg: Message, timeout: float | None = None) -> None:
+        if self._listen_only:
+            raise can.CanOperationError(f"bus {self.channel!r} is in listen-only mode (state PASSIVE); cannot send")
+        if msg.is_fd and not self._fd:
+            raise can.CanOperationError(f"CAN FD frame on bus {self.channel!r} opened with fd=False; open it with fd=True")
+        try:
+            self._link.send(msg, timeout)
+        except FrameFormatError as error:
+            raise can.CanOperationError(f"invalid frame for bus {self.channel!r}: {error}") from error
+        except TransmitQueueFull as error:
+            raise can.CanOperationError(str(error)) from error
+
+    def recv(self, timeout: float | None = None) -> Message | None:
+        rx = self._local_rx
+        if rx is not None:
+            # in process the port already applied the filters, and waiting is pointless
+            return rx.popleft() if rx else None
+        return super().recv(timeout)
+
+    def _recv_internal(self, timeout: float | None) -> tuple[Message | None, bool]:
+        rx = self._local_rx
+        if rx is not None:
+            return (rx.popleft() if rx else None), True
+        return self._link.recv(timeout), self._link.filters_applied
+
+    def _apply_filters(self, filters) -> None:
+        self._link.set_filters(filters)
+
+    @property
+    def state(self) -> BusState:
+        return BusState.PASSIVE if self._listen_only else BusState.ACTIVE
+
+    @state.setter
+    def state(self, new_state: BusState) -> None:
+        if new_state not in (BusState.ACTIVE, BusState.PASSIVE):
+            raise ValueError(f"state must be BusState.ACTIVE or BusState.PASSIVE (listen-only), got {new_state!r}")
+        self._listen_only = new_state is BusState.PASSIVE
+
+    def shutdown(self) -> None:
+        if self._is_shutdown:
+            return
+        super().shutdown()
+        self._link.close()
+
+    @staticmethod
+    def _detect_available_configs() -> list[dict]:
+        from virtual_bus.server import running_channels
+
+        return [{"interface": "heavylift", "channel": channel} for channel in running_channels()]
+
+    # -- heavylift extras ---------------------------------------------------------------
+
+    @property
+    def rx_pending(self) -> int:
+        """Frames waiting in this node's receive queue."""
+        return self._link.rx_pending if self._local_rx is None else len(self._local_rx)
+
+    def statistics(self) -> BusStatistics:
+        """Load, per-ID and per-node statistics of the whole bus this node is on."""
+        return self._link.statistics()
+
+    def load(self) -> float:
+        """Bus load since the bus started (busy time / elapsed)."""
+        return self.statistics().load

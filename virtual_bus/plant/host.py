@@ -1,0 +1,155 @@
+"""The plant host: the machine, its drives' firmware and its sensor nodes, as bus nodes.
+
+It is the SYNC master. Each control cycle it emits SYNC on every bus, every
+drive answers with its feedback frame and every sensor node with its sample, all
+taken at the SYNC instant; frames it receives go to the drive firmware they are
+addressed to; between SYNCs the physics runs in timesteps, each drive closing its
+own inner loop on every step. Everything is a pure function of `now` and the
+frames given to it: `heavylift sim` runs it in lockstep with the simulated bus,
+`heavylift plant` runs it against any python-can bus.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from dbc import Protocol
+from drives.direct_drive_drive import DirectDriveConfig, DirectDriveDrive
+from drives.io import DirectDriveSensors, Frame, LinearActuatorSensors
+from drives.linear_actuator import LinearActuatorConfig, LinearActuatorDrive
+from virtual_bus.plant.physics import Plant
+from virtual_bus.plant.sensor_nodes import AccelerometerNode, JoystickNode, SyncMaster, WrenchNode, rotate_to_frame
+
+DRIVE_NAMES = ("LA_A", "LA_B", "LA_J3", "DD_J4", "DD_J5", "DD_J6")
+JOYSTICK_PERIOD_S = 0.01
+
+
+@dataclass(frozen=True)
+class OperatorInput:
+    """What the operator does at one instant: joystick axes and buttons, handle wrench (base frame)."""
+
+    axes: np.ndarray
+    mode_request: int = 0
+    joint_space: bool = False
+    deadman: bool = False
+    estop: bool = False
+    handle_wrench: np.ndarray | None = None
+
+
+class IdleOperator:
+    """Nobody at the controls: no motion command, no handle force."""
+
+    def __call__(self, now: float, plant: Plant) -> OperatorInput:
+        return OperatorInput(axes=np.zeros(6))
+
+
+class PlantHost:
+    def __init__(self, protocol: Protocol, plant: Plant, operator=None, *, rate_hz: float = 1000.0):
+        self.protocol = protocol
+        self.plant = plant
+        self.operator = operator if operator is not None else IdleOperator()
+        self.period = 1.0 / rate_hz
+        m = plant.model
+        self.drives = {
+            "LA_A": LinearActuatorDrive("LA_A", protocol, LinearActuatorConfig.from_mujoco(m, "LA_A")),
+            "LA_B": LinearActuatorDrive("LA_B", protocol, LinearActuatorConfig.from_mujoco(m, "LA_B")),
+            "LA_J3": LinearActuatorDrive("LA_J3", protocol, LinearActuatorConfig.from_mujoco(m, "LA_J3")),
+            "DD_J4": DirectDriveDrive("DD_J4", protocol, DirectDriveConfig.from_mujoco(m, "DD_J4")),
+            "DD_J5": DirectDriveDrive("DD_J5", protocol, DirectDriveConfig.from_mujoco(m, "DD_J5")),
+            "DD_J6": DirectDriveDrive("DD_J6", protocol, DirectDriveConfig.from_mujoco(m, "DD_J6")),
+        }
+        self._drive_bus = {d: protocol.by_name(f"FB_{d}").buses[0] for d in DRIVE_NAMES}
+        # route received frames by ID to the drives that consume them
+        self._routes: dict[int, list] = {}
+        for drive in self.drives.values():
+            for fid in drive.frame_ids:
+                self._routes.setdefault(fid, []).append(drive)
+        self.sync = SyncMaster(protocol)
+        self.imu = AccelerometerNode(protocol, "IMU_ACCEL", "HB_IMU")
+        self.ft = WrenchNode(protocol, "FT_WRENCH", "HB_FTS")
+        self.handle = WrenchNode(protocol, "HANDLE_WRENCH", "HB_HANDLE")
+        self.joystick = JoystickNode(protocol, "JOYSTICK", "HB_JOYSTICK")
+        self._sensor_nodes = (self.imu, self.ft, self.handle, self.joystick)
+        self._sync_id = self.sync.codec.frame_id
+        self._handle_site = m.site("handle_site").id
+        self._tendons = [m.tendon(n).id for n in ("la_a", "la_b")]
+        self._next_joystick = 0.0
+        self._operator_input = OperatorInput(axes=np.zeros(6))
+        self.sample = plant.read_sensors(plant.time)
+        self.cycle = 0
+        self.unrouted = 0
+
+    # -- bus side ---------------------------------------------------------------
+    def start(self, now: float) -> list[tuple[str, Frame]]:
+        frames = []
+        for name, drive in self.drives.items():
+            frames += [(self._drive_bus[name], f) for f in drive.start(now)]
+        for node in self._sensor_nodes:
+            frames += node.heartbeats(now)
+        frames += self.sync.heartbeats(now)
+        return frames
+
+    def begin_cycle(self, now: float) -> list[tuple[str, Frame]]:
+        """SYNC on every bus, then every node's answer sampled at this instant."""
+        self.cycle += 1
+        frames = self.sync.frames(self.cycle)
+        sync_data = frames[0][1].data
+        self.sample = self.plant.read_sensors(now)
+        for name, drive in self.drives.items():
+            replies = drive.on_frame(now, self._sync_id, sync_data, self._drive_sensors(name))
+            frames += [(self._drive_bus[name], f) for f in replies]
+            frames += [(self._drive_bus[name], f) for f in drive.poll(now)]
+        s = self.sample
+        frames.append(self.imu.frame(s.accel))
+        frames.append(self.ft.frame(s.ft_wrench))
+        rotation = self.plant.data.site_xmat[self._handle_site].reshape(3, 3)
+        frames.append(self.handle.frame(rotate_to_frame(rotation, s.handle_wrench)))
+        op = self._operator_input = self.operator(now, self.plant)
+        if now + 1e-9 >= self._next_joystick:
+            self._next_joystick += JOYSTICK_PERIOD_S
+            frames.append(self.joystick.frame(op.axes, mode_request=op.mode_request, joint_space=op.joint_space,
+                                              deadman=op.deadman, estop=op.estop))
+        for node in self._sensor_nodes:
+            frames += node.heartbeats(now)
+        frames += self.sync.heartbeats(now)
+        return frames
+
+    def on_frame(self, now: float, bus: str, frame_id: int, data: bytes, is_fd: bool | None = None) -> list[tuple[str, Frame]]:
+        drives = self._routes.get(frame_id)
+        if drives is None:
+            self.unrouted += 1
+            return []
+        out = []
+        for drive in drives:
+            if self._drive_bus[drive.name] != bus:
+                continue  # same ID on another bus is another drive's business
+            out += [(bus, f) for f in drive.on_frame(now, frame_id, data, None, is_fd)]
+        return out
+
+    # -- physics side --------------------------------------------------------------
+    def physics_step(self, now: float) -> None:
+        """One plant timestep from `now`: every drive's inner loop, then the physics."""
+        sample = self.plant.read_sensors(now) if now != self.sample.t else self.sample
+        self.sample = sample
+        torques = np.empty(6)
+        brakes = np.empty(6, dtype=bool)
+        for i, name in enumerate(DRIVE_NAMES):
+            cmd = self.drives[name].control_step(now, self._drive_sensors(name))
+            torques[i] = cmd.motor_torque
+            brakes[i] = cmd.brake_engaged
+        self.plant.step(now, torques, brakes, self._operator_input.handle_wrench)
+
+    def _drive_sensors(self, name: str):
+        s = self.sample
+        if name.startswith("LA"):
+            i = DRIVE_NAMES.index(name)
+            if i < 2:  # the base pair: joint encoder J1/J2, own stroke from the motor encoder
+                d = self.plant.data
+                t = self._tendons[i]
+                return LinearActuatorSensors(float(s.q[i]), float(s.qd[i]), float(s.load_cell[i]),
+                                             float(d.ten_length[t]), float(d.ten_velocity[t]))
+            return LinearActuatorSensors(float(s.q[2]), float(s.qd[2]), float(s.load_cell[2]))
+        j = DRIVE_NAMES.index(name)
+        return DirectDriveSensors(float(s.q[j]), float(s.qd[j]))
