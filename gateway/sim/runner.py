@@ -77,7 +77,8 @@ class Simulation:
     """One closed-loop run: a plant host and a gateway on a three-bus network."""
 
     def __init__(self, setup: SimSetup, operator, *, protocol: Protocol | None = None,
-                 capture=None, base_motion=None, on_cycle: Callable[[CycleResult], None] | None = None,
+                 frame_sink: Callable[[str, can.Message], None] | None = None, base_motion=None,
+                 on_cycle: Callable[[CycleResult], None] | None = None,
                  controller_config: ControllerConfig | None = None):
         if setup.friction not in FRICTION_CASES:
             raise ValueError(f"friction must be one of {list(FRICTION_CASES)}, got {setup.friction!r}")
@@ -95,17 +96,25 @@ class Simulation:
         self.controller = Controller(controller_config or ControllerConfig(
             mjcf_path=str(model_path(setup.payload)), payload=setup.payload, friction_compensation=compensation))
         self.cycle = GatewayCycle(self.protocol, config, self.controller)
-        self.capture = capture
+        # a listen-only node per bus, like candump on the ship: it sees every frame on the wire
+        self.frame_sink = frame_sink
+        self.tap_buses = ({b: self.network.bus(b, node="tap") for b in BUSES} if frame_sink is not None else {})
         self.trace = Trace()
         self._on_cycle = on_cycle
         self._last_result: CycleResult | None = None
         self.gateway = GatewayDaemon(self.cycle, gateway_buses, on_cycle=self._record_result)
-        if capture is not None:
-            for name in BUSES:
-                self.network.medium(name).add_monitor(lambda record, bus=name: capture.write_record(bus, record))
         self.period = 1.0 / setup.rate_hz
         self.load_peak = {b: 0.0 for b in BUSES}
         self.k = 0
+
+    def attach_operator(self, operator) -> None:
+        """Set the operator after construction (a task needs the plant to place it)."""
+        self.host.operator = operator
+        self.host.sample = self.plant.read_sensors(self.plant.time)
+
+    def close(self) -> None:
+        for bus in (*self.plant_buses.values(), *self.gateway.buses.values(), *self.tap_buses.values()):
+            bus.shutdown()
 
     def _record_result(self, result: CycleResult) -> None:
         self._last_result = result
@@ -120,6 +129,9 @@ class Simulation:
 
     def _poll(self) -> None:
         now = self.network.now
+        for bus_name, bus in self.tap_buses.items():
+            while (msg := bus.recv(0)) is not None:
+                self.frame_sink(bus_name, msg)
         for bus_name, bus in self.plant_buses.items():
             while (msg := bus.recv(0)) is not None:
                 if msg.is_error_frame:

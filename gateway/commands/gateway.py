@@ -1,0 +1,74 @@
+"""`heavylift gateway`: the controller daemon on the vehicle computer."""
+
+from __future__ import annotations
+
+import dataclasses
+import logging
+import signal
+import threading
+
+from control.controller import Controller, ControllerConfig
+from dbc import load_protocol
+from gateway.buses import close_buses, open_buses
+from gateway.config import ConfigError, GatewayConfig, load_config, parse_bus_arguments
+from gateway.cycle import GatewayCycle
+from gateway.daemon import GatewayDaemon
+from virtual_bus.plant.names import model_path
+
+log = logging.getLogger("heavylift.gateway")
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("gateway", help="run the controller daemon on the buses")
+    p.add_argument("--bus", action="append", metavar="[NAME=]INTERFACE:CHANNEL",
+                   help="overrides [buses] of the config: socketcan:can0 for every bus, or base=..., end=..., tool=...")
+    p.add_argument("--config", metavar="FILE", help="TOML configuration (see gateway/heavylift.example.toml)")
+    p.add_argument("--check-config", metavar="FILE", help="validate a configuration file and exit")
+    p.add_argument("--capture", metavar="FILE.mcap", help="record this gateway's buses and telemetry to MCAP")
+    p.set_defaults(handler=run)
+
+
+def build_config(args) -> GatewayConfig:
+    config = load_config(args.config) if args.config else GatewayConfig()
+    buses = parse_bus_arguments(args.bus)
+    if buses:
+        config = dataclasses.replace(config, buses={**config.buses, **buses})
+    if args.capture:
+        config = dataclasses.replace(config, capture=args.capture)
+    return config
+
+
+def build_controller(config: GatewayConfig) -> Controller:
+    c = config.controller
+    path = c.model or str(model_path(c.payload))
+    return Controller(ControllerConfig(mjcf_path=path, payload=c.payload, friction_compensation=c.friction,
+                                       qd_max=config.limits.joint_speed))
+
+
+def run(args) -> int:
+    if args.check_config:
+        try:
+            config = load_config(args.check_config)
+        except ConfigError as e:
+            print(f"invalid: {e}")
+            return 2
+        print(f"{args.check_config}: ok (payload {config.controller.payload}, buses "
+              + ", ".join(f"{k}={v}" for k, v in config.buses.items()) + ")")
+        return 0
+    try:
+        config = build_config(args)
+        controller = build_controller(config)
+        buses = open_buses(config.buses)
+    except ConfigError as e:
+        raise SystemExit(f"heavylift gateway: {e}")
+    cycle = GatewayCycle(load_protocol(), config, controller)
+    daemon = GatewayDaemon(cycle, buses)
+    stop = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: stop.set())
+    try:
+        daemon.run(stop)
+    finally:
+        close_buses(buses)
+    log.info("gateway exited: %d cycles, dropped %s", cycle.stats.cycles, dict(cycle.store.dropped))
+    return 0

@@ -1,0 +1,66 @@
+"""`heavylift plant`: the simulated machine, its drives and sensors, on real or virtual buses."""
+
+from __future__ import annotations
+
+import logging
+import signal
+import threading
+
+from dbc import load_protocol
+from gateway.buses import close_buses, exact_id_filters, open_buses
+from gateway.config import ConfigError, parse_bus_arguments
+from virtual_bus.plant.host import PlantHost
+from virtual_bus.plant.physics import Plant
+from virtual_bus.plant.process import PlantProcess
+from virtual_bus.plant.tasks import TASKS, RepresentativeTask
+
+log = logging.getLogger("heavylift.plant")
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("plant", help="run the simulated manipulator (SYNC master, drives, sensors) on a bus")
+    p.add_argument("--bus", action="append", metavar="[NAME=]INTERFACE:CHANNEL", required=True,
+                   help="socketcan:vcan0 for every bus, or base=..., end=..., tool=... (repeat)")
+    p.add_argument("--payload", choices=("heavy", "light", "none"), default="heavy")
+    p.add_argument("--friction", choices=("paper", "none", "stribeck", "lugre"), default="paper")
+    p.add_argument("--task", choices=tuple(TASKS), default=None, help="an operator performs this task")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--realtime", action="store_true", help="pace to the wall clock and report overruns")
+    p.add_argument("--duration", type=float, default=None, metavar="S", help="stop after S simulated seconds")
+    p.add_argument("--wait", type=float, default=0.2, metavar="S",
+                   help="simulated clock: longest wall time to wait for a cycle's setpoints (default 0.2)")
+    p.set_defaults(handler=run)
+
+
+def run(args) -> int:
+    protocol = load_protocol()
+    try:
+        specs = parse_bus_arguments(args.bus)
+    except ConfigError as e:
+        raise SystemExit(f"heavylift plant: {e}")
+    plant = Plant(args.payload, friction=args.friction, seed=args.seed)
+    host = PlantHost(protocol, plant)
+    if args.task:
+        host.operator = RepresentativeTask(TASKS[args.task](), plant)
+        host.sample = plant.read_sensors(plant.time)
+    # the plant only consumes what is addressed to its drives: let the kernel drop the rest
+    consumed = {fid for d in host.drives.values() for fid in d.frame_ids}
+    filters = {bus: exact_id_filters({c.frame_id for c in protocol.on_bus(bus) if c.frame_id in consumed})
+               for bus in specs}
+    try:
+        buses = open_buses(specs, can_filters=filters)
+    except ConfigError as e:
+        raise SystemExit(f"heavylift plant: {e}")
+    stop = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: stop.set())
+    process = PlantProcess(host, buses, realtime=args.realtime, wait_s=args.wait)
+    log.info("plant running: payload %s, friction %s, %s clock", args.payload, args.friction,
+             "real-time" if args.realtime else "simulated")
+    try:
+        stats = process.run(stop, args.duration)
+    finally:
+        close_buses(buses)
+    log.info("plant stopped after %d cycles (%d waits timed out, %d overruns)", stats.cycles,
+             stats.waits_timed_out, stats.overruns)
+    return 0
