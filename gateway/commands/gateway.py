@@ -22,7 +22,7 @@ def register(subparsers) -> None:
     p = subparsers.add_parser("gateway", help="run the controller daemon on the buses")
     p.add_argument("--bus", action="append", metavar="[NAME=]INTERFACE:CHANNEL",
                    help="overrides [buses] of the config: socketcan:can0 for every bus, or base=..., end=..., tool=...")
-    p.add_argument("--config", metavar="FILE", help="TOML configuration (see gateway/heavylift.example.toml)")
+    p.add_argument("--config", metavar="FILE", help="TOML configuration (example: gateway/deploy/heavylift.toml)")
     p.add_argument("--check-config", metavar="FILE", help="validate a configuration file and exit")
     p.add_argument("--capture", metavar="FILE.mcap", help="record this gateway's buses and telemetry to MCAP")
     p.set_defaults(handler=run)

@@ -70,3 +70,10 @@ def test_bus_arguments():
         parse_bus_arguments(["arm=socketcan:vcan0", "end=socketcan:vcan1"])
     with pytest.raises(ConfigError, match="NAME=INTERFACE:CHANNEL"):
         parse_bus_arguments(["socketcan:vcan0", "socketcan:vcan1"])
+
+
+def test_the_shipped_vessel_configuration_is_valid():
+    from pathlib import Path
+
+    cfg = load_config(Path(__file__).parents[2] / "gateway" / "deploy" / "heavylift.toml")
+    assert cfg.buses == {"base": "socketcan:can0", "end": "socketcan:can1", "tool": "socketcan:can2"}
