@@ -32,6 +32,7 @@ SENSOR_NODES = ("IMU", "JOYSTICK", "HANDLE", "FTS")
 STATUS_EVERY = 10  # cycles: CTRL_STATUS at 100 Hz with a 1 kHz cycle
 HEARTBEAT_EVERY = 100  # cycles: 10 Hz heartbeats
 NODE_OPERATIONAL = 5
+GATEWAY_NODE_ID = 0x01
 MODE_CODE = {ControlMode.POSITION: 1, ControlMode.INSERTION: 2, ControlMode.HOLD: 3}
 FRICTION_CODE = {"none": 0, "observer": 1, "feedforward": 2}
 _CONTROL_MODE = {ControlMode.HOLD: Mode.HOLD, ControlMode.POSITION: Mode.POSITION, ControlMode.INSERTION: Mode.INSERTION}
@@ -71,6 +72,8 @@ class GatewayCycle:
         self._stale_cycles = sup.feedback_stale_cycles
         self._nodes = tuple(n for n in protocol.nodes if n not in ("GATEWAY",))
         self._estop_frame = False
+        self._estop_relayed = False
+        self._estop_sent_at = 0
         self._last_phase = Phase.WAIT_NODES
         self._last_commands: Commands | None = None
         self.drop_log: Counter[str] = Counter()
@@ -126,6 +129,7 @@ class GatewayCycle:
         self._last_phase = sup.phase
 
         frames = self.frames.setpoints(self._setpoints(commands), sup.state_request)
+        frames += self._relay_estop(number, bool(joystick and joystick["EStopButton"]))
         for drive, command in sup.drive_commands:
             frames.append(self.frames.drive_command(drive, command))
         if number % STATUS_EVERY == 0:
@@ -133,6 +137,23 @@ class GatewayCycle:
         if number % HEARTBEAT_EVERY == 0:
             frames += self.frames.heartbeats(NODE_OPERATIONAL)
         return CycleResult(frames, sup, commands, meas)
+
+    def _relay_estop(self, number: int, pressed: bool) -> list:
+        """The joystick's e-stop button reaches the drives on every bus as ESTOP frames.
+
+        Sent at once on the press, repeated every 100 ms while held (a drive that
+        reboots meanwhile still hears it), and one release frame afterwards.
+        """
+        if pressed:
+            due = not self._estop_relayed or number - self._estop_sent_at >= HEARTBEAT_EVERY
+            if not due:
+                return []
+            self._estop_relayed, self._estop_sent_at = True, number
+            return self.frames.estop(True, GATEWAY_NODE_ID)
+        if self._estop_relayed:
+            self._estop_relayed = False
+            return self.frames.estop(False, GATEWAY_NODE_ID)
+        return []
 
     # -- helpers -------------------------------------------------------------------
     def _fresh(self, name: str, number: int, max_age: int) -> dict | None:

@@ -24,6 +24,7 @@ import numpy as np
 
 from gateway.cycle import CycleResult, GatewayCycle
 from gateway.supervision import Phase
+from gateway.telemetry import SCHEMA, TOPIC, telemetry_values
 
 log = logging.getLogger("heavylift.gateway")
 
@@ -63,10 +64,12 @@ class GatewayDaemon:
         self.send_errors = 0
         self._clock = clock
         self._budget = 0.25 / cycle.rate_hz  # a quarter of the cycle, the benchmark's target
+        self._last_rx_timestamp = 0.0  # sent frames are stamped with the SYNC that caused them
 
     def handle(self, bus_name: str, msg: can.Message) -> CycleResult | None:
+        self._last_rx_timestamp = msg.timestamp
         if self.capture is not None:
-            self.capture.write_frame(bus_name, msg, "rx")
+            self.capture.write_frame(bus_name, msg)
         start = self._clock()
         result = self.cycle.on_frame(bus_name, msg)
         if result is None:
@@ -74,6 +77,9 @@ class GatewayDaemon:
         self.compute.add(self._clock() - start, self._budget)
         for name, out in result.frames:
             self._send(name, out)
+        if self.capture is not None:
+            self.capture.add_telemetry(TOPIC, round(msg.timestamp * 1e9), telemetry_values(result, self.cycle.cycle),
+                                       SCHEMA)
         if self.on_cycle is not None:
             self.on_cycle(result)
         return result
@@ -89,7 +95,9 @@ class GatewayDaemon:
             log.warning("send on %s failed: %s", bus_name, e)
             return
         if self.capture is not None:
-            self.capture.write_frame(bus_name, msg, "tx")
+            msg.is_rx = False
+            msg.timestamp = self._last_rx_timestamp
+            self.capture.write_frame(bus_name, msg)
 
     def poll(self) -> int:
         """Handle every frame already received; never blocks."""

@@ -10,6 +10,7 @@ import threading
 from control.controller import Controller, ControllerConfig
 from dbc import load_protocol
 from gateway.buses import close_buses, open_buses
+from gateway.capture import CaptureWriter
 from gateway.config import ConfigError, GatewayConfig, load_config, parse_bus_arguments
 from gateway.cycle import GatewayCycle
 from gateway.daemon import GatewayDaemon
@@ -38,6 +39,10 @@ def build_config(args) -> GatewayConfig:
     return config
 
 
+def config_dict(config: GatewayConfig) -> dict:
+    return dataclasses.asdict(config)
+
+
 def build_controller(config: GatewayConfig) -> Controller:
     c = config.controller
     path = c.model or str(model_path(c.payload))
@@ -61,8 +66,13 @@ def run(args) -> int:
         buses = open_buses(config.buses)
     except ConfigError as e:
         raise SystemExit(f"heavylift gateway: {e}")
-    cycle = GatewayCycle(load_protocol(), config, controller)
-    daemon = GatewayDaemon(cycle, buses)
+    protocol = load_protocol()
+    cycle = GatewayCycle(protocol, config, controller)
+    capture = None
+    if config.capture:
+        capture = CaptureWriter(config.capture, tuple(config.buses), protocol=protocol,
+                                config=config_dict(config), sources={k: v for k, v in config.buses.items()})
+    daemon = GatewayDaemon(cycle, buses, capture=capture)
     stop = threading.Event()
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
@@ -70,5 +80,8 @@ def run(args) -> int:
         daemon.run(stop)
     finally:
         close_buses(buses)
+        if capture is not None:
+            stats = capture.close()
+            log.info("capture %s: %s", config.capture, stats.report() if hasattr(stats, "report") else stats)
     log.info("gateway exited: %d cycles, dropped %s", cycle.stats.cycles, dict(cycle.store.dropped))
     return 0

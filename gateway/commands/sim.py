@@ -6,8 +6,13 @@ import logging
 import time
 from pathlib import Path
 
+import dataclasses
+
+from dbc import load_protocol
+from gateway.capture import CaptureWriter
+from gateway.telemetry import SCHEMA, TOPIC, telemetry_values
 from gateway.sim.report import TRACKING_SPEC_M, format_table, plot_tracking, write_summary
-from gateway.sim.runner import FRICTION_CASES, SimSetup, Simulation, maneuver_errors
+from gateway.sim.runner import BUSES, FRICTION_CASES, SimSetup, Simulation, maneuver_errors
 from virtual_bus.plant.tasks import TASKS, RepresentativeTask
 
 log = logging.getLogger("heavylift.sim")
@@ -25,6 +30,7 @@ def register(subparsers) -> None:
     p.add_argument("--duration", type=float, default=None, metavar="S", help="stop after S simulated seconds")
     p.add_argument("--out", type=Path, default=None, help="output folder (default: a new folder under runs/)")
     p.add_argument("--no-plot", action="store_true", help="skip the tracking-error plot")
+    p.add_argument("--no-capture", action="store_true", help="do not write DIR/capture.mcap")
     p.set_defaults(handler=run)
 
 
@@ -48,7 +54,19 @@ def run(args) -> int:
         raise SystemExit(f"heavylift sim: --duration must be positive, got {duration}")
     out = _out_dir(args)
     out.mkdir(parents=True, exist_ok=True)
-    sim = Simulation(SimSetup(payload=args.payload, friction=args.friction, seed=args.seed), operator=None)
+    setup = SimSetup(payload=args.payload, friction=args.friction, seed=args.seed)
+    capture = None
+    if not args.no_capture:
+        capture = CaptureWriter(out / "capture.mcap", BUSES, protocol=load_protocol(),
+                                config=dataclasses.asdict(setup),
+                                run={"payload": args.payload, "friction": args.friction, "task": task_name,
+                                     "seed": args.seed, "duration_s": duration},
+                                sources={b: f"heavylift:{b} (in-process simulation)" for b in BUSES})
+    sim = Simulation(setup, operator=None,
+                     frame_sink=capture.write_frame if capture else None,
+                     on_cycle=(lambda result: capture.add_telemetry(
+                         TOPIC, round(sim.cycle.cycle * 1e9 / setup.rate_hz),
+                         telemetry_values(result, sim.cycle.cycle), SCHEMA)) if capture else None)
     task = RepresentativeTask(spec, sim.plant)
     sim.attach_operator(task)
     log.info("running %s task, payload %s, friction %s, seed %d, %.1f s simulated -> %s",
@@ -57,6 +75,7 @@ def run(args) -> int:
     sim.run(duration)
     wall = time.perf_counter() - start
     sim.close()
+    capture_stats = capture.close() if capture is not None else None
     max_err, rms_err = maneuver_errors(sim.trace)
     insertion = task.insertion_error(sim.plant)
     summary = {
@@ -71,6 +90,10 @@ def run(args) -> int:
         "gateway_compute": sim.gateway.compute.summary(),
         "events": [f"{t:.3f} s {e}" for t, e in sim.cycle.stats.events],
     }
+    if capture_stats is not None:
+        summary["capture"] = {"path": str(out / "capture.mcap"), "frames": capture_stats.frames,
+                              "dropped_frames": capture_stats.dropped_frames,
+                              "dropped_telemetry": capture_stats.dropped_telemetry}
     write_summary(out, summary)
     if not args.no_plot:
         plot_tracking(out, sim.trace, f"{task_name} task, {args.payload} payload, friction {args.friction}")

@@ -1,0 +1,196 @@
+"""Capture throughput: frames/s written through CaptureWriter's queue + thread
+(decode on and off) and read back, against a bare mcap Writer/reader loop
+measured in the same run; then "no frame lost capturing ten simulated minutes
+at full bus load".
+
+    python benchmarks/bench_capture.py [--frames N] [--minutes M] [--speed X]
+
+Full load is 16-byte CAN FD frames with BRS back to back on a 1/5 Mbit/s bus,
+timed by `dbc.frame_time.frame_seconds` (72.6 us each, 13 774 frames/s). The
+load run offers them in 1 ms cycles at `--speed` times real time and checks that
+every frame comes back, in order, with nothing dropped. The default 10 minutes
+(8.3 M frames) takes about 4 minutes on a 2-core machine (76 s writing, 120 s
+reading back); `--minutes 2` for a quick run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import can
+from mcap.reader import make_reader
+from mcap.writer import CompressionType, Writer
+
+from dbc import load_protocol
+from dbc.frame_time import frame_seconds
+from gateway.capture import CaptureReader, CaptureWriter
+from gateway.capture.raw_frame import RAW_FRAME_SCHEMA_BYTES, SCHEMA_NAME, encode_frame, timestamp_ns
+
+CYCLE_FRAMES = 20  # frames per 1 ms cycle handed over in one write_frames call
+
+
+def feedback_frames(protocol, n: int) -> list[can.Message]:
+    """Valid FB_* frames (decodable, CRC right) with advancing counters."""
+    codecs = [c for c in protocol.messages if c.name.startswith("FB_")]
+    out = []
+    for i in range(n):
+        c = codecs[i % len(codecs)]
+        values = {s.name: 0 for s in c.signals if s.name not in ("Counter", "CRC")}
+        values["Position"] = (i % 1000) * 1e-3
+        out.append(can.Message(timestamp=1.7e9 + i * 5e-5, arbitration_id=c.frame_id, is_extended_id=False,
+                               is_fd=True, bitrate_switch=True, data=c.encode_e2e(values, i // len(codecs))))
+    return out
+
+
+def bench_bare_writer(path: Path, msgs) -> float:
+    """The floor: pre-encoded payloads straight into mcap's Writer, same chunking."""
+    payloads = [(timestamp_ns(m.timestamp), encode_frame(m)) for m in msgs]
+    with open(path, "wb") as f:
+        w = Writer(f, chunk_size=128 * 1024, compression=CompressionType.ZSTD)
+        w.start()
+        cid = w.register_channel("/can/base/raw", "json", w.register_schema(SCHEMA_NAME, "jsonschema",
+                                                                              RAW_FRAME_SCHEMA_BYTES))
+        t = time.perf_counter()
+        for seq, (ns, data) in enumerate(payloads, 1):
+            w.add_message(cid, ns, data, ns, seq)
+        w.finish()
+        return len(msgs) / (time.perf_counter() - t)
+
+
+def bench_capture(path: Path, msgs, protocol, decode: bool) -> tuple[float, float, float, int]:
+    """(frames/s end to end, enqueue us/frame batched, enqueue us/frame single, dropped)."""
+    batches = [msgs[i:i + CYCLE_FRAMES] for i in range(0, len(msgs), CYCLE_FRAMES)]
+    w = CaptureWriter(path, ["base"], protocol=protocol, decode=decode, queue_capacity=len(batches) + 1)
+    t = time.perf_counter()
+    for b in batches:
+        w.write_frames("base", b)
+    enqueue = time.perf_counter() - t
+    stats = w.close()
+    total = time.perf_counter() - t
+    # the single-frame call, timed while the writer thread competes for the GIL as it would in use
+    single = CaptureWriter(path.with_name("single.mcap"), ["base"], protocol=protocol, decode=False,
+                           queue_capacity=len(msgs) + 1)
+    probe = msgs[: min(len(msgs), 200_000)]
+    t = time.perf_counter()
+    for m in probe:
+        single.write_frame("base", m)
+    single_us = (time.perf_counter() - t) / len(probe) * 1e6
+    single.close()
+    return len(msgs) / total, enqueue / len(msgs) * 1e6, single_us, stats.dropped
+
+
+def bench_read(path: Path) -> tuple[float, float, float]:
+    """(bare mcap iter_messages, CaptureReader raw records, CaptureReader -> can.Message) frames/s."""
+    with open(path, "rb") as f:
+        t = time.perf_counter()
+        n = sum(1 for _ in make_reader(f).iter_messages(topics=["/can/base/raw"]))
+        bare = n / (time.perf_counter() - t)
+    with CaptureReader(path) as r:
+        t = time.perf_counter()
+        n = sum(1 for _ in r.iter_raw())
+        raw = n / (time.perf_counter() - t)
+        t = time.perf_counter()
+        n = sum(1 for _ in r.iter_frames())
+        frames = n / (time.perf_counter() - t)
+    return bare, raw, frames
+
+
+def full_load_run(path: Path, protocol, minutes: float, speed: float, decode: bool) -> dict:
+    """Offer `minutes` of full-load traffic in 1 ms cycles at `speed` x real time."""
+    frame_s = frame_seconds(16, bitrate=1e6, data_bitrate=5e6, fd=True, brs=True)
+    rate = 1.0 / frame_s
+    total = int(minutes * 60 * rate)
+    pool = feedback_frames(protocol, 4096)  # reused objects (never mutated); stamps passed in ns
+    pool_payloads = [encode_frame(m) for m in pool]
+    w = CaptureWriter(path, ["base"], protocol=protocol, decode=decode)
+    frame_ns = frame_s * 1e9
+    t0_ns = 1_700_000_000 * 10**9
+    start = time.perf_counter()
+    sent = 0
+    cycle = 0
+    while sent < total:
+        cycle += 1
+        due = cycle * 1e-3 / speed  # wall time at which this cycle's traffic has "happened"
+        n = min(int(cycle * 1e-3 * rate) - sent, total - sent)
+        if n > 0:
+            idx = [(sent + k) % 4096 for k in range(n)]
+            w.write_frames_ns("base", [t0_ns + int((sent + k) * frame_ns) for k in range(n)], [pool[i] for i in idx])
+            sent += n
+        delay = start + due - time.perf_counter()
+        if delay > 0:
+            time.sleep(delay)
+    stats = w.close()
+    write_s = time.perf_counter() - start
+    t = time.perf_counter()
+    count = 0
+    in_order = True
+    last_seq = 0
+    with open(path, "rb") as f:
+        for _s, _c, m in make_reader(f).iter_messages(topics=["/can/base/raw"], log_time_order=False):
+            if m.sequence != last_seq + 1 or m.data != pool_payloads[count % 4096]:
+                in_order = False
+            last_seq = m.sequence
+            count += 1
+    return {"offered": total, "written": stats.frames, "read_back": count, "dropped": stats.dropped,
+            "in_order": in_order, "write_s": write_s, "read_s": time.perf_counter() - t, "rate": rate,
+            "queue_peak": stats.queue_high_water, "bytes": stats.bytes, "decoded": stats.decoded}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--frames", type=int, default=300_000, help="frames for the throughput rows (default 300 000)")
+    ap.add_argument("--minutes", type=float, default=10.0, help="simulated minutes of full load (default 10)")
+    ap.add_argument("--speed", type=float, default=8.0, help="full-load run at this multiple of real time (default 8)")
+    ap.add_argument("--decode", action="store_true", help="decode frames in the full-load run too")
+    args = ap.parse_args(argv)
+
+    protocol = load_protocol()
+    msgs = feedback_frames(protocol, args.frames)
+    with tempfile.TemporaryDirectory(prefix="bench_capture_") as tmp:
+        d = Path(tmp)
+        bare = bench_bare_writer(d / "bare.mcap", msgs)
+        raw_rate, raw_enq, single_enq, raw_drop = bench_capture(d / "raw.mcap", msgs, protocol, decode=False)
+        dec_rate, dec_enq, _, dec_drop = bench_capture(d / "dec.mcap", msgs, protocol, decode=True)
+        read_bare, read_raw, read_frames = bench_read(d / "raw.mcap")
+
+        print(f"capture throughput, {args.frames} FB_* CAN FD frames (16 B), {os.cpu_count()} CPUs, "
+              f"Python {sys.version.split()[0]}")
+        print(f"{'path':<58} {'frames/s':>10} {'vs baseline':>11}")
+        rows = [
+            ("write: bare mcap Writer.add_message, pre-encoded (baseline)", bare, bare),
+            ("write: CaptureWriter raw only (queue + thread, encode)", raw_rate, bare),
+            ("write: CaptureWriter raw + decoded DBC channels", dec_rate, bare),
+            ("read: bare mcap iter_messages (baseline)", read_bare, read_bare),
+            ("read: CaptureReader.iter_raw", read_raw, read_bare),
+            ("read: CaptureReader.iter_frames -> can.Message", read_frames, read_bare),
+        ]
+        for name, rate, base in rows:
+            print(f"{name:<58} {rate:>10,.0f} {rate / base:>10.2f}x")
+        print(f"enqueue cost on the caller: {raw_enq:.3f} us/frame in {CYCLE_FRAMES}-frame cycles "
+              f"(decode on: {dec_enq:.3f}), {single_enq:.3f} us per single write_frame; "
+              f"dropped {raw_drop + dec_drop}")
+        target = 200_000
+        print(f"target >= {target:,} frames/s raw through queue + thread: "
+              f"{'met' if raw_rate >= target else 'NOT met'} ({raw_rate:,.0f})")
+
+        print()
+        print(f"full-load run: {args.minutes:g} simulated minutes (about {args.minutes * 0.4:.0f} min on 2 cores)...",
+              flush=True)
+        r = full_load_run(d / "load.mcap", protocol, args.minutes, args.speed, args.decode)
+        ok = r["read_back"] == r["written"] == r["offered"] and r["dropped"] == 0 and r["in_order"]
+        print(f"full load: {args.minutes:g} simulated min of 16 B FD/BRS frames at {r['rate']:,.0f} frames/s "
+              f"(1/5 Mbit/s), offered at {args.speed:g}x real time, decode {'on' if args.decode else 'off'}")
+        print(f"  offered {r['offered']:,}  written {r['written']:,}  read back {r['read_back']:,}  "
+              f"dropped {r['dropped']}  in order {r['in_order']}  queue peak {r['queue_peak']} items")
+        print(f"  write {r['write_s']:.1f} s, read {r['read_s']:.1f} s, file {r['bytes'] / 1e6:.1f} MB")
+        print(f"  no frame lost: {'YES' if ok else 'NO'}")
+        return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,486 @@
+"""`CaptureWriter`: records CAN traffic and controller telemetry to MCAP without
+blocking the caller.
+
+The public calls (`write_frame`, `write_frames`, `add_telemetry`) only append a
+tuple to a bounded deque (about 0.2 us; a per-cycle batch costs the same as one
+frame). A writer thread owns the mcap Writer and does everything else: JSON
+encoding, decoding against the DBC, chunk compression, rotation, flushing. When
+the deque is full the record is refused and counted (`stats.dropped_*`), never
+silently lost and never waited for.
+
+Crash safety: chunks are small (128 KiB by default) and the writer thread
+finishes the chunk in progress and fsyncs every `flush_interval` seconds (0.5 s),
+so a SIGKILL or power cut loses at most that much; `recover_file` rewrites such a
+truncated file into a finalised one.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from collections import deque
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import can
+
+from gateway.capture import raw_frame, topics
+from gateway.capture.metadata import CONFIG_RECORD, PRODUCT_RECORD, RUN_RECORD, as_record, heavylift_version, product_record
+from gateway.capture.segment import Attachment, ChannelSpec, Segment
+from gateway.capture.signal_schema import DecodedEncoder, message_schema, schema_bytes
+from gateway.capture.telemetry_schema import TelemetryEncoder, infer_schema
+
+log = logging.getLogger(__name__)
+
+_FRAME, _FRAMES, _TELEMETRY = 0, 1, 2
+_CHECK_EVERY = 512  # items between clock reads on the writer thread
+_IDLE_SLEEP = 0.001
+
+
+class CaptureError(RuntimeError):
+    """The writer thread failed; `stats` says what was written before it did."""
+
+    def __init__(self, message: str, stats: "CaptureStats"):
+        super().__init__(message)
+        self.stats = stats
+
+
+@dataclass
+class CaptureStats:
+    """Totals of one capture. A snapshot: later writes do not change it."""
+
+    frames: int = 0  # raw frames written
+    frames_by_bus: dict[str, int] = field(default_factory=dict)
+    decoded: int = 0  # frames also written to a decoded channel
+    undecoded: int = 0  # frames written raw only: unknown ID, wrong length, CRC, ...
+    undecoded_by_status: dict[str, int] = field(default_factory=dict)
+    telemetry: int = 0
+    dropped_frames: int = 0  # refused because the queue was full (or the writer had failed)
+    dropped_telemetry: int = 0
+    queue_capacity: int = 0
+    queue_high_water: int = 0
+    files: list[str] = field(default_factory=list)
+    bytes: int = 0  # bytes in finished files plus the open one
+    flushes: int = 0
+    error: str | None = None
+
+    @property
+    def dropped(self) -> int:
+        return self.dropped_frames + self.dropped_telemetry
+
+    def report(self) -> str:
+        buses = ", ".join(f"{b} {n}" for b, n in sorted(self.frames_by_bus.items())) or "none"
+        lines = [
+            f"frames written   {self.frames} ({buses})",
+            f"decoded          {self.decoded}, raw only {self.undecoded}"
+            + (f" {dict(sorted(self.undecoded_by_status.items()))}" if self.undecoded else ""),
+            f"telemetry        {self.telemetry}",
+            f"dropped          {self.dropped} (frames {self.dropped_frames}, telemetry {self.dropped_telemetry};"
+            f" queue peak {self.queue_high_water} of {self.queue_capacity})",
+            f"files            {len(self.files)}, {self.bytes / 1e6:.1f} MB: " + ", ".join(self.files),
+        ]
+        if self.error:
+            lines.append(f"ERROR            {self.error}")
+        return "\n".join(lines)
+
+
+class CaptureWriter:
+    """Records raw frames per bus, decoded DBC messages and telemetry to MCAP.
+
+    `path`: the output file; with rotation (`max_bytes` or `rotate_seconds`)
+    the files are `<stem>-0001.mcap`, `<stem>-0002.mcap`, ...
+    `buses`: bus names to create channels for up front; frames of other bus
+    names are accepted too and get their channel on first sight.
+    `protocol`: a `dbc.Protocol` (default: `dbc.load_protocol()`); its DBC file is
+    attached to every file, and with `decode=True` each decodable frame is also
+    written to `/can/<bus>/<MESSAGE>` as JSON with a schema generated from the DBC.
+    `config` and `run` (payload, seed, ...) become the "config" and "run"
+    metadata records; `extra_metadata` adds further named records.
+    `sources` maps a bus name to where it was recorded from ("socketcan:vcan0").
+    """
+
+    def __init__(
+        self,
+        path: str | Path,
+        buses: tuple[str, ...] | list[str] = (),
+        *,
+        protocol=None,
+        decode: bool = True,
+        config: dict | None = None,
+        run: dict | None = None,
+        extra_metadata: dict[str, dict[str, str]] | None = None,
+        sources: dict[str, str] | None = None,
+        chunk_size: int = 128 * 1024,
+        compression: str = "zstd",
+        flush_interval: float = 0.5,
+        durable: bool = True,
+        max_bytes: int | None = None,
+        rotate_seconds: float | None = None,
+        queue_capacity: int = 262_144,
+    ):
+        if queue_capacity < 1:
+            raise ValueError(f"queue_capacity must be at least 1, not {queue_capacity}")
+        if flush_interval <= 0:
+            raise ValueError(f"flush_interval must be positive seconds, not {flush_interval}")
+        if max_bytes is not None and max_bytes < 4 * chunk_size:
+            raise ValueError(f"max_bytes ({max_bytes}) must be at least four chunks ({4 * chunk_size} bytes)")
+        if rotate_seconds is not None and rotate_seconds <= 0:
+            raise ValueError(f"rotate_seconds must be positive, not {rotate_seconds}")
+        self.path = Path(path)
+        if protocol is None:
+            from dbc import load_protocol
+
+            protocol = load_protocol()
+        self.protocol = protocol
+        self._decode = decode
+        self._rotating = max_bytes is not None or rotate_seconds is not None
+        self._max_bytes = max_bytes
+        self._rotate_seconds = rotate_seconds
+        self._chunk_size = chunk_size
+        self._compression = compression
+        self._flush_interval = flush_interval
+        self._durable = durable
+        self._sources = dict(sources or {})
+        self._declared_buses = tuple(buses)
+
+        dbc_path = Path(protocol.path)
+        dbc_bytes = dbc_path.read_bytes()
+        self._attachments = (Attachment(dbc_path.name, "application/x-dbc", dbc_bytes),)
+        self._dbc_name = dbc_path.name
+        self._dbc_bytes = dbc_bytes
+        self._fixed_metadata: dict[str, dict[str, str]] = {}
+        if config is not None:
+            self._fixed_metadata[CONFIG_RECORD] = as_record(config)
+        if run is not None:
+            self._fixed_metadata[RUN_RECORD] = as_record(run)
+        for name, record in (extra_metadata or {}).items():
+            self._fixed_metadata[name] = {str(k): str(v) for k, v in record.items()}
+
+        self._catalogue: dict[object, ChannelSpec] = {}
+        self._encoders: dict[str, DecodedEncoder] = {}
+        self._telemetry_encoders: dict[str, TelemetryEncoder] = {}
+        self._sequence: dict[str, int] = {}
+
+        self._queue: deque = deque()
+        self._capacity = queue_capacity
+        self._drop_lock = threading.Lock()
+        self._dropped_frames = 0
+        self._dropped_telemetry = 0
+        self._open = True
+        self._stopping = False
+        self._failure: BaseException | None = None
+        self._stats = CaptureStats(queue_capacity=queue_capacity)
+        self._stats_lock = threading.Lock()
+        self._finished_bytes = 0
+
+        self._segment_index = 0
+        self._segment = self._open_segment()  # here, so a bad path fails in the caller
+        self._thread = threading.Thread(target=self._run, name=f"capture {self.path.name}", daemon=True)
+        self._thread.start()
+
+    # ---- producer side: any thread, never blocks -----------------------------
+    def write_frame(self, bus: str, msg: can.Message) -> None:
+        """Queue one frame seen on `bus`. Do not mutate `msg` afterwards."""
+        q = self._queue
+        if len(q) < self._capacity and self._open:
+            q.append((_FRAME, bus, msg))
+        else:
+            self._refuse(frames=1)
+
+    def write_frame_ns(self, bus: str, timestamp_ns: int, msg: can.Message) -> None:
+        """Like `write_frame`, with an integer-nanosecond bus timestamp that
+        overrides `msg.timestamp` (exact where a float is not: clocks in ns, imports)."""
+        q = self._queue
+        if len(q) < self._capacity and self._open:
+            q.append((_FRAMES, bus, (msg,), (timestamp_ns,)))
+        else:
+            self._refuse(frames=1)
+
+    def write_frames(self, bus: str, msgs) -> None:
+        """Queue a batch of frames (one cycle's worth) at the cost of one."""
+        q = self._queue
+        if len(q) < self._capacity and self._open:
+            q.append((_FRAMES, bus, msgs, None))
+        else:
+            self._refuse(frames=len(msgs))
+
+    def write_frames_ns(self, bus: str, timestamps_ns, msgs) -> None:
+        """A batch with integer-nanosecond timestamps, one per frame."""
+        if len(timestamps_ns) != len(msgs):
+            raise ValueError(f"write_frames_ns: {len(timestamps_ns)} timestamps for {len(msgs)} frames")
+        q = self._queue
+        if len(q) < self._capacity and self._open:
+            q.append((_FRAMES, bus, msgs, timestamps_ns))
+        else:
+            self._refuse(frames=len(msgs))
+
+    def add_telemetry(self, topic: str, timestamp_ns: int, values: dict, schema: dict | None = None) -> None:
+        """Queue one telemetry record on `topic` (JSON). `schema` is the channel's
+        JSON schema, used the first time the topic is seen (inferred from `values`
+        if None). `values` is copied shallowly; do not mutate arrays inside it."""
+        q = self._queue
+        if len(q) < self._capacity and self._open:
+            q.append((_TELEMETRY, topic, timestamp_ns, dict(values), schema))
+        else:
+            self._refuse(telemetry=1)
+
+    def _refuse(self, frames: int = 0, telemetry: int = 0) -> None:
+        with self._drop_lock:
+            self._dropped_frames += frames
+            self._dropped_telemetry += telemetry
+
+    @property
+    def stats(self) -> CaptureStats:
+        with self._stats_lock:
+            snap = replace(self._stats, frames_by_bus=dict(self._stats.frames_by_bus),
+                           undecoded_by_status=dict(self._stats.undecoded_by_status), files=list(self._stats.files))
+        snap.dropped_frames, snap.dropped_telemetry = self._dropped_frames, self._dropped_telemetry
+        return snap
+
+    @property
+    def backlog(self) -> int:
+        """Items queued and not yet written."""
+        return len(self._queue)
+
+    def close(self, timeout: float | None = None) -> CaptureStats:
+        """Write everything queued, finalise the file and return the totals.
+
+        Raises `CaptureError` if the writer thread failed (the file written so far
+        is left for `recover_file`).
+        """
+        if self._open:
+            self._open = False
+            self._stopping = True
+            self._thread.join(timeout)
+            if self._thread.is_alive():
+                raise CaptureError(f"capture writer still busy after {timeout} s with {len(self._queue)} items queued",
+                                   self.stats)
+        stats = self.stats
+        if stats.dropped:
+            log.warning("capture %s: %d records were dropped because the queue (%d) was full",
+                        self.path, stats.dropped, self._capacity)
+        if self._failure is not None:
+            raise CaptureError(f"capture writer failed: {self._failure!r}", stats) from self._failure
+        return stats
+
+    def __enter__(self) -> "CaptureWriter":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # ---- writer thread ---------------------------------------------------------
+    def _segment_path(self) -> Path:
+        if not self._rotating:
+            return self.path
+        return self.path.with_name(f"{self.path.stem}-{self._segment_index:04d}{self.path.suffix or '.mcap'}")
+
+    def _open_segment(self) -> Segment:
+        self._segment_index += 1
+        metadata = {PRODUCT_RECORD: product_record(buses=self._declared_buses, dbc_name=self._dbc_name,
+                                                   dbc_bytes=self._dbc_bytes, decode=self._decode,
+                                                   segment=self._segment_index)}
+        metadata.update(self._fixed_metadata)
+        segment = Segment(self._segment_path(), chunk_size=self._chunk_size, compression=self._compression,
+                          library=f"heavylift {heavylift_version()} capture", metadata=metadata,
+                          attachments=self._attachments)
+        with self._stats_lock:
+            self._stats.files.append(str(segment.path))
+        for bus in self._declared_buses:  # channels first, so every file lists every bus
+            self._raw_channel(segment, bus)
+            if self._decode and bus in getattr(self.protocol, "buses", {}):
+                for codec in self.protocol.on_bus(bus):
+                    self._decoded_channel(segment, bus, codec)
+        return segment
+
+    def _raw_channel(self, segment: Segment, bus: str) -> int:
+        key = (topics.RAW_KIND, bus)
+        spec = self._catalogue.get(key)
+        if spec is None:
+            if not isinstance(bus, str) or not bus:
+                raise ValueError(f"bus names are non-empty strings, got {bus!r}")
+            meta = {topics.KIND_KEY: topics.RAW_KIND, topics.BUS_KEY: bus}
+            if bus in self._sources:
+                meta[topics.SOURCE_KEY] = self._sources[bus]
+            spec = ChannelSpec(topics.raw_topic(bus), raw_frame.SCHEMA_NAME, raw_frame.RAW_FRAME_SCHEMA_BYTES, meta)
+            self._catalogue[key] = spec
+            self._sequence.setdefault(bus, 0)
+        return segment.channel(key, spec)
+
+    def _decoded_channel(self, segment: Segment, bus: str, codec) -> int:
+        key = (topics.DECODED_KIND, bus, codec.name)
+        spec = self._catalogue.get(key)
+        if spec is None:
+            schema = message_schema(codec, self._dbc_name)
+            meta = {topics.KIND_KEY: topics.DECODED_KIND, topics.BUS_KEY: bus, topics.MESSAGE_KEY: codec.name,
+                    "frame_id": str(codec.frame_id)}
+            spec = ChannelSpec(topics.decoded_topic(bus, codec.name), schema["title"], schema_bytes(schema), meta)
+            self._catalogue[key] = spec
+            self._encoders.setdefault(codec.name, DecodedEncoder(codec))
+        return segment.channel(key, spec)
+
+    def _telemetry_channel(self, segment: Segment, topic: str, values: dict, schema: dict | None) -> int:
+        key = (topics.TELEMETRY_KIND, topic)
+        spec = self._catalogue.get(key)
+        if spec is None:
+            if schema is None:
+                schema = infer_schema(topic, values)
+            name = schema.get("title") or f"heavylift.telemetry{topic.replace('/', '.')}"
+            spec = ChannelSpec(topic, name, schema_bytes(schema), {topics.KIND_KEY: topics.TELEMETRY_KIND})
+            self._catalogue[key] = spec
+            self._telemetry_encoders[topic] = TelemetryEncoder()
+        return segment.channel(key, spec)
+
+    def _run(self) -> None:
+        try:
+            self._drain()
+        except BaseException as exc:  # noqa: BLE001 - reported at close, and logged now
+            self._failure = exc
+            with self._stats_lock:
+                self._stats.error = repr(exc)
+            log.exception("capture writer for %s failed; further records are counted as dropped", self.path)
+            self._discard_forever()
+
+    def _discard_forever(self) -> None:
+        q = self._queue
+        while True:
+            try:
+                item = q.popleft()
+            except IndexError:
+                if self._stopping:
+                    return
+                time.sleep(0.01)
+                continue
+            if item[0] == _TELEMETRY:
+                self._refuse(telemetry=1)
+            else:
+                self._refuse(frames=1 if item[0] == _FRAME else len(item[2]))
+
+    def _drain(self) -> None:
+        q = self._queue
+        pop = q.popleft
+        last_flush = time.monotonic()
+        warned_drops = 0
+        countdown = _CHECK_EVERY
+        while True:
+            try:
+                item = pop()
+            except IndexError:
+                item = None
+            if item is not None:
+                kind = item[0]
+                if kind == _FRAME:
+                    self._write_frames(item[1], (item[2],), None)
+                elif kind == _FRAMES:
+                    self._write_frames(item[1], item[2], item[3])
+                else:
+                    self._write_telemetry(*item[1:])
+                countdown -= 1
+                if countdown > 0:
+                    continue
+            countdown = _CHECK_EVERY
+            backlog = len(q)
+            now = time.monotonic()
+            with self._stats_lock:
+                if backlog > self._stats.queue_high_water:
+                    self._stats.queue_high_water = backlog
+                self._stats.bytes = self._finished_bytes + self._segment.size()
+            if self._dropped_frames + self._dropped_telemetry > warned_drops:
+                warned_drops = self._dropped_frames + self._dropped_telemetry
+                log.warning("capture %s: %d records dropped so far (queue full at %d)", self.path, warned_drops,
+                            self._capacity)
+            if self._should_rotate(now):
+                self._rotate()
+                last_flush = now
+            elif now - last_flush >= self._flush_interval:
+                self._segment.flush(self._durable)
+                last_flush = now
+                with self._stats_lock:
+                    self._stats.flushes += 1
+            if item is None:
+                if self._stopping and not q:
+                    break
+                time.sleep(_IDLE_SLEEP)
+        self._segment.close()
+        with self._stats_lock:
+            self._finished_bytes += self._segment.path.stat().st_size
+            self._stats.bytes = self._finished_bytes
+
+    def _should_rotate(self, now: float) -> bool:
+        seg = self._segment
+        if seg.messages == 0:
+            return False
+        if self._max_bytes is not None and seg.size() >= self._max_bytes - self._chunk_size:
+            return True
+        return self._rotate_seconds is not None and now - seg.opened_at >= self._rotate_seconds
+
+    def _rotate(self) -> None:
+        old = self._segment
+        old.close()
+        self._finished_bytes += old.path.stat().st_size
+        self._segment = self._open_segment()
+        log.info("capture: finished %s, writing %s", old.path, self._segment.path)
+
+    def _write_frames(self, bus: str, msgs, stamps) -> None:
+        seg = self._segment
+        try:
+            cid = seg.channel_ids[(topics.RAW_KIND, bus)]
+        except KeyError:
+            cid = self._raw_channel(seg, bus)
+        add = seg.add_message
+        encode = raw_frame.encode_frame
+        seq = self._sequence[bus]
+        decode = self._decode
+        decode_frame = self.protocol.decode_frame
+        n_decoded = 0
+        failures: dict[str, int] | None = None
+        for i, msg in enumerate(msgs):
+            if stamps is None:
+                t = msg.timestamp
+                whole = int(t)
+                ns = whole * 1_000_000_000 + round((t - whole) * 1e9)  # raw_frame.timestamp_ns, inlined
+            else:
+                ns = stamps[i]
+            seq += 1
+            add(cid, ns, encode(msg), ns, seq)
+            if decode and not (msg.is_error_frame or msg.is_remote_frame):
+                d = decode_frame(msg.arbitration_id, msg.data, extended=msg.is_extended_id, is_fd=msg.is_fd)
+                if d.values is not None:
+                    codec = d.codec
+                    dcid = seg.channel_ids.get((topics.DECODED_KIND, bus, codec.name))
+                    if dcid is None:
+                        dcid = self._decoded_channel(seg, bus, codec)
+                    add(dcid, ns, self._encoders[codec.name].encode(d.values), ns, seq)
+                    n_decoded += 1
+                else:
+                    if failures is None:
+                        failures = {}
+                    key = getattr(d.status, "value", str(d.status))
+                    failures[key] = failures.get(key, 0) + 1
+        n = len(msgs)
+        self._sequence[bus] = seq
+        seg.messages += n
+        with self._stats_lock:
+            st = self._stats
+            st.frames += n
+            st.frames_by_bus[bus] = st.frames_by_bus.get(bus, 0) + n
+            st.decoded += n_decoded
+            if failures:
+                for key, count in failures.items():
+                    st.undecoded += count
+                    st.undecoded_by_status[key] = st.undecoded_by_status.get(key, 0) + count
+
+    def _write_telemetry(self, topic: str, timestamp_ns: int, values: dict, schema: dict | None) -> None:
+        seg = self._segment
+        cid = seg.channel_ids.get((topics.TELEMETRY_KIND, topic))
+        if cid is None:
+            cid = self._telemetry_channel(seg, topic, values, schema)
+        data = self._telemetry_encoders[topic].encode(values)
+        seg.add_message(cid, int(timestamp_ns), data, int(timestamp_ns), 0)
+        seg.messages += 1
+        with self._stats_lock:
+            self._stats.telemetry += 1
+
+
+__all__ = ["CaptureError", "CaptureStats", "CaptureWriter"]

@@ -1,0 +1,118 @@
+"""`heavylift capture`: record CAN buses to MCAP, or recover a killed capture."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import signal
+import sys
+import threading
+from pathlib import Path
+
+from gateway.capture.bus_spec import parse_bus_arg
+
+log = logging.getLogger("heavylift.capture")
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "capture", help="record CAN buses to an MCAP file (raw frames, decoded DBC signals)",
+        description="Record one or more buses from any python-can interface until SIGINT/SIGTERM or --duration. "
+                    "With --recover, rewrite a capture whose writer was killed into a finalised file.")
+    p.add_argument("--bus", action="append", type=parse_bus_arg, default=[], metavar="[NAME=]INTERFACE:CHANNEL",
+                   help="a bus to record, e.g. base=socketcan:vcan0 (NAME defaults to CHANNEL); repeatable")
+    p.add_argument("-o", "--output", type=Path, help="output file (.mcap); with --recover, the recovered copy")
+    p.add_argument("--duration", type=float, help="stop after this many seconds")
+    rotate = p.add_mutually_exclusive_group()
+    rotate.add_argument("--max-size", type=float, metavar="MB", help="start a new file FILE-0002.mcap ... at this size")
+    rotate.add_argument("--rotate-seconds", type=float, metavar="S", help="start a new file every S seconds")
+    p.add_argument("--no-decode", action="store_true", help="raw frames only, no decoded DBC channels")
+    p.add_argument("--recover", type=Path, metavar="FILE", help="recover a truncated capture (no bus is opened)")
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.recover is not None:
+        return _recover(args)
+    if not args.bus:
+        print("heavylift capture: give at least one --bus [NAME=]INTERFACE:CHANNEL (or --recover FILE)", file=sys.stderr)
+        return 2
+    if args.output is None:
+        print("heavylift capture: give the output file with -o FILE.mcap", file=sys.stderr)
+        return 2
+    names = [b.name or b.channel for b in args.bus]
+    if len(set(names)) != len(names):
+        print(f"heavylift capture: bus names must be unique, got {names}; name them NAME=INTERFACE:CHANNEL",
+              file=sys.stderr)
+        return 2
+    return _capture(args, names)
+
+
+def _recover(args: argparse.Namespace) -> int:
+    from gateway.capture.recover import recover_file
+
+    report = recover_file(args.recover, args.output)
+    print(report.summary())
+    return 0
+
+
+def _receive(name: str, bus, writer, stop: threading.Event, errors: list) -> None:
+    import can
+
+    try:
+        while not stop.is_set():
+            msg = bus.recv(0.1)
+            if msg is not None:
+                writer.write_frame(name, msg)
+    except can.CanError as exc:
+        errors.append(f"bus {name}: {exc}")
+        log.error("bus %s stopped receiving: %s", name, exc)
+        stop.set()
+
+
+def _capture(args: argparse.Namespace, names: list[str]) -> int:
+    import can
+
+    from gateway.capture.writer import CaptureWriter
+
+    stop = threading.Event()
+    previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
+    buses = []
+    try:
+        for name, spec in zip(names, args.bus):
+            try:
+                buses.append(can.Bus(interface=spec.interface, channel=spec.channel, fd=True))
+            except (can.CanError, ValueError, OSError, ImportError) as exc:
+                print(f"heavylift capture: cannot open bus {name} ({spec.source}): {exc}", file=sys.stderr)
+                return 1
+        writer = CaptureWriter(
+            args.output, names, decode=not args.no_decode,
+            config={"command": "capture", "buses": {n: s.source for n, s in zip(names, args.bus)},
+                    "duration": args.duration, "max_size_mb": args.max_size, "rotate_seconds": args.rotate_seconds},
+            sources={n: s.source for n, s in zip(names, args.bus)},
+            max_bytes=int(args.max_size * 1e6) if args.max_size else None, rotate_seconds=args.rotate_seconds)
+        errors: list[str] = []
+        threads = [threading.Thread(target=_receive, args=(n, b, writer, stop, errors), name=f"recv {n}", daemon=True)
+                   for n, b in zip(names, buses)]
+        for t in threads:
+            t.start()
+        log.info("capturing %s to %s; Ctrl-C to stop", ", ".join(f"{n}={s.source}" for n, s in zip(names, args.bus)),
+                 args.output)
+        stop.wait(args.duration)
+        stop.set()
+        for t in threads:
+            t.join()
+        stats = writer.close()
+    finally:
+        for b in buses:
+            b.shutdown()
+        for s, h in previous.items():
+            signal.signal(s, h)
+    print(stats.report())
+    if errors:
+        print("\n".join(errors), file=sys.stderr)
+        return 1
+    if stats.dropped:
+        print(f"heavylift capture: {stats.dropped} records were dropped (writer queue full)", file=sys.stderr)
+        return 1
+    return 0

@@ -1,0 +1,37 @@
+"""`heavylift export`: a capture's raw frames as a candump log."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from gateway.capture.bus_spec import parse_mapping
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("export", help="write a capture's raw frames as a candump -L log",
+                              description="Write the raw frames of FILE.mcap, in recording order, in can-utils' "
+                                          "candump log format (replayable with canplayer).")
+    p.add_argument("file", type=Path, help="capture file (.mcap)")
+    p.add_argument("--candump", type=Path, required=True, metavar="OUT.log", help="the log to write")
+    p.add_argument("--bus-map", action="append", metavar="BUS=DEVICE",
+                   help="device name for a bus, e.g. base=vcan0 (default: the device it was imported from, "
+                        "else the bus name); repeatable or comma separated")
+    p.add_argument("--legacy-fd-flags", action="store_true",
+                   help="write FD flags without CANFD_FDF (##1 for BRS, as can-utils before 2023)")
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from gateway.capture.candump import LogStyle, METADATA_RECORD
+    from gateway.capture.candump_convert import export_candump
+    from gateway.capture.reader import CaptureReader
+
+    style = None
+    if args.legacy_fd_flags:
+        with CaptureReader(args.file) as reader:
+            style = LogStyle.from_record(reader.metadata().get(METADATA_RECORD))
+        style.fd_flags_fdf = False
+    n = export_candump(args.file, args.candump, bus_map=parse_mapping(args.bus_map, "--bus-map"), style=style)
+    print(f"wrote {n} frames to {args.candump}")
+    return 0

@@ -1,0 +1,50 @@
+"""`heavylift inspect`: what a capture holds, per bus and ID."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("inspect", help="summarise a capture: frames per ID, rates, gaps, E2E failures, bus load",
+                              description="Summarise FILE.mcap: buses, frames per ID with DBC names, rates, largest "
+                                          "gaps, CRC and alive-counter failures, bus load over time.")
+    p.add_argument("file", type=Path, help="capture file (.mcap)")
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.add_argument("--window", type=float, default=1.0, metavar="S", help="bus load window in seconds (default 1)")
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from dbc import load_protocol
+
+    from gateway.capture.inspect_summary import as_json, as_table, summarise
+    from gateway.capture.reader import CaptureReader, NotFinalisedError
+
+    if args.window <= 0:
+        print(f"heavylift inspect: --window must be positive seconds, not {args.window}", file=sys.stderr)
+        return 2
+    try:
+        with CaptureReader(args.file) as reader:
+            meta = reader.metadata()
+            counts = reader.message_counts()
+        buses = summarise(args.file, load_protocol(), window_s=args.window)
+    except NotFinalisedError as exc:
+        print(f"heavylift inspect: {exc}", file=sys.stderr)
+        return 1
+    if args.json:
+        print(as_json(buses))
+        return 0
+    product = meta.get("heavylift", {})
+    print(f"{args.file}: written by heavylift {product.get('version', '?')} at {product.get('created_utc', '?')}, "
+          f"DBC {product.get('dbc', '?')} (sha256 {product.get('dbc_sha256', '?')[:12]})")
+    if "run" in meta:
+        print("run: " + ", ".join(f"{k}={v}" for k, v in meta["run"].items() if k != "json"))
+    telemetry = {t: n for t, n in counts.items() if not t.startswith("/can/")}
+    if telemetry:
+        print("telemetry: " + ", ".join(f"{t} {n}" for t, n in sorted(telemetry.items())))
+    print()
+    print(as_table(buses, window_s=args.window))
+    return 0

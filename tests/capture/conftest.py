@@ -1,0 +1,8 @@
+import pytest
+
+from dbc import load_protocol
+
+
+@pytest.fixture(scope="session")
+def protocol():
+    return load_protocol()

@@ -1,0 +1,58 @@
+"""frames -> MCAP -> frames, bit exact; and mcap's own reader reads what we write."""
+
+import json
+
+import jsonschema
+from mcap.reader import make_reader
+
+from gateway.capture import CaptureReader, CaptureWriter
+from gateway.capture.raw_frame import RAW_FRAME_SCHEMA, SCHEMA_NAME, seconds_from_ns, timestamp_ns
+
+from capture_frames import edge_case_frames, frame_key
+
+
+def test_frames_round_trip_bit_exact(tmp_path, protocol):
+    path = tmp_path / "edge.mcap"
+    frames = edge_case_frames()
+    with CaptureWriter(path, ["base", "end"], protocol=protocol) as writer:
+        for i, m in enumerate(frames):
+            writer.write_frame("base" if i % 2 else "end", m)
+    with CaptureReader(path) as reader:
+        back = [m for _bus, m in reader.iter_frames(log_time_order=False)]
+    assert [frame_key(m) for m in back] == [frame_key(m) for m in frames]
+
+
+def test_batches_and_ns_timestamps(tmp_path, protocol):
+    path = tmp_path / "batch.mcap"
+    frames = edge_case_frames()
+    with CaptureWriter(path, ["base"], protocol=protocol, decode=False) as writer:
+        writer.write_frames("base", frames[:6])
+        writer.write_frames_ns("base", [5, 6], frames[6:8])
+    with CaptureReader(path) as reader:
+        recs = list(reader.iter_raw(log_time_order=False))
+    assert [r.sequence for r in recs] == list(range(1, 9))
+    assert [r.log_time for r in recs[6:]] == [5, 6]
+
+
+def test_timestamp_conversion_is_exact_for_epoch_times():
+    for t in (1_700_000_000.123456, 1436509052.249713, 1e9 + 2**-20, 2_000_000_000.999999):
+        assert seconds_from_ns(timestamp_ns(t)) == t
+
+
+def test_mcap_library_reads_every_message_and_schemas_validate(tmp_path, protocol):
+    path = tmp_path / "std.mcap"
+    frames = edge_case_frames()
+    with CaptureWriter(path, ["base"], protocol=protocol) as writer:
+        for m in frames:
+            writer.write_frame("base", m)
+        writer.add_telemetry("/controller/joints", 1, {"q_desired": [0.1] * 6, "mode": "POSITION"})
+    with open(path, "rb") as f:
+        reader = make_reader(f)
+        messages = list(reader.iter_messages())
+        summary = reader.get_summary()
+    assert len(messages) == summary.statistics.message_count == len(frames) + 1
+    for schema, channel, message in messages:
+        assert schema.encoding == "jsonschema" and channel.message_encoding == "json"
+        jsonschema.validate(json.loads(message.data), json.loads(schema.data))
+    raw_schema = next(s for s in summary.schemas.values() if s.name == SCHEMA_NAME)
+    assert json.loads(raw_schema.data) == RAW_FRAME_SCHEMA

@@ -1,0 +1,86 @@
+"""Closed loop over the bus: a lost heartbeat, stale feedback and an emergency stop each end in a safe hold.
+
+The arm runs the light task's first maneuver; the fault strikes mid-motion. The
+gateway must notice within its stated time, request HOLD (drives brake), then
+disable; the payload must not move beyond the 2.5 cm specification meanwhile.
+"""
+
+import numpy as np
+import pytest
+
+from gateway.sim.runner import SimSetup, Simulation
+from gateway.supervision import Phase
+from virtual_bus.faults import FaultInjector, parse_fault
+from virtual_bus.plant.host import OperatorInput
+from virtual_bus.plant.tasks import TASKS, RepresentativeTask
+
+FAULT_AT_S = 1.5
+DRIVE_HOLD, DRIVE_FAULT = 2, 3
+
+
+class EStopAt:
+    """The task's operator, who hits the e-stop button at `at`."""
+
+    def __init__(self, task, at):
+        self.task, self.at = task, at
+
+    def __call__(self, now, plant):
+        op = self.task(now, plant)
+        if now >= self.at:
+            return OperatorInput(axes=np.zeros(6), mode_request=op.mode_request, estop=True)
+        return op
+
+
+def start(operator_wrapper=None):
+    sim = Simulation(SimSetup(payload="light", friction="compensated", seed=1), None)
+    task = RepresentativeTask(TASKS["light"](), sim.plant)
+    sim.attach_operator(operator_wrapper(task) if operator_wrapper else task)
+    sim.run(FAULT_AT_S)
+    assert sim.cycle.supervisor.phase is Phase.RUNNING
+    return sim
+
+
+def run_until_phase(sim, phase, limit_s):
+    for _ in range(int(limit_s * 1000)):
+        sim.step_cycle()
+        if sim.cycle.supervisor.phase is phase:
+            return sim.k / 1000.0
+    pytest.fail(f"no {phase.value} within {limit_s} s; events {sim.cycle.stats.events[-5:]}")
+
+
+def assert_arm_stays(sim, seconds=0.8):
+    before = sim.plant.payload_pose()[0].copy()
+    sim.run(seconds)
+    moved = np.linalg.norm(sim.plant.payload_pose()[0] - before)
+    assert moved < 0.025, f"payload moved {moved * 1000:.1f} mm after the safe hold"
+
+
+def test_stale_feedback_stream_ends_in_safe_hold_then_disabled():
+    sim = start()
+    sim.network.medium("base").faults = FaultInjector([parse_fault("drop:ids=0x193:p=1")])  # FB_LA_J3 gone
+    t = run_until_phase(sim, Phase.SAFE_HOLD, 0.05)
+    assert t - FAULT_AT_S <= 0.008  # 5 stale cycles + 1 ms of transport and one cycle of delay
+    assert "stale_feedback" in sim.cycle.stats.events[-1][1]
+    run_until_phase(sim, Phase.DISABLED, 1.0)
+    assert_arm_stays(sim)
+
+
+def test_lost_drive_heartbeat_ends_in_safe_hold():
+    sim = start()
+    sim.network.medium("end").faults = FaultInjector([parse_fault("drop:ids=0x715:p=1")])  # HB_DD_J5 gone
+    t = run_until_phase(sim, Phase.SAFE_HOLD, 0.6)
+    assert t - FAULT_AT_S <= 0.35 + 0.1 + 0.002  # heartbeat timeout + one heartbeat period
+    assert "heartbeat" in sim.cycle.stats.events[-1][1]
+    assert_arm_stays(sim)
+
+
+def test_emergency_stop_holds_the_arm_and_latches_the_drives():
+    sim = start(lambda task: EStopAt(task, FAULT_AT_S))
+    t = run_until_phase(sim, Phase.SAFE_HOLD, 0.1)
+    assert t - FAULT_AT_S <= 0.02  # the joystick frame comes every 10 ms
+    sim.run(0.1)
+    # the gateway relayed the button as ESTOP frames on every bus: each drive latched FAULT
+    states = {name: int(drive.state) for name, drive in sim.host.drives.items()}
+    assert set(states.values()) == {DRIVE_FAULT}, states
+    assert all(d.machine.estop_active for d in sim.host.drives.values())
+    assert_arm_stays(sim)
