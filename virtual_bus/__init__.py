@@ -1,0 +1,15 @@
+"""A timed virtual CAN bus that python-can programs use as `interface="heavylift"`.
+
+Modules, one job each:
+    socketcan_frame  python-can Message <-> SocketCAN can_frame / canfd_frame bytes
+    frame            the immutable snapshot of a submitted frame, its arbitration priority
+    port             a node's attachment: transmit FIFO, receive queue, filters
+    medium           one bus: arbitration, frame times, delivery, load and per-ID statistics
+    faults           seeded drop / delay / corrupt / error injection
+    clock            simulated and real-time clocks
+    network          in-process lockstep: named buses on one simulated clock
+    interface        HeavyliftBus, the python-can interface class
+    statistics       read-only statistics views, table and dict forms
+    wire, client, server
+                     `heavylift bus serve`: one bus shared by processes over a Unix socket
+"""

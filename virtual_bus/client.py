@@ -186,6 +186,7 @@ class RemoteLink:
         unpack = wire.FRAME_RECORD.unpack_from
         channel = self.channel
         append = self._messages.append
+        server_errors = []
         for kind, offset, length in wire.split_records(inbox):
             consumed = offset + wire.HEADER.size + length
             if kind == wire.FRAME or kind == wire.ECHO:
@@ -206,15 +207,16 @@ class RemoteLink:
                 msg.error_state_indicator = bool(flags & CANFD_ESI)
                 append(msg)
             elif kind == wire.ERROR:
-                raise can.CanOperationError(
-                    f"heavylift bus {self.channel!r} server: {wire.json_body(inbox, offset, length)['message']}"
-                )
+                server_errors.append(wire.json_body(inbox, offset, length)["message"])
             elif kind in self._replies:
                 self._replies[kind].append(wire.json_body(inbox, offset, length))
             else:
                 raise wire.ProtocolError(f"unexpected {wire.KIND_NAMES[kind]} record from the server")
         if consumed:
             del inbox[:consumed]
+        if server_errors:
+            # raised once the records are consumed, so the frames around it are kept
+            raise can.CanOperationError(f"heavylift bus {self.channel!r} server: {'; '.join(server_errors)}")
 
     def _await_reply(self, kind: int, timeout: float) -> dict:
         replies = self._replies[kind]

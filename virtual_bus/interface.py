@@ -133,6 +133,12 @@ class HeavyliftBus(can.BusABC):
     def _apply_filters(self, filters) -> None:
         self._link.set_filters(filters)
 
+    def flush_tx_buffer(self) -> None:
+        """Discard this node's frames still waiting for the bus (in process only)."""
+        if self._local_rx is None:
+            raise NotImplementedError("flush_tx_buffer works in process only; a served bus owns its queues")
+        self._link.port.tx.clear()
+
     @property
     def state(self) -> BusState:
         return BusState.PASSIVE if self._listen_only else BusState.ACTIVE

@@ -40,6 +40,16 @@ from can import Message
 
 from dbc.frame_time import FD_LENGTHS, error_frame_bits, frame_seconds
 from virtual_bus.faults import CORRUPT, DELAY, DROP, ERROR, FaultInjector
+from virtual_bus.frame import (
+    ERROR_PRIORITY,
+    EXTENDED_KEY,
+    TEMPLATE_IS_REMOTE,
+    Frame,
+    frame_from_template,
+    priority_of,
+    template_of,
+)
+from virtual_bus.port import DEFAULT_RX_LIMIT, DEFAULT_TX_LIMIT, Port
 from virtual_bus.socketcan_frame import (
     CAN_EFF_FLAG,
     CAN_EFF_MASK,
@@ -54,72 +64,23 @@ from virtual_bus.socketcan_frame import (
     CANFD_FDF,
     FrameFormatError,
 )
-from virtual_bus.statistics import BusStatistics, IdStatistics, PortStatistics
+from virtual_bus.statistics import BusStatistics, IdStatistics
+
+# re-exported: the medium is where callers look for a bus's building blocks
+__all__ = [
+    "DEFAULT_BITRATE", "DEFAULT_DATA_BITRATE", "DEFAULT_RX_LIMIT", "DEFAULT_TX_LIMIT", "TEMPLATE_IS_REMOTE",
+    "Frame", "Medium", "Port", "TransmissionRecord", "TransmitQueueFull", "frame_from_template",
+]
 
 DEFAULT_BITRATE = 1_000_000
 DEFAULT_DATA_BITRATE = 5_000_000
-DEFAULT_RX_LIMIT = 65_536  # frames a port's receive queue holds before it counts drops
-DEFAULT_TX_LIMIT = 1_024  # frames a port's transmit FIFO holds before send fails
 _FD_LENGTH_SET = frozenset(FD_LENGTHS)
-_ERROR_PRIORITY = -1  # an error frame needs no arbitration
-_EXTENDED_KEY = 1 << 29  # filter keys: identifier | (extended << 29)
+_TEMPLATE_LIMIT = 16_384  # distinct frame shapes remembered (ID x flags x length)
 _INJECTED_ERROR_DATA = bytes(8)
 
 
 class TransmitQueueFull(Exception):
     """The port's transmit FIFO is full (SocketCAN's ENOBUFS)."""
-
-
-def _priority(arbitration_id: int, extended: bool, remote: bool) -> int:
-    """The arbitration field as one integer; lower wins, as dominant 0 bits do on the wire.
-
-    Field order: 11 base-ID bits, RTR (standard) or SRR (extended, always 1), IDE,
-    18 ID-extension bits, RTR (extended).
-    """
-    if extended:
-        return ((arbitration_id >> 18) << 21) | (1 << 20) | (1 << 19) | ((arbitration_id & 0x3FFFF) << 1) | remote
-    return (arbitration_id << 21) | (remote << 20)
-
-
-class Frame:
-    """A submitted frame: an immutable snapshot of the Message plus its bus facts."""
-
-    __slots__ = (
-        "priority",
-        "filter_key",
-        "can_id",  # SocketCAN can_id word (flags included), for the wire
-        "fd_flags",  # SocketCAN canfd_frame flags
-        "arbitration_id",
-        "is_extended_id",
-        "is_remote_frame",
-        "is_error_frame",
-        "is_fd",
-        "bitrate_switch",
-        "error_state_indicator",
-        "data",  # bytes: a sender mutating its Message later changes nothing here
-        "dlc",
-        "duration",
-        "submit_time",
-        "port",
-    )
-
-    def __init__(self, priority, filter_key, can_id, fd_flags, arbitration_id, extended, remote, error, fd, brs, esi, data, dlc, duration, submit_time):
-        self.priority = priority
-        self.filter_key = filter_key
-        self.can_id = can_id
-        self.fd_flags = fd_flags
-        self.arbitration_id = arbitration_id
-        self.is_extended_id = extended
-        self.is_remote_frame = remote
-        self.is_error_frame = error
-        self.is_fd = fd
-        self.bitrate_switch = brs
-        self.error_state_indicator = esi
-        self.data = data
-        self.dlc = dlc
-        self.duration = duration
-        self.submit_time = submit_time
-        self.port = None
 
 
 class TransmissionRecord(NamedTuple):
@@ -135,134 +96,6 @@ class TransmissionRecord(NamedTuple):
     start_time: float
     end_time: float
     fault: str | None  # None, or the faults.* kind that struck
-
-
-_new_message = Message.__new__
-
-
-def _received_message(frame: Frame, timestamp: float, data: bytes, channel, own: bool) -> Message:
-    """A fresh Message per receiver (no sharing of mutable data between nodes).
-
-    Fills the slots directly: a third the cost of Message(...) with keywords, and
-    this runs once per frame per receiver. tests/bus pin it against Message(...).
-    """
-    msg = _new_message(Message)
-    msg.timestamp = timestamp
-    msg.arbitration_id = frame.arbitration_id
-    msg.is_extended_id = frame.is_extended_id
-    msg.is_remote_frame = frame.is_remote_frame
-    msg.is_error_frame = frame.is_error_frame
-    msg.channel = channel
-    msg.dlc = frame.dlc
-    msg.data = bytearray(data)
-    msg.is_fd = frame.is_fd
-    msg.is_rx = not own
-    msg.bitrate_switch = frame.bitrate_switch
-    msg.error_state_indicator = frame.error_state_indicator
-    return msg
-
-
-class Port:
-    """One node's attachment: a transmit FIFO and a receive queue of Messages.
-
-    Subclasses may override `deliver` (the bus server packs frames for its socket
-    there instead of making Messages).
-    """
-
-    def __init__(
-        self,
-        medium: Medium,
-        node: str,
-        *,
-        receive_own_messages: bool = False,
-        receive_error_frames: bool = True,
-        fd: bool = True,
-        rx_limit: int = DEFAULT_RX_LIMIT,
-        tx_limit: int = DEFAULT_TX_LIMIT,
-    ):
-        self.medium = medium
-        self.node = node
-        self.channel = medium.channel
-        self.receive_own_messages = receive_own_messages
-        self.receive_error_frames = receive_error_frames
-        self.fd = fd
-        self.rx_limit = rx_limit
-        self.tx_limit = tx_limit
-        self.tx: deque[Frame] = deque()
-        self.rx: deque[Message] = deque()
-        self.tx_frames = 0
-        self.rx_frames = 0
-        self.rx_dropped = 0
-        self.tx_errors = 0
-        self.attached = True
-        self._exact_keys: frozenset[int] | None = None  # None: no filters, accept all
-        self._masked: tuple[tuple[int, int, bool], ...] = ()
-        self._update_fast_path()
-
-    def set_filters(self, filters) -> None:
-        """python-can filters ([{"can_id", "can_mask", "extended"?}], or None for all),
-        compiled so exact-ID filters cost one set lookup per frame."""
-        if not filters:
-            self._exact_keys, self._masked = None, ()
-            self._update_fast_path()
-            return
-        exact: set[int] = set()
-        masked: list[tuple[int, int, bool]] = []
-        for entry in filters:
-            try:
-                can_id, mask = int(entry["can_id"]), int(entry["can_mask"])
-            except (KeyError, TypeError) as error:
-                raise ValueError(f"a filter needs 'can_id' and 'can_mask' (and optionally 'extended'), got {entry!r}") from error
-            kinds = (entry["extended"],) if "extended" in entry else (False, True)
-            for extended in kinds:
-                width = CAN_EFF_MASK if extended else CAN_SFF_MASK
-                if mask & width == width:
-                    # the mask pins every identifier bit: one exact ID, or none at all
-                    if not can_id & mask & ~width:
-                        exact.add((can_id & width) | (_EXTENDED_KEY if extended else 0))
-                else:
-                    masked.append((can_id, mask, bool(extended)))
-        self._exact_keys, self._masked = frozenset(exact), tuple(masked)
-        self._update_fast_path()
-
-    def _update_fast_path(self) -> None:
-        # most ports take every frame: one flag test instead of the full check
-        self._accepts_everything = self._exact_keys is None and self.fd and self.receive_error_frames
-
-    def accepts(self, frame: Frame) -> bool:
-        if frame.is_error_frame:
-            return self.receive_error_frames  # SocketCAN: the error filter, not the ID filters
-        if frame.is_fd and not self.fd:
-            return False  # a socket without CAN_RAW_FD_FRAMES never sees FD frames
-        exact = self._exact_keys
-        if exact is None or frame.filter_key in exact:
-            return True
-        arbitration_id, extended = frame.arbitration_id, frame.is_extended_id
-        for can_id, mask, filter_extended in self._masked:
-            if filter_extended == extended and not (can_id ^ arbitration_id) & mask:
-                return True
-        return False
-
-    def deliver(self, frame: Frame, timestamp: float, data: bytes, own: bool) -> int:
-        """Queue one received frame; returns 1 if queued, 0 if filtered or dropped."""
-        if not self._accepts_everything and not self.accepts(frame):
-            return 0
-        rx = self.rx
-        if len(rx) >= self.rx_limit:
-            self.rx_dropped += 1
-            return 0
-        rx.append(_received_message(frame, timestamp, data, self.channel, own))
-        self.rx_frames += 1
-        return 1
-
-    def submit(self, msg: Message, t: float) -> None:
-        self.medium.submit(self, msg, t)
-
-    def detach(self) -> None:
-        self.medium.detach(self)
-
-    def statistics(self) -> PortStatistics:
-        return PortStatistics(self.node, self.tx_frames, self.rx_frames, len(self.tx), len(self.rx), self.rx_dropped, self.tx_errors)
 
 
 class Medium:
@@ -293,6 +126,7 @@ class Medium:
         self.load_window = load_window
         self.ports: list[Port] = []
         self._durations: dict[int, float] = {}
+        self._templates: dict[tuple, tuple] = {}  # validated frame shapes: submit skips re-deriving them
         self._error_frame_seconds = error_frame_bits().seconds(self.bitrate, self.bitrate)
         # the frame on the wire, if any
         self._current: Frame | None = None
@@ -302,6 +136,7 @@ class Medium:
         self._bus_free_at = start_time
         self._delayed: list[tuple[float, int, Frame, bytes]] = []  # heap of delayed deliveries
         self._delayed_seq = 0
+        self._last_delayed_delivery = start_time
         self._monitors: list[Callable[[TransmissionRecord], None]] = []
         # statistics, in the cheapest shape to update per frame
         self.frames = 0
@@ -364,7 +199,7 @@ class Medium:
             if not 0 <= arbitration_id <= CAN_ERR_MASK:
                 raise FrameFormatError("arbitration_id", f"error class 0x{arbitration_id:X} exceeds 0x{CAN_ERR_MASK:X}")
             return Frame(
-                _ERROR_PRIORITY, arbitration_id, CAN_ERR_FLAG | arbitration_id, 0, arbitration_id,
+                ERROR_PRIORITY, arbitration_id, CAN_ERR_FLAG | arbitration_id, 0, arbitration_id,
                 False, False, True, False, False, False, data, len(data), self._error_frame_seconds, submit_time,
             )
         if extended:
@@ -399,20 +234,36 @@ class Medium:
                 raise FrameFormatError("data", f"a classic CAN frame carries 0..8 bytes, got {length} (set is_fd=True for more)")
             flags = 0
         return Frame(
-            _priority(arbitration_id, extended, remote),
-            arbitration_id | (_EXTENDED_KEY if extended else 0),
+            priority_of(arbitration_id, extended, remote),
+            arbitration_id | (EXTENDED_KEY if extended else 0),
             can_id, flags, arbitration_id, extended, remote, False, fd, brs, esi, data,
             length, self._duration(length, fd, brs, extended, remote), submit_time,
         )
 
     def submit(self, port: Port, msg: Message, t: float) -> None:
         """Queue `msg` (snapshotted now) in `port`'s transmit FIFO, submitted at time `t`."""
-        data = bytes(msg.data) if msg.data else b""
-        frame = self.make_frame(
+        data = msg.data
+        shape = (
             msg.arbitration_id, msg.is_extended_id, msg.is_remote_frame, msg.is_error_frame,
-            msg.is_fd, msg.bitrate_switch, msg.error_state_indicator, data, msg.dlc, t,
+            msg.is_fd, msg.bitrate_switch, msg.error_state_indicator, len(data), msg.dlc,
         )
+        template = self._templates.get(shape)
+        if template is None:
+            # first frame of this shape: validate it in full, remember the derived fields
+            frame = self.make_frame(*shape[:7], bytes(data), msg.dlc, t)
+            self.remember_shape(shape, frame)
+        else:
+            frame = frame_from_template(template, bytes(data), t)
         self.submit_frame(port, frame)
+
+    def remember_shape(self, shape: tuple, frame: Frame) -> None:
+        """Cache the fields `frame`'s shape determines, for frame_from_template."""
+        if len(self._templates) < _TEMPLATE_LIMIT:
+            self._templates[shape] = template_of(frame)
+
+    def template(self, shape: tuple) -> tuple | None:
+        """The cached template of a shape (any hashable key the caller uses consistently)."""
+        return self._templates.get(shape)
 
     def submit_frame(self, port: Port, frame: Frame) -> None:
         if frame.submit_time < self.now:
@@ -495,11 +346,24 @@ class Medium:
         Returns the number of frames queued at receiving ports."""
         if t < self.now:
             raise ValueError(f"bus {self.channel!r} is at t={self.now!r} s; run_until({t!r}) would go back in time")
+        delivered = self._play(t)
+        self.now = t
+        return delivered
+
+    def run_until_idle(self) -> int:
+        """Play the bus until everything queued has been delivered; the clock stops at
+        the last delivery (the bus server's sim clock: idle time takes no time)."""
+        delivered = self._play(math.inf)
+        self.now = max(self.now, self._bus_free_at, self._last_delayed_delivery)
+        return delivered
+
+    def _play(self, t: float) -> int:
         delivered = 0
         while True:
             if self._delayed and self._delayed[0][0] <= t and (self._current is None or self._delayed[0][0] <= self._current_end):
                 due, _, frame, data = heapq.heappop(self._delayed)
-                delivered += self._deliver(frame, due, data, include_sender=False)
+                self._last_delayed_delivery = due
+                delivered += self._deliver_others(frame, due, data)  # the sender had its echo at end of frame
                 continue
             if self._current is not None:
                 if self._current_end > t:
@@ -513,7 +377,8 @@ class Medium:
             if start > t:
                 break
             self._start(winner, start)
-        self.now = t
+            if self._current_end <= t and not self._delayed:
+                delivered += self._finish()  # the usual case, without another turn of the loop
         return delivered
 
     def _start(self, frame: Frame, start: float) -> None:
@@ -674,7 +539,7 @@ class Medium:
         for key in sorted(self._per_id):
             count, nbytes, _, min_iv, max_iv, max_lat, sum_lat = self._per_id[key]
             per_id.append(
-                IdStatistics(key & CAN_EFF_MASK, bool(key & _EXTENDED_KEY), count, nbytes, min_iv, max_iv, max_lat, sum_lat / count)
+                IdStatistics(key & CAN_EFF_MASK, bool(key & EXTENDED_KEY), count, nbytes, min_iv, max_iv, max_lat, sum_lat / count)
             )
         return BusStatistics(
             channel=self.channel,

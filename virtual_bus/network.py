@@ -79,6 +79,7 @@ class Network:
         self.clock = SimulatedClock(start_time)
         self._defaults = {"bitrate": bitrate, "data_bitrate": data_bitrate, "stuffing": stuffing}
         self._media: dict[str, Medium] = {}
+        self._buses: list = []  # the buses made by bus(), for close()
         faults = dict(faults or {})
         for channel in channels:
             self.add_channel(channel, faults=faults.pop(channel, None))
@@ -134,7 +135,7 @@ class Network:
         (can_filters, fd, rx_limit, tx_limit, ignore_rx_error_frames)."""
         from virtual_bus.interface import HeavyliftBus  # the interface imports this module
 
-        return HeavyliftBus(
+        bus = HeavyliftBus(
             channel,
             network=self,
             node=node,
@@ -142,6 +143,20 @@ class Network:
             reaction_delay=reaction_delay,
             **options,
         )
+        self._buses.append(bus)
+        return bus
+
+    def close(self) -> None:
+        """Shut down every bus made by `bus()` (python-can warns about buses left open)."""
+        for bus in self._buses:
+            bus.shutdown()
+        self._buses.clear()
+
+    def __enter__(self) -> Network:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
 
     def link(self, channel: str, *, node: str, reaction_delay: float, **port_options) -> LocalLink:
         """Attach a port (used by HeavyliftBus; node code uses `bus`)."""

@@ -30,7 +30,15 @@ from collections.abc import Callable
 from virtual_bus import wire
 from virtual_bus.clock import RealTimeClock
 from virtual_bus.faults import FaultInjector
-from virtual_bus.medium import DEFAULT_BITRATE, DEFAULT_DATA_BITRATE, Medium, Port
+from virtual_bus.medium import (
+    DEFAULT_BITRATE,
+    DEFAULT_DATA_BITRATE,
+    Medium,
+    Port,
+    TEMPLATE_IS_REMOTE,
+    TransmitQueueFull,
+    frame_from_template,
+)
 from virtual_bus.socketcan_frame import CANFD_BRS, CANFD_ESI, CANFD_FDF, FrameFormatError, split_can_id
 from virtual_bus.statistics import PortStatistics
 
@@ -228,8 +236,7 @@ class BusServer:
             medium.run_until(max(medium.now, self._real_clock.now()))
             return
         # sim clock: play the bus until everything queued has been carried
-        while (t := medium.next_event_time()) is not None:
-            medium.run_until(t)
+        medium.run_until_idle()
 
     # -- sockets -------------------------------------------------------------------------
 
@@ -303,7 +310,7 @@ class BusServer:
         consumed = 0
         unpack = wire.FRAME_RECORD.unpack_from
         medium = self.medium
-        submit_time = medium.now if self._real_clock is None else max(medium.now, self._real_clock.now())
+        real_clock = self._real_clock
         for kind, offset, length in wire.split_records(inbox):
             consumed = offset + wire.HEADER.size + length
             if kind == wire.FRAME:
@@ -311,10 +318,19 @@ class BusServer:
                 if port is None:
                     raise wire.ProtocolError("FRAME before HELLO")
                 _, _, _, can_id, dlc, flags, res0, res1, data = unpack(inbox, offset)
+                # read per frame: a STATS_REQUEST in the same batch moves the bus on
+                submit_time = medium.now if real_clock is None else max(medium.now, real_clock.now())
                 try:
-                    frame = self._frame_from_wire(can_id, dlc, flags, res0, res1, data, submit_time)
+                    shape = (can_id, dlc, flags, res0, res1)
+                    template = medium.template(shape)
+                    if template is None:  # first of its shape: validate in full
+                        frame = self._frame_from_wire(can_id, dlc, flags, res0, res1, data, submit_time)
+                        medium.remember_shape(shape, frame)
+                    else:
+                        remote = template[TEMPLATE_IS_REMOTE]
+                        frame = frame_from_template(template, b"" if remote else data[:dlc], submit_time)
                     medium.submit_frame(port, frame)
-                except (FrameFormatError, ValueError) as error:
+                except (FrameFormatError, ValueError, TransmitQueueFull) as error:
                     self.protocol_errors += 1
                     connection.outbox += wire.json_record(wire.ERROR, {"message": f"frame rejected: {error}"})
             elif kind == wire.HELLO:
@@ -370,8 +386,9 @@ class BusServer:
         )
 
     def statistics(self) -> dict:
-        if self._real_clock is not None:
-            self.medium.run_until(max(self.medium.now, self._real_clock.now()))
+        # bring the bus up to date first: with the sim clock everything a client sent
+        # before asking has then been carried
+        self._carry()
         return {"bus": self.medium.statistics().to_dict(), "clock": self.clock_name, "protocol_errors": self.protocol_errors}
 
     # -- backpressure --------------------------------------------------------------------

@@ -31,7 +31,7 @@ class PortStatistics:
     tx_frames: int
     rx_frames: int
     tx_pending: int
-    rx_pending: int
+    rx_pending: int  # in process exact; on a served bus frames not yet read by the client (approximate: kernel accounting)
     rx_dropped: int  # receive queue full: counted, never silent
     tx_errors: int  # failed transmissions (error frames) of this node's frames
 

@@ -5,7 +5,7 @@ from can import Message
 
 from dbc.frame_time import error_frame_bits, frame_seconds
 from virtual_bus.faults import CORRUPT, DELAY, DROP, ERROR, FaultInjector, FaultRule, IdSelector, parse_fault
-from virtual_bus.medium import Medium, TransmitQueueFull, _received_message
+from virtual_bus.medium import Medium, TransmitQueueFull
 
 
 def std(ident, data=bytes(8), **kw):
@@ -176,12 +176,9 @@ def test_injected_error_frames_are_delivered_and_take_bus_time():
 def test_error_fault_fails_the_transmission_and_the_sender_retries():
     bus = Medium(faults=FaultInjector([FaultRule(ERROR, IdSelector.of([0x10]), probability=1.0)], seed=1))
     a, b = bus.attach("a"), bus.attach("b")
-    bus.faults.rules = ()  # fail only the first attempt: clear the rules once it has started
-    bus.faults._rules_by_id.clear()
-    bus.faults = FaultInjector([FaultRule(ERROR, IdSelector.of([0x10]))], seed=1)
     bus.submit(a, std(0x10), 0.0)
-    bus.run_until(1e-9)  # first attempt started with the error fault
-    bus.faults = None  # the retry goes through
+    bus.run_until(1e-9)  # the first attempt is on the wire, doomed
+    bus.faults = None  # so that the retry goes through
     drain(bus)
     first_attempt = frame_seconds(8, bitrate=1e6) + error_frame_bits().seconds(1e6, 1e6)
     err, good = received(b)
@@ -213,7 +210,7 @@ def test_drop_faults_are_seeded():
 
 def test_delay_fault_delays_delivery_not_the_bus():
     bus = Medium(faults=FaultInjector([parse_fault("delay:ids=0x100:seconds=0.002")], seed=0))
-    a, b = bus.attach("a"), bus.attach("b")
+    a, b = bus.attach("a", receive_own_messages=True), bus.attach("b")
     bus.submit(a, std(0x100), 0.0)
     bus.submit(a, std(0x101), 0.0)
     drain(bus)
@@ -222,6 +219,7 @@ def test_delay_fault_delays_delivery_not_the_bus():
     assert [m.arbitration_id for m in b.rx] == [0x101, 0x100]
     assert late.timestamp == pytest.approx(frame + 0.002)
     assert bus.faults.counts[DELAY] == 1
+    assert [(m.arbitration_id, m.timestamp) for m in a.rx] == [(0x100, pytest.approx(frame)), (0x101, pytest.approx(2 * frame))]
 
 
 def test_corrupt_fault_flips_the_asked_bits():
@@ -278,20 +276,23 @@ def test_sender_mutating_its_message_after_send_changes_nothing():
     assert got.arbitration_id == 0x10 and got.data[0] == 0
 
 
-def test_fast_message_construction_matches_message_init():
-    bus = Medium()
-    a = bus.attach("a")
-    frame = bus.make_frame(0x123, True, False, False, True, True, True, bytes(12), 12, 0.0)
-    fast = _received_message(frame, 1.25, frame.data, "base", False)
+def test_received_messages_match_message_init_field_by_field():
+    """Port.deliver fills Message slots directly for speed; pin it against Message(...)."""
+    bus = Medium("base")
+    a, b = bus.attach("a"), bus.attach("b")
+    sent = Message(arbitration_id=0x123, is_extended_id=True, is_fd=True, bitrate_switch=True,
+                   error_state_indicator=True, data=bytes(range(12)))
+    bus.submit(a, sent, 0.0)
+    drain(bus)
+    (fast,) = received(b)
     slow = Message(
-        timestamp=1.25, arbitration_id=0x123, is_extended_id=True, is_remote_frame=False, is_error_frame=False,
-        channel="base", dlc=12, data=bytes(12), is_fd=True, is_rx=True, bitrate_switch=True, error_state_indicator=True,
+        timestamp=fast.timestamp, arbitration_id=0x123, is_extended_id=True, is_remote_frame=False, is_error_frame=False,
+        channel="base", dlc=12, data=bytes(range(12)), is_fd=True, is_rx=True, bitrate_switch=True, error_state_indicator=True,
     )
     for slot in Message.__slots__:
         if slot != "__weakref__":
             assert getattr(fast, slot) == getattr(slow, slot), slot
-    assert fast.equals(slow)
-    assert a.rx is not None
+    assert isinstance(fast.data, bytearray)
 
 
 def test_next_event_time_is_none_when_idle_and_not_nan():

@@ -182,29 +182,45 @@ class RepresentativeTask:
                 "tilt_rad": float(np.linalg.norm(_rotation_vector(rotation)))}
 
 
+# Speeds: a minimum-jerk segment of length d and duration T peaks at 1.875 d / T.
+# A heavy-lift deck manipulator moves a 1350 kg payload at 0.05-0.15 m/s (screw
+# actuators, people nearby, a moving deck); the heavy segments peak at 0.14-0.15
+# m/s. The light payload moves faster (peaks 0.20-0.23 m/s) with more rotation.
+# Every waypoint keeps the payload's front face clear of the slot fixture, and
+# the maneuver ends 5 cm before the slot mouth, on its axis: the insertion
+# starts from where an operator would stop to change mode.
+
+
 def heavy_task() -> TaskSpec:
-    """The paper's heavy representative task: swing the 1350 kg payload across the workspace, then insert."""
+    """The paper's heavy representative task: swing the 1350 kg payload across the workspace, then insert.
+
+    Slot (heavy model): mouth at x = 5.65 m, 0.8 m deep, 10 mm clearance; payload 1.2 m long."""
     return TaskSpec(
         name="heavy",
         start_q=(0.30, 0.25, 0.10, -0.25, -0.30, 0.10),
         segments=(
             Segment((4.70, 0.60, 2.10), (0.0, 0.10, 0.15), 8.0),
-            Segment((4.80, -0.40, 1.80), (0.05, -0.05, -0.15), 8.0),
-            Segment((4.85, 0.0, 1.50), (0.0, 0.0, 0.0), 6.0),
+            Segment((4.80, -0.40, 1.80), (0.05, -0.05, -0.15), 13.0),
+            Segment((5.00, 0.0, 1.50), (0.0, 0.0, 0.0), 7.0),
         ),
+        push_force_n=200.0,  # v = (200 - 5) N / 4000 N s/m ~ 5 cm/s: 0.5 m in ~11 s
     )
 
 
 def light_task() -> TaskSpec:
-    """The light representative task: faster, with more reorientation, into the 2 mm slot."""
+    """The light representative task: faster, with more reorientation, into the 2 mm slot.
+
+    Slot (light model): mouth at x = 4.95 m, only 0.4 m deep (so the insertion depth
+    is 0.30 m, not the heavy slot's 0.45), 2 mm clearance; payload 0.5 m long."""
     return TaskSpec(
         name="light",
         start_q=(-0.30, 0.30, 0.20, -0.40, 0.40, -0.20),
         segments=(
-            Segment((4.70, -0.50, 2.20), (0.10, 0.20, -0.25), 5.0),
-            Segment((4.90, 0.45, 1.70), (-0.10, -0.15, 0.25), 5.0),
-            Segment((4.85, 0.0, 1.50), (0.0, 0.0, 0.0), 4.0),
+            Segment((4.35, -0.50, 2.20), (0.10, 0.20, -0.25), 6.0),
+            Segment((4.45, 0.45, 1.70), (-0.10, -0.15, 0.25), 9.0),
+            Segment((4.65, 0.0, 1.50), (0.0, 0.0, 0.0), 5.0),
         ),
+        insertion_depth_m=0.30,
         push_force_n=60.0,
         human=HumanParams(stiffness=3000.0, damping=1500.0, max_force=120.0),
     )
