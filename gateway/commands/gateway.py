@@ -7,14 +7,7 @@ import logging
 import signal
 import threading
 
-from control.controller import Controller, ControllerConfig
-from dbc import load_protocol
-from gateway.buses import close_buses, open_buses
-from gateway.capture import CaptureWriter
 from gateway.config import ConfigError, GatewayConfig, load_config, parse_bus_arguments
-from gateway.cycle import GatewayCycle
-from gateway.daemon import GatewayDaemon
-from virtual_bus.plant.names import model_path
 
 log = logging.getLogger("heavylift.gateway")
 
@@ -43,7 +36,10 @@ def config_dict(config: GatewayConfig) -> dict:
     return dataclasses.asdict(config)
 
 
-def build_controller(config: GatewayConfig) -> Controller:
+def build_controller(config: GatewayConfig):
+    from control.controller import Controller, ControllerConfig
+    from virtual_bus.plant.names import model_path
+
     c = config.controller
     path = c.model or str(model_path(c.payload))
     return Controller(ControllerConfig(mjcf_path=path, payload=c.payload, friction_compensation=c.friction,
@@ -60,6 +56,12 @@ def run(args) -> int:
         print(f"{args.check_config}: ok (payload {config.controller.payload}, buses "
               + ", ".join(f"{k}={v}" for k, v in config.buses.items()) + ")")
         return 0
+    from dbc import load_protocol
+    from gateway.buses import close_buses, open_buses
+    from gateway.capture import CaptureWriter
+    from gateway.cycle import GatewayCycle
+    from gateway.daemon import GatewayDaemon
+
     try:
         config = build_config(args)
         controller = build_controller(config)

@@ -6,13 +6,8 @@ import logging
 import signal
 import threading
 
-from dbc import load_protocol
-from gateway.buses import close_buses, exact_id_filters, open_buses
 from gateway.config import ConfigError, parse_bus_arguments
-from virtual_bus.plant.host import PlantHost
-from virtual_bus.plant.physics import Plant
-from virtual_bus.plant.process import PlantProcess
-from virtual_bus.plant.tasks import TASKS, RepresentativeTask
+from gateway.sim.cases import TASK_NAMES
 
 log = logging.getLogger("heavylift.plant")
 
@@ -23,7 +18,7 @@ def register(subparsers) -> None:
                    help="socketcan:vcan0 for every bus, or base=..., end=..., tool=... (repeat)")
     p.add_argument("--payload", choices=("heavy", "light", "none"), default="heavy")
     p.add_argument("--friction", choices=("paper", "none", "stribeck", "lugre"), default="paper")
-    p.add_argument("--task", choices=tuple(TASKS), default=None, help="an operator performs this task")
+    p.add_argument("--task", choices=TASK_NAMES, default=None, help="an operator performs this task")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--realtime", action="store_true", help="pace to the wall clock and report overruns")
     p.add_argument("--duration", type=float, default=None, metavar="S", help="stop after S simulated seconds")
@@ -33,6 +28,13 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
+    from dbc import load_protocol
+    from gateway.buses import close_buses, exact_id_filters, open_buses
+    from virtual_bus.plant.host import PlantHost
+    from virtual_bus.plant.physics import Plant
+    from virtual_bus.plant.process import PlantProcess
+    from virtual_bus.plant.tasks import TASKS, RepresentativeTask
+
     protocol = load_protocol()
     try:
         specs = parse_bus_arguments(args.bus)

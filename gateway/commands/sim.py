@@ -8,12 +8,7 @@ from pathlib import Path
 
 import dataclasses
 
-from dbc import load_protocol
-from gateway.capture import CaptureWriter
-from gateway.telemetry import SCHEMA, TOPIC, telemetry_values
-from gateway.sim.report import TRACKING_SPEC_M, format_table, plot_tracking, write_summary
-from gateway.sim.runner import BUSES, FRICTION_CASES, SimSetup, Simulation, maneuver_errors
-from virtual_bus.plant.tasks import TASKS, RepresentativeTask
+from gateway.sim.cases import FRICTION_CASES, TASK_NAMES
 
 log = logging.getLogger("heavylift.sim")
 
@@ -24,7 +19,7 @@ def register(subparsers) -> None:
     p.add_argument("--friction", choices=tuple(FRICTION_CASES), default="compensated",
                    help="none: frictionless plant; uncompensated: paper friction, no compensation; "
                         "compensated: paper friction and the full compensation architecture (default)")
-    p.add_argument("--task", choices=tuple(TASKS), default=None,
+    p.add_argument("--task", choices=TASK_NAMES, default=None,
                    help="representative task (default: the payload's own)")
     p.add_argument("--seed", type=int, default=0, help="seeds sensor noise and friction drift (default 0)")
     p.add_argument("--duration", type=float, default=None, metavar="S", help="stop after S simulated seconds")
@@ -47,6 +42,14 @@ def _out_dir(args) -> Path:
 
 
 def run(args) -> int:
+    # heavy imports (MuJoCo, Pinocchio, scipy) only when the command runs: `heavylift --help` stays quick
+    from dbc import load_protocol
+    from gateway.capture import CaptureWriter
+    from gateway.sim.report import TRACKING_SPEC_M, format_table, plot_tracking, write_summary
+    from gateway.sim.runner import BUSES, SimSetup, Simulation, maneuver_errors
+    from gateway.telemetry import SCHEMA, TOPIC, telemetry_values
+    from virtual_bus.plant.tasks import TASKS, RepresentativeTask
+
     task_name = args.task or args.payload
     spec = TASKS[task_name]()
     duration = spec.duration_s if args.duration is None else args.duration

@@ -28,6 +28,7 @@ from gateway.config import Controller as ControllerSection
 from gateway.config import GatewayConfig
 from gateway.cycle import CycleResult, GatewayCycle
 from gateway.daemon import GatewayDaemon
+from gateway.sim.cases import FRICTION_CASES
 from gateway.supervision import ControlMode
 from virtual_bus.network import Network
 from virtual_bus.plant.host import PlantHost
@@ -37,11 +38,6 @@ from virtual_bus.plant.physics import Plant
 BUSES = ("base", "end", "tool")
 PLANT_REACTION_S = 20e-6  # drive and sensor firmware answer SYNC within 20 us
 GATEWAY_COMPUTE_S = 150e-6  # the gateway's per-cycle compute budget, modelled as its reaction delay
-FRICTION_CASES = {  # --friction: (plant friction form, controller compensation)
-    "none": ("none", "none"),
-    "uncompensated": ("paper", "none"),
-    "compensated": ("paper", "compensated"),
-}
 
 
 @dataclass

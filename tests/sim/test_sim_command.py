@@ -45,3 +45,10 @@ def test_capture_is_bit_identical_for_the_same_seed(tmp_path):
                 digest.update(bus.encode() + struct.pack("<dI", msg.timestamp, msg.arbitration_id) + bytes(msg.data))
         digests.append(digest.hexdigest())
     assert digests[0] == digests[1]
+
+
+def test_cli_case_names_match_the_tasks():
+    from gateway.sim.cases import TASK_NAMES
+    from virtual_bus.plant.tasks import TASKS
+
+    assert set(TASK_NAMES) == set(TASKS)
