@@ -17,6 +17,7 @@ need none here because their drives close force loops on the load cells).
 """
 from __future__ import annotations
 
+import dataclasses
 import enum
 from dataclasses import dataclass, field
 from typing import Protocol
@@ -26,9 +27,10 @@ import pinocchio as pin
 
 from .actuators import BaseActuators
 from .admittance import Admittance, AdmittanceParams, contact_wrench, rotate_wrench, shift_wrench
+from .feedforward import AccelerationEstimate
 from .friction.observer import ObserverGains
 from .friction.scheduler import FrictionScheduler, SchedulerConfig
-from .gravity import DEFAULT_ACCEL_CUTOFF_HZ, GravityCompensation
+from .gravity import DEFAULT_ACCEL_CUTOFF_HZ, GravityCompensation, LowPass
 from .pid import JointPid
 from .resolved_rate import ResolvedRate, ResolvedRateParams
 from .rigid_model import PAYLOAD_FRAME, RigidModel, read_fixed_site_pose
@@ -159,6 +161,15 @@ def default_observer_gains() -> tuple[ObserverGains, ...]:
     return tuple(ObserverGains(k=50.0, mu=1.0, v_cutoff=0.005, max_rate=500.0, sign_smoothing=0.002) for _ in range(3))
 
 
+def default_admittance(payload: str) -> AdmittanceParams:
+    """Insertion admittance per payload. The linear damping sets the speed an
+    operator's push gives (v = F / D): ~200 N on the heavy handle and ~60 N on
+    the light one should both insert at 3-5 cm/s (0.35-0.5 m in ~12 s).
+    4000 N s/m for both gave the light payload 1.4 cm/s."""
+    linear = {"heavy": 4000.0}.get(payload, 1500.0)
+    return AdmittanceParams(mass=[200.0] * 3 + [50.0] * 3, damping=[linear] * 3 + [2000.0] * 3)
+
+
 @dataclass(frozen=True)
 class ControllerConfig:
     mjcf_path: str
@@ -166,15 +177,23 @@ class ControllerConfig:
     friction_compensation: str = "compensated"  # or "none"
     qd_max: tuple = (0.1, 0.1, 0.1, 0.3, 0.3, 0.3)  # rad/s (m/s for j3)
     accel_cutoff_hz: float = DEFAULT_ACCEL_CUTOFF_HZ
-    admittance: AdmittanceParams = field(
-        default_factory=lambda: AdmittanceParams(mass=[200.0] * 3 + [50.0] * 3, damping=[4000.0] * 3 + [2000.0] * 3)
-    )
+    admittance: AdmittanceParams | None = None  # default: scheduled by payload, see default_admittance
     observer_gains: tuple = field(default_factory=default_observer_gains)
     scheduler: SchedulerConfig | None = None  # overrides observer_gains if given
     integral_torque_fraction: float = 0.3  # i_limit as a fraction of each joint's torque limit
     clik_gain: float = 5.0
     force_limits: tuple | None = None  # [la_a, la_b, la_j3] N; default from the MJCF custom numerics
     torque_limits: tuple | None = None  # [j4, j5, j6] N*m; default from the MJCF custom numerics
+    # Weight of qd_des in the PID's D term. 0 (pure derivative on measurement) lags a
+    # ramp by 2 zeta / wn (0.45 s at 0.5 Hz: 5-8 cm at maneuver speeds); 1 removes
+    # that lag without changing the feedback loop the bandwidth was designed for.
+    velocity_feedforward: float = 1.0
+    inertial_feedforward: bool = True  # M(q) qdd_des from the rigid model (see feedforward.py)
+    accel_feedforward_cutoff_hz: float = 4.0
+    handle_lever_moment: bool = False  # see Controller._handle_at_payload
+    # Contact-estimate tare, learned while maneuvering (free space by definition of
+    # position mode) and held in insertion; see Controller.step. 0 disables it.
+    contact_tare_cutoff_hz: float = 0.5
 
 
 class Controller:
@@ -193,19 +212,21 @@ class Controller:
         gains, self.design = design_for_payload(
             m.effective_inertia(m.nominal_q), config.payload, i_limit=config.integral_torque_fraction * joint_limits
         )
-        self.pid = JointPid(gains)
+        self.pid = JointPid(dataclasses.replace(gains, velocity_weight=config.velocity_feedforward))
+        self.accel = AccelerationEstimate(m.n, config.accel_feedforward_cutoff_hz)
         self.gravity = GravityCompensation(m, config.accel_cutoff_hz, read_fixed_site_pose(m.path, "imu_site")[1])
         self.rate = ResolvedRate(
             ResolvedRateParams(m.q_lower, m.q_upper, np.array(config.qd_max, dtype=float), clik_gain=config.clik_gain),
             lambda q: m.kinematics(q, PAYLOAD_FRAME),
         )
-        self.admittance = Admittance(config.admittance)
+        self.admittance = Admittance(config.admittance or default_admittance(config.payload))
         if config.friction_compensation == "none":
             self.friction: FrictionCompensator = NoFriction()
         elif config.friction_compensation == "compensated":
             self.friction = DirectDriveFriction(config.scheduler or SchedulerConfig(tuple(config.observer_gains)))
         else:
             raise ValueError(f"friction_compensation must be 'none' or 'compensated', got {config.friction_compensation!r}")
+        self.contact_tare = LowPass(config.contact_tare_cutoff_hz) if config.contact_tare_cutoff_hz > 0 else None
         self.mode = Mode.HOLD
         self._last_now: float | None = None
         self._saturated = np.zeros(6)
@@ -227,6 +248,21 @@ class Controller:
         contact_ft = contact_wrench(rotate_wrench(r_ft, ft_wrench), self.payload_mass, p_pl, p_ft, g_base)
         return shift_wrench(contact_ft, p_ft, p_pl), poses
 
+    def _handle_at_payload(self, handle_wrench, poses):
+        """The operator's handle wrench as a payload command, base frame.
+
+        The handle is an input device: its force means "translate this way", its
+        torque "turn this way". Moving the force's moment to the payload centre
+        (handle_lever_moment) turns every push into a rotation too, because the
+        handle sits off the payload's axis (0.4 m aside, 0.35 m up, 0.7 m behind
+        on the heavy fork): 120 N of push then yaws/pitches the payload by ~0.3
+        rad over an insertion and it jams at the slot mouth."""
+        p_h, r_h = poses["handle_site"]
+        handle = rotate_wrench(r_h, handle_wrench)
+        if self.config.handle_lever_moment:
+            handle = shift_wrench(handle, p_h, poses[PAYLOAD_FRAME][0])
+        return handle
+
     def step(self, now: float, meas: Measurements) -> Commands:
         q = np.asarray(meas.q, dtype=float)
         qd = np.asarray(meas.qd, dtype=float)
@@ -244,12 +280,26 @@ class Controller:
 
         tau_g = self.gravity.step(dt, q, meas.accel)
         g_base = self.gravity.g_base
-        inertia = self.model.effective_inertia(q)
+        mass = self.model.mass_matrix(q)
+        inertia = np.diag(mass).copy()
         contact, poses = self._contact_at_payload(q, np.asarray(meas.ft_wrench, dtype=float), g_base)
+        # The quasi-static contact estimate is off by the payload's weight times the
+        # model's orientation error at the F/T sensor (boom flex, deck tilt filter):
+        # 3 mrad on the heavy payload is ~40 N and ~25 N m, far above the admittance
+        # deadbands, and in insertion mode it steers the payload (0.1 rad of tilt
+        # over an insertion, jammed at the mouth). What the estimate reads in free
+        # space is that error: learn it while maneuvering, subtract it in insertion.
+        if self.contact_tare is not None:
+            if meas.mode == Mode.INSERTION:
+                if self.contact_tare.value is not None:
+                    contact = contact - self.contact_tare.value
+            elif not first:
+                self.contact_tare.step(dt, contact)
 
         if meas.mode != self.mode:  # bumpless: restart integration from the current desired
             self.rate.seed(self.rate.q_des)
             self.admittance.reset()
+            self.accel.reset()
             self.mode = meas.mode
 
         if first or self.mode == Mode.HOLD:
@@ -262,18 +312,25 @@ class Controller:
             else:
                 q_des = self.rate.step_twist(dt, meas.joystick)
         else:  # INSERTION
-            p_h, r_h = poses["handle_site"]
-            p_pl = poses[PAYLOAD_FRAME][0]
-            handle = shift_wrench(rotate_wrench(r_h, meas.handle_wrench), p_h, p_pl)
+            handle = self._handle_at_payload(meas.handle_wrench, poses)
             q_des = self.rate.step_twist(dt, self.admittance.step(dt, handle + contact))
         qd_des = self.rate.qd_des
 
         tau_pid = self.pid.step(dt, q_des, q, qd, qd_des, self._saturated)
+        if self.config.inertial_feedforward and not first:
+            qdd_des = self.accel.step(dt, qd_des)
+            tau_ff = mass @ qdd_des
+            # the observer models each joint as J_ii qdd = applied + friction; the
+            # off-diagonal feed-forward cancels coupling it does not model
+            tau_applied = tau_pid + inertia * qdd_des
+        else:
+            tau_ff = np.zeros(6)
+            tau_applied = tau_pid
         tau_fc = self.friction.torque(
-            now, self.mode == Mode.INSERTION, float(np.linalg.norm(contact[:3])), qd, tau_pid, inertia,
+            now, self.mode == Mode.INSERTION, float(np.linalg.norm(contact[:3])), qd, tau_applied, inertia,
             np.asarray(meas.motor_torques, dtype=float),
         )
-        tau_request = tau_pid + tau_g + tau_fc
+        tau_request = tau_pid + tau_ff + tau_g + tau_fc
         arms = self.actuators.moment_arms(q)
         forces, tau, saturated = self._limit(q, tau_request, arms)
         self._saturated = saturated

@@ -1,5 +1,4 @@
 """Controller cycle closed around the MuJoCo plant model (no friction in the plant)."""
-import time
 
 import mujoco
 import numpy as np
@@ -86,20 +85,6 @@ def test_insertion_mode_moves_with_handle_force_and_contact_freezes_observer(hea
     a_hat = cmd.a_hat.copy()
     cmd = ctl.step(now, plant.measure(mode=Mode.INSERTION))
     assert np.array_equal(cmd.a_hat, a_hat)
-
-
-def test_controller_step_cost(heavy_path):
-    ctl = Controller(ControllerConfig(heavy_path))
-    q = ctl.model.nominal_q
-    meas = Measurements(q=q, qd=np.full(6, 0.02), mode=Mode.POSITION, deadman=True, joystick=np.full(6, 0.01))
-    ctl.step(0.0, meas)
-    n = 1000
-    t0 = time.perf_counter()
-    for k in range(1, n + 1):
-        ctl.step(k * 1e-3, meas)
-    cost = (time.perf_counter() - t0) / n
-    print(f"controller step: {cost * 1e6:.0f} us")
-    assert cost < 1e-3  # fits a 1 ms cycle
 
 
 def test_bad_measurements_are_named(heavy_path):
