@@ -40,7 +40,6 @@ def test_hold_move_hold_tracks_within_spec(heavy_path, friction):
     errors, q_des_prev, jumps = [], None, []
     schedule = [(Mode.HOLD, np.zeros(6), 1000), (Mode.POSITION, np.array([0.0, 0.02, 0.03, 0, 0, 0.0]), 2000),
                 (Mode.HOLD, np.zeros(6), 1000)]
-    t0 = time.perf_counter()
     steps = 0
     for mode, twist, n in schedule:
         for _ in range(n):
@@ -55,8 +54,6 @@ def test_hold_move_hold_tracks_within_spec(heavy_path, friction):
             steps += 1
             if steps > 1:  # step 0: the plant starts with zero actuator force (free fall)
                 assert np.linalg.norm(cmd.contact_wrench[:3]) < 0.05 * 1350 * 9.81  # free space: no contact
-    per_step = (time.perf_counter() - t0) / steps
-    print(f"controller+plant per step: {per_step * 1e6:.0f} us")
     assert max(errors) < 0.025  # 2.5 cm tracking spec while maneuvering
     # settling 1 s after the move: slow here because this bare plant has no drive force
     # loops, so the J1-J3 reflected screw mass (excluded from the tuning inertia) is felt
