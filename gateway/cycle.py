@@ -73,7 +73,11 @@ class GatewayCycle:
         self._nodes = tuple(n for n in protocol.nodes if n not in ("GATEWAY",))
         self._estop_frame = False
         self._estop_relayed = False
+        self._collisions_seen = 0
+        self._collision_cycle: int | None = None
         self._estop_sent_at = 0
+        self._collisions_seen = 0
+        self._collision_cycle: int | None = None
         self._last_phase = Phase.WAIT_NODES
         self._last_commands: Commands | None = None
         self.drop_log: Counter[str] = Counter()
@@ -109,6 +113,8 @@ class GatewayCycle:
             feedback_fresh={d: self._fresh(f"FB_{d}", number, self._stale_cycles) is not None for d in DRIVES},
             estop=estop,
             mode_request=joystick["ModeRequest"] if joystick else MODE_NONE,
+            sensors_fresh={"IMU_ACCEL": self._fresh("IMU_ACCEL", number, self._stale_cycles) is not None},
+            id_collision=self._collision_recent(number),
         )
         if self.stop_requested:
             self.supervisor.force_safe_hold(now)
@@ -164,6 +170,13 @@ class GatewayCycle:
 
     def _alive(self, node: str, number: int) -> bool:
         return self._fresh(f"HB_{node}", number, self._heartbeat_cycles) is not None
+
+    def _collision_recent(self, number: int) -> bool:
+        """An ID collision heard within the last second (the intruder may still be there)."""
+        total = self.store.collisions.total()
+        if total != self._collisions_seen:
+            self._collisions_seen, self._collision_cycle = total, number
+        return self._collision_cycle is not None and number - self._collision_cycle < self.rate_hz
 
     def drive_states(self) -> dict[str, int | None]:
         return {d: self._drive_state(d) for d in DRIVES}

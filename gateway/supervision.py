@@ -8,7 +8,8 @@ management commands to send, and the control mode; it never touches a bus.
     ENABLING  --every drive ENABLED--> RUNNING (mode HOLD: hold position)
     RUNNING   --stale feedback, lost heartbeat, drive fault, e-stop--> SAFE_HOLD
     SAFE_HOLD --hold_before_disable_s--> DISABLED (drives disabled)
-    SAFE_HOLD/DISABLED --faults cleared for recovery_s--> ENABLING
+    SAFE_HOLD/DISABLED --held and faults cleared for recovery_s--> ENABLING
+      (recovery_s doubles, up to 16x, for a fault that returns within stable_s)
       (after an emergency stop only once it is released AND the operator asks
        for a mode again: a ship's crane never restarts by itself after an e-stop)
 """
@@ -50,6 +51,8 @@ class SupervisorInputs:
     feedback_fresh: dict[str, bool]
     estop: bool
     mode_request: int = MODE_NONE
+    sensors_fresh: dict[str, bool] = field(default_factory=dict)  # streams the control law needs (IMU)
+    id_collision: bool = False  # another node sends with the gateway's IDs: drives may obey it
 
 
 @dataclass(frozen=True)
@@ -72,6 +75,11 @@ class Supervisor:
     estop_latched: bool = False
     _since: float = 0.0
     _comms_ok_since: float | None = None
+    stable_s: float = 10.0  # running this long without a fault resets the recovery back-off
+    _held_since: float = 0.0
+    _running_since: float | None = None
+    _backoff: float = 1.0
+    _recoveries: int = 0  # recoveries since the machine last ran stable_s without a fault
     _last_command: dict[str, float] = field(default_factory=dict)
     _operator_asked: bool = False
     shutting_down: bool = False
@@ -94,7 +102,8 @@ class Supervisor:
             self._operator_asked = True
         if self.estop_latched:
             faults = faults | {"estop"}
-        comms_ok = all(inp.nodes_alive.values()) and all(inp.feedback_fresh.values()) and not inp.estop
+        comms_ok = (all(inp.nodes_alive.values()) and all(inp.feedback_fresh.values()) and not inp.estop
+                    and all(inp.sensors_fresh.values()) and not inp.id_collision)
         if not comms_ok:
             self._comms_ok_since = None
         elif self._comms_ok_since is None:
@@ -102,7 +111,7 @@ class Supervisor:
 
         commands: list[tuple[str, int]] = []
         if self.phase is Phase.WAIT_NODES:
-            if all(inp.nodes_alive.values()) and all(inp.feedback_fresh.values()) and not inp.estop:
+            if comms_ok:
                 self._enter(Phase.ENABLING, inp.now, events)
         elif self.phase is Phase.ENABLING:
             if faults - {"drive"}:
@@ -150,11 +159,26 @@ class Supervisor:
             faults.add("drive")
         if inp.estop:
             faults.add("estop")
+        if not all(inp.sensors_fresh.values()):
+            faults.add("stale_sensor")
+        if inp.id_collision:
+            faults.add("id_collision")
         return faults
 
     def _enter(self, phase: Phase, now: float, events: list[str], faults=None) -> None:
         why = f" ({', '.join(sorted(faults))})" if faults else ""
         events.append(f"{self.phase.value} -> {phase.value}{why}")
+        if phase is Phase.SAFE_HOLD:
+            self._held_since = now
+            # a fault that keeps coming back waits longer each time before the next recovery
+            returned = self._recoveries > 0 and self._running_since is not None and now - self._running_since < self.stable_s
+            self._backoff = min(self._backoff * 2, 16.0) if returned else 1.0
+            if not returned:
+                self._recoveries = 0
+        if phase is Phase.ENABLING and self.phase in (Phase.SAFE_HOLD, Phase.DISABLED):
+            self._recoveries += 1
+        if phase is Phase.RUNNING:
+            self._running_since = now
         self.phase = phase
         self._since = now
         self._last_command.clear()
@@ -167,8 +191,11 @@ class Supervisor:
             return False
         if self.estop_latched and not self._operator_asked:
             return False
+        wait = self.recovery_s * self._backoff
+        if inp.now - self._held_since < wait:
+            return False
         # drive faults do not block recovery: the enabling sequence resets them
-        return self._comms_ok_since is not None and inp.now - self._comms_ok_since >= self.recovery_s
+        return self._comms_ok_since is not None and inp.now - self._comms_ok_since >= wait
 
     def _follow_operator(self, request: int, events: list[str]) -> None:
         wanted = {MODE_POSITION: ControlMode.POSITION, MODE_INSERTION: ControlMode.INSERTION,

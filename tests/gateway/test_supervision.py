@@ -1,5 +1,7 @@
 """The supervisor's start-up, fault reaction and recovery, cycle by cycle."""
 
+import pytest
+
 from gateway.supervision import (CMD_DISABLE, CMD_ENABLE, CMD_RESET_FAULT, DRIVE_DISABLED, DRIVE_ENABLED,
                                  DRIVE_TIMEOUT, DRIVES, MODE_INSERTION, MODE_NONE, MODE_POSITION, REQUEST_DISABLE,
                                  REQUEST_HOLD, REQUEST_OPERATE, ControlMode, Phase, Supervisor, SupervisorInputs)
@@ -89,3 +91,29 @@ def test_shutdown_never_recovers():
     assert sup.step(inputs(t + 0.001)).phase is Phase.SAFE_HOLD
     assert sup.step(inputs(t + 0.2)).phase is Phase.DISABLED
     assert sup.step(inputs(t + 5.0, state=DRIVE_DISABLED, mode=MODE_POSITION)).phase is Phase.DISABLED
+
+
+def test_a_fault_that_keeps_returning_waits_longer_each_time():
+    sup = Supervisor(hold_before_disable_s=5.0, recovery_s=0.1)
+    t = run_to_running(sup)
+
+    def cycle_fault(t0):
+        assert sup.step(inputs(t0, fresh=False)).phase is Phase.SAFE_HOLD
+        t1 = t0 + 0.001
+        while sup.step(inputs(t1, state=DRIVE_DISABLED)).phase is not Phase.ENABLING:
+            t1 += 0.001
+        sup.step(inputs(t1 + 0.001))  # drives enabled again: running
+        return t1 - t0
+
+    waits = [cycle_fault(t + 1.0), cycle_fault(t + 2.0), cycle_fault(t + 3.0)]
+    assert waits[0] == pytest.approx(0.1, abs=0.003)
+    assert waits[1] == pytest.approx(0.2, abs=0.003) and waits[2] == pytest.approx(0.4, abs=0.003)
+
+
+def test_stale_sensor_and_id_collision_are_faults():
+    for extra in ({"sensors_fresh": {"IMU_ACCEL": False}}, {"id_collision": True}):
+        sup = Supervisor()
+        t = run_to_running(sup)
+        base = inputs(t + 0.001)
+        out = sup.step(SupervisorInputs(**{**base.__dict__, **extra}))
+        assert out.phase is Phase.SAFE_HOLD and out.faults & {"stale_sensor", "id_collision"}
