@@ -19,6 +19,7 @@ cantools bit for bit; the test suite checks that on random values.
 from __future__ import annotations
 
 import binascii
+import numbers
 import struct
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -247,8 +248,14 @@ def _generate(name: str, length: int, fields: list[_Field], tables: dict) -> tup
         enc.append(f"        v{i} = values[{s.name!r}]")
     enc += ["    except KeyError as missing:",
             f"        raise _EncodeError({name!r}, missing.args[0], {'missing; ' + name + ' needs all of ' + str([s.name for s in signals])!r}) from None",
+            "    except TypeError:",  # not a mapping (a list, None, a string)
+            f"        raise _EncodeError({name!r}, None, f'expected a mapping of signal values, got {{type(values).__name__}}') from None",
             f"    if len(values) != {len(signals)}:",
-            f"        _unknown({name!r}, values, {tuple(s.name for s in signals)!r})"]
+            f"        _unknown({name!r}, values, {tuple(s.name for s in signals)!r})",
+            # a value that is not a real number (a string, None, complex, an array)
+            # fails the comparison or the rounding; the handler names the signal
+            "    try:"]
+    body_start = len(enc)
     for i, s in enumerate(signals):
         tol = abs(s.scale) * 1e-6
         lo, hi = s.minimum - tol, s.maximum + tol
@@ -257,6 +264,10 @@ def _generate(name: str, length: int, fields: list[_Field], tables: dict) -> tup
         enc.append(f"    r{i} = {_to_raw(f'v{i}', s)}")
         enc.append(f"    if not ({s.raw_minimum} <= r{i} <= {s.raw_maximum}):")
         enc.append(f"        _out_of_range({name!r}, {s.name!r}, v{i}, {s.minimum!r}, {s.maximum!r}, {s.unit!r})")
+    enc[body_start:] = ["    " + line for line in enc[body_start:]]
+    enc += ["    except _EncodeError:", "        raise",
+            "    except (TypeError, ValueError, ArithmeticError) as exc:",
+            f"        _not_a_number({name!r}, values, {tuple(s.name for s in signals)!r}, exc)"]
     args, k = [], 0
     for f in fields:
         if f.direct:
@@ -281,14 +292,31 @@ def _generate(name: str, length: int, fields: list[_Field], tables: dict) -> tup
     return "\n".join(dec), "\n".join(enc)
 
 
+def _show(value, limit: int = 200) -> str:
+    """repr for an error message: bounded, and safe for ints past Python's 4300-digit str limit."""
+    try:
+        text = repr(value)
+    except ValueError:
+        return f"<{type(value).__name__} too large to print>"
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
 def _out_of_range(message, signal, value, minimum, maximum, unit):
     unit = f" {unit}" if unit else ""
-    raise EncodeError(message, signal, f"{value!r} is outside the allowed range [{minimum}, {maximum}]{unit}")
+    raise EncodeError(message, signal, f"{_show(value)} is outside the allowed range [{minimum}, {maximum}]{unit}")
+
+
+def _not_a_number(message, values, known, exc):
+    for name in known:
+        v = values[name]
+        if not isinstance(v, numbers.Real):
+            raise EncodeError(message, name, f"expected a number, got {_show(v)} ({type(v).__name__})") from None
+    raise EncodeError(message, None, f"cannot encode {_show(dict(values))}: {type(exc).__name__}: {exc}") from None
 
 
 def _unknown(message, values, known):
-    extra = sorted(set(values) - set(known))
-    raise EncodeError(message, extra[0] if extra else None, f"unknown signal(s) {extra}; {message} has {list(known)}")
+    extra = sorted(set(values) - set(known), key=repr)  # keys need not be strings, nor comparable
+    raise EncodeError(message, extra[0] if extra else None, f"unknown signal(s) {_show(extra)}; {message} has {list(known)}")
 
 
 class MessageCodec:
@@ -324,7 +352,7 @@ class MessageCodec:
         packer = struct.Struct(self.struct_format)
         namespace = {"_unpack": packer.unpack_from, "_pack": packer.pack, "_from_bytes": int.from_bytes,
                      "_EncodeError": EncodeError, "_out_of_range": _out_of_range, "_unknown": _unknown,
-                     "_int_raw": _int_raw}
+                     "_int_raw": _int_raw, "_not_a_number": _not_a_number}
         decode_src, encode_src = _generate(self.name, self.length, fields, namespace)
         exec(compile(decode_src, f"<codec {self.name}.decode>", "exec"), namespace)
         exec(compile(encode_src, f"<codec {self.name}.encode>", "exec"), namespace)
@@ -363,8 +391,12 @@ class MessageCodec:
         """
         if not self.e2e:
             raise EncodeError(self.name, None, "has no Counter/CRC signals; use encode()")
+        if not isinstance(values, Mapping):
+            raise EncodeError(self.name, None, f"expected a mapping of signal values, got {type(values).__name__}")
+        if isinstance(counter, bool) or not isinstance(counter, numbers.Integral):
+            raise EncodeError(self.name, COUNTER_SIGNAL, f"the alive counter must be an integer, got {_show(counter)}")
         full = dict(values)
-        full[COUNTER_SIGNAL] = counter & 0xFF
+        full[COUNTER_SIGNAL] = int(counter) & 0xFF
         full[CRC_SIGNAL] = 0
         data = bytearray(self.encode(full))
         data[-2:] = self.crc(data).to_bytes(2, "little")

@@ -8,6 +8,7 @@ a silently ignored typo.
 
 from __future__ import annotations
 
+import math
 import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field, fields
@@ -26,6 +27,15 @@ class ConfigError(ValueError):
         self.key = key
         where = f"{source}: " if source else ""
         super().__init__(f"{where}{key}: {detail}")
+
+
+def _r(value: Any, limit: int = 200) -> str:
+    """repr for an error message: bounded, and safe for ints past Python's 4300-digit str limit."""
+    try:
+        text = repr(value)
+    except ValueError:
+        return f"<{type(value).__name__} too large to print>"
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 @dataclass(frozen=True)
@@ -89,35 +99,41 @@ def _check_value(key: str, value: Any, default: Any, source: str | None) -> Any:
         expected = float if key.endswith("_hz") else str
     if isinstance(default, tuple):
         if not isinstance(value, list) or len(value) != len(default):
-            raise ConfigError(key, f"expected a list of {len(default)} numbers, got {value!r}", source)
+            raise ConfigError(key, f"expected a list of {len(default)} numbers, got {_r(value)}", source)
         out = []
         for i, v in enumerate(value):
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
-                raise ConfigError(f"{key}[{i}]", f"expected a positive number, got {v!r}", source)
-            out.append(float(v))
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 < v < math.inf:
+                raise ConfigError(f"{key}[{i}]", f"expected a positive number, got {_r(v)}", source)
+            try:
+                out.append(float(v))
+            except OverflowError:  # an integer beyond float range (TOML integers are unbounded here)
+                raise ConfigError(f"{key}[{i}]", f"{_r(v)} is too large", source) from None
         return tuple(out)
     if expected is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ConfigError(key, f"expected a number, got {value!r}", source)
-        value = float(value)
+            raise ConfigError(key, f"expected a number, got {_r(value)}", source)
+        try:
+            value = float(value)
+        except OverflowError:  # an integer beyond float range
+            raise ConfigError(key, f"{_r(value)} is too large", source) from None
     elif expected is int:
         if isinstance(value, bool) or not isinstance(value, int):
-            raise ConfigError(key, f"expected an integer, got {value!r}", source)
+            raise ConfigError(key, f"expected an integer, got {_r(value)}", source)
     elif expected is str:
         if not isinstance(value, str):
-            raise ConfigError(key, f"expected a string, got {value!r}", source)
+            raise ConfigError(key, f"expected a string, got {_r(value)}", source)
     if key in _CHOICES and value not in _CHOICES[key]:
-        raise ConfigError(key, f"expected one of {list(_CHOICES[key])}, got {value!r}", source)
+        raise ConfigError(key, f"expected one of {list(_CHOICES[key])}, got {_r(value)}", source)
     if key in _RANGES:
         lo, hi = _RANGES[key]
         if not lo <= value <= hi:
-            raise ConfigError(key, f"{value!r} is outside [{lo}, {hi}]", source)
+            raise ConfigError(key, f"{_r(value)} is outside [{lo}, {hi}]", source)
     return value
 
 
 def _section(cls, table: Mapping[str, Any], prefix: str, source: str | None):
     if not isinstance(table, Mapping):
-        raise ConfigError(prefix, f"expected a table, got {table!r}", source)
+        raise ConfigError(prefix, f"expected a table, got {_r(table)}", source)
     known = {f.name: f for f in fields(cls)}
     for key in table:
         if key not in known:
@@ -131,11 +147,16 @@ def _section(cls, table: Mapping[str, Any], prefix: str, source: str | None):
 def parse_config(data: Mapping[str, Any], source: str | None = None) -> GatewayConfig:
     """Validate a parsed TOML document into a GatewayConfig."""
     sections = {"buses", "controller", "limits", "supervision", "capture"}
+    if not isinstance(data, Mapping):
+        raise ConfigError("file", f"expected a table of sections, got {type(data).__name__}", source)
     for key in data:
         if key not in sections:
             raise ConfigError(key, f"unknown section; the file takes {sorted(sections)}", source)
     buses = dict(GatewayConfig().buses)
-    for name, spec in data.get("buses", {}).items():
+    bus_table = data.get("buses", {})
+    if not isinstance(bus_table, Mapping):
+        raise ConfigError("buses", f"expected a table of NAME = 'INTERFACE:CHANNEL', got {_r(bus_table)}", source)
+    for name, spec in bus_table.items():
         if name not in LOGICAL_BUSES:
             raise ConfigError(f"buses.{name}", f"unknown bus; the protocol has {list(LOGICAL_BUSES)}", source)
         parse_bus_spec(spec, key=f"buses.{name}", source=source)
@@ -145,7 +166,7 @@ def parse_config(data: Mapping[str, Any], source: str | None = None) -> GatewayC
         raise ConfigError("capture", "expected a table with the single key 'path'", source)
     path = capture.get("path")
     if path is not None and not isinstance(path, str):
-        raise ConfigError("capture.path", f"expected a file path string, got {path!r}", source)
+        raise ConfigError("capture.path", f"expected a file path string, got {_r(path)}", source)
     return GatewayConfig(
         buses=buses,
         controller=_section(Controller, data.get("controller", {}), "controller", source),
@@ -159,23 +180,29 @@ def parse_config(data: Mapping[str, Any], source: str | None = None) -> GatewayC
 def load_config(path: str | Path) -> GatewayConfig:
     path = Path(path)
     try:
-        text = path.read_text()
+        raw = path.read_bytes()
     except OSError as e:
         raise ConfigError("file", f"cannot read {path}: {e.strerror}") from None
     try:
+        text = raw.decode("utf-8")  # TOML is UTF-8, whatever the locale says
+    except UnicodeDecodeError as e:
+        raise ConfigError("file", f"{path} is not valid TOML: not UTF-8 ({e.reason} at byte {e.start})") from None
+    try:
         data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as e:
+    except ValueError as e:  # TOMLDecodeError, or an integer literal past Python's 4300-digit limit
         raise ConfigError("file", f"{path} is not valid TOML: {e}") from None
+    except RecursionError:  # tomllib recurses per nested array / inline table
+        raise ConfigError("file", f"{path} is not valid TOML: arrays or tables nested too deeply") from None
     return parse_config(data, source=str(path))
 
 
 def parse_bus_spec(spec: Any, key: str = "--bus", source: str | None = None) -> tuple[str, str]:
     """'interface:channel' -> (interface, channel), e.g. 'socketcan:vcan0'."""
     if not isinstance(spec, str) or ":" not in spec:
-        raise ConfigError(key, f"expected 'INTERFACE:CHANNEL' (e.g. 'socketcan:can0', 'heavylift:base'), got {spec!r}", source)
+        raise ConfigError(key, f"expected 'INTERFACE:CHANNEL' (e.g. 'socketcan:can0', 'heavylift:base'), got {_r(spec)}", source)
     interface, channel = spec.split(":", 1)
     if not interface or not channel:
-        raise ConfigError(key, f"expected 'INTERFACE:CHANNEL', got {spec!r}", source)
+        raise ConfigError(key, f"expected 'INTERFACE:CHANNEL', got {_r(spec)}", source)
     return interface, channel
 
 
@@ -194,9 +221,9 @@ def parse_bus_arguments(values: list[str] | None) -> dict[str, str]:
     for v in values:
         name, sep, spec = v.partition("=")
         if not sep:
-            raise ConfigError("--bus", f"with several --bus options each must be NAME=INTERFACE:CHANNEL, got {v!r}")
+            raise ConfigError("--bus", f"with several --bus options each must be NAME=INTERFACE:CHANNEL, got {_r(v)}")
         if name not in LOGICAL_BUSES:
-            raise ConfigError("--bus", f"unknown bus {name!r}; the protocol has {list(LOGICAL_BUSES)}")
+            raise ConfigError("--bus", f"unknown bus {_r(name)}; the protocol has {list(LOGICAL_BUSES)}")
         parse_bus_spec(spec)
         out[name] = spec
     return out

@@ -113,6 +113,11 @@ def pack_can_frame(msg: Message) -> bytes:
     can_id = _can_id_of(msg)
     if msg.is_remote_frame and msg.is_error_frame:
         raise FrameFormatError("is_remote_frame", "a frame is either a remote frame or an error frame, not both")
+    if msg.bitrate_switch or msg.error_state_indicator:  # as pack_canfd_frame: refused, not silently dropped
+        raise FrameFormatError(
+            "bitrate_switch" if msg.bitrate_switch else "error_state_indicator",
+            "BRS and ESI exist only in CAN FD frames; set is_fd=True",
+        )
     length = _classic_length(msg)
     return _CAN_FRAME.pack(can_id, length, 0, 0, 0, bytes(msg.data))
 

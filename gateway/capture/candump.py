@@ -41,7 +41,11 @@ _LEN_TO_DLC = {n: i for i, n in enumerate(FD_LENGTHS)}
 
 METADATA_RECORD = "candump"
 
-_LINE = re.compile(r"^\((\d+)\.(\d+)\)( +)(\S+) (\S+?)( [RT])?$")
+# ASCII only: str.isdigit / int() accept other scripts' digits, candump writes none
+_LINE = re.compile(r"^\((\d+)\.(\d+)\)( +)(\S+) (\S+?)( [RT])?$", re.ASCII)
+_HEX = re.compile(r"[0-9A-Fa-f]*", re.ASCII)
+_HEX_DIGIT = re.compile(r"[0-9A-Fa-f]", re.ASCII)
+_MAX_TIMESTAMP_NS = (1 << 64) - 1  # MCAP log_time is a u64
 
 
 class CandumpFormatError(ValueError):
@@ -101,10 +105,24 @@ class LogStyle:
 def _hex_bytes(text: str, where: str) -> bytes:
     if len(text) % 2:
         raise CandumpFormatError(f"{where}: odd number of hex digits in data {text!r}")
-    try:
-        return bytes.fromhex(text)
-    except ValueError:
-        raise CandumpFormatError(f"{where}: data {text!r} is not hex") from None
+    if not _HEX.fullmatch(text):  # bytes.fromhex would skip whitespace
+        raise CandumpFormatError(f"{where}: data {text!r} is not hex")
+    return bytes.fromhex(text)
+
+
+def _hex_digit(text: str, what: str, where: str, frame: str) -> int:
+    """One hex digit (int(x, 16) alone accepts '+', '-', '_', '0x' and non-ASCII digits)."""
+    if not _HEX_DIGIT.fullmatch(text):
+        raise CandumpFormatError(f"{where}: {what} must be one hex digit, got {text!r} in {frame!r}")
+    return int(text, 16)
+
+
+def _raw_dlc(text: str, where: str, frame: str) -> int:
+    """The `_X` raw DLC of an 8-byte frame: one hex digit 9..F (Linux len8_dlc)."""
+    dlc = _hex_digit(text, "a raw DLC after '_'", where, frame)
+    if not 9 <= dlc <= 15:
+        raise CandumpFormatError(f"{where}: a raw DLC '_{text}' must be 9..F, in {frame!r}")
+    return dlc
 
 
 def parse_frame(text: str, where: str = "frame") -> dict:
@@ -117,10 +135,12 @@ def parse_frame(text: str, where: str = "frame") -> dict:
         eight = True
     else:
         raise CandumpFormatError(f"{where}: expected 3 or 8 hex digits then '#', got {text!r}")
-    try:
-        can_id = int(id_text, 16)
-    except ValueError:
-        raise CandumpFormatError(f"{where}: CAN ID {id_text!r} is not hex") from None
+    if not _HEX.fullmatch(id_text):
+        raise CandumpFormatError(f"{where}: CAN ID {id_text!r} is not hex")
+    can_id = int(id_text, 16)
+    if not eight and can_id > 0x7FF:
+        raise CandumpFormatError(f"{where}: standard CAN ID {id_text!r} is above 7FF (11 bits); "
+                                 f"29-bit IDs are written with 8 digits")
     error = eight and bool(can_id & CAN_ERR_FLAG)
     out = {"id": can_id & CAN_EFF_MASK, "extended": eight and not error, "fd": False, "brs": False, "esi": False,
            "error": error, "remote": False, "dlc": 0, "data": b""}
@@ -128,32 +148,36 @@ def parse_frame(text: str, where: str = "frame") -> dict:
         out["remote"] = True
         dlc_text = rest[1:]
         if dlc_text:
-            dlc, _, raw = dlc_text.partition("_")
-            out["dlc"] = int(dlc, 16)
-            if raw:
-                out["dlc"] = int(raw, 16)
+            dlc, sep, raw = dlc_text.partition("_")
+            out["dlc"] = _hex_digit(dlc, "the DLC of a remote frame", where, text)
+            if out["dlc"] > 8:
+                raise CandumpFormatError(f"{where}: a remote frame requests 0..8 bytes, got {dlc!r} in {text!r}")
+            if sep:
+                if out["dlc"] != 8:
+                    raise CandumpFormatError(f"{where}: a raw DLC '_{raw}' is only valid on 8-byte frames")
+                out["dlc"] = _raw_dlc(raw, where, text)
         return out
     if rest[:1] == "#":
         if len(rest) < 2:
             raise CandumpFormatError(f"{where}: CAN FD frame without its flags digit: {text!r}")
-        flags = int(rest[1], 16)
+        flags = _hex_digit(rest[1], "the CAN FD flags", where, text)
         data = _hex_bytes(rest[2:], where)
         if len(data) not in _LEN_TO_DLC:
             raise CandumpFormatError(f"{where}: a CAN FD frame carries one of {FD_LENGTHS} bytes, not {len(data)}")
         out.update(fd=True, brs=bool(flags & CANFD_BRS), esi=bool(flags & CANFD_ESI), data=data,
                    dlc=_LEN_TO_DLC[len(data)], _flags=flags)
         return out
-    data_text, _, raw = rest.partition("_")
+    data_text, sep, raw = rest.partition("_")
     data = _hex_bytes(data_text, where)
     if len(data) > 8:
         raise CandumpFormatError(f"{where}: a classic CAN frame carries at most 8 bytes, got {len(data)}; "
                                  f"CAN FD frames are written <id>##<flags><data>")
     out["data"] = data
     out["dlc"] = len(data)
-    if raw:
+    if sep:
         if len(data) != 8:
             raise CandumpFormatError(f"{where}: a raw DLC '_{raw}' is only valid on 8-byte frames")
-        out["dlc"] = int(raw, 16)
+        out["dlc"] = _raw_dlc(raw, where, text)
     return out
 
 
@@ -172,6 +196,9 @@ def parse_log(lines, style: LogStyle | None = None):
         sec_text, frac_text, gap, device, frame_text, suffix = m.groups()
         if len(frac_text) > 9:
             raise CandumpFormatError(f"{where}: timestamp has more than nanosecond resolution: {frac_text!r}")
+        # bounded before int(): Python refuses > 4300 digits with a bare ValueError
+        if len(sec_text) > 20 or int(sec_text) * 1_000_000_000 + int(frac_text.ljust(9, "0")) > _MAX_TIMESTAMP_NS:
+            raise CandumpFormatError(f"{where}: timestamp {sec_text}.{frac_text} s is beyond 2**64 ns")
         fields = parse_frame(frame_text, where)
         flags = fields.pop("_flags", None)
         if first:

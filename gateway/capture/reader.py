@@ -24,6 +24,34 @@ class NotFinalisedError(ValueError):
     pass
 
 
+class CorruptCaptureError(NotFinalisedError):
+    """A record of the file cannot be read (bad CRC, bad compression, garbled
+    record or payload). A NotFinalisedError, so callers that offer `--recover`
+    for a torn file offer it here too: recovery keeps the intact chunks."""
+
+
+_RECOVER_HINT = "run `heavylift capture --recover` on it to keep the intact chunks"
+
+
+def _checked_fields(f) -> dict:
+    """The raw_frame fields of a payload, type- and range-checked (a garbled
+    record must not come back as a frame with an unchecked ID or length)."""
+    if not isinstance(f, dict):
+        raise ValueError(f"payload is a {type(f).__name__}, not a JSON object")
+    for key in ("extended", "fd", "brs", "esi", "error", "remote"):
+        if not isinstance(f.get(key), bool):
+            raise ValueError(f"{key!r} must be true or false, got {f.get(key)!r}")
+    for key, hi in (("id", 0x1FFFFFFF), ("dlc", 15)):
+        v = f.get(key)
+        if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v <= hi:
+            raise ValueError(f"{key!r} must be an integer in 0..{hi}, got {v!r}")
+    if f.get("direction") not in ("rx", "tx"):
+        raise ValueError(f"'direction' must be 'rx' or 'tx', got {f.get('direction')!r}")
+    if not isinstance(f.get("data"), str) or len(f["data"]) > 88:  # base64 of 64 bytes
+        raise ValueError(f"'data' must be base64 of 0..64 bytes, got {f.get('data')!r:.100}")
+    return f
+
+
 @dataclass(frozen=True)
 class RawRecord:
     bus: str
@@ -32,10 +60,19 @@ class RawRecord:
     payload: bytes  # the JSON of raw_frame
 
     def fields(self) -> dict:
-        return json.loads(self.payload)
+        try:
+            return _checked_fields(json.loads(self.payload))
+        except ValueError as exc:  # JSONDecodeError and UnicodeDecodeError are ValueErrors
+            raise CorruptCaptureError(
+                f"raw frame {self.sequence} on bus {self.bus!r} at {self.log_time} ns is garbled: {exc}") from None
 
     def message(self) -> can.Message:
-        return raw_frame.decode_frame(self.payload, self.log_time, channel=self.bus)
+        fields = self.fields()
+        try:
+            return raw_frame.message_from_fields(fields, self.log_time, channel=self.bus)
+        except (ValueError, IndexError) as exc:  # bad base64; FD dlc with no length
+            raise CorruptCaptureError(
+                f"raw frame {self.sequence} on bus {self.bus!r} at {self.log_time} ns is garbled: {exc}") from None
 
 
 def is_raw_channel(channel: Channel) -> bool:
@@ -49,16 +86,34 @@ class CaptureReader:
         self.path = Path(path)
         self._file = open(self.path, "rb")
         try:
-            self._reader = make_reader(self._file)
+            # chunk CRCs checked: a flipped bit is a clear error, not a garbled frame
+            self._reader = make_reader(self._file, validate_crcs=True)
             self._summary = self._reader.get_summary()
         except McapError as exc:
             self._file.close()
             raise NotFinalisedError(
                 f"{self.path} has no readable MCAP summary ({exc}); it was probably not closed cleanly: "
                 f"run `heavylift capture --recover {self.path}` first") from None
+        except Exception as exc:  # noqa: BLE001 - a garbled summary fails in struct, utf-8, zstd, ...
+            self._file.close()
+            raise CorruptCaptureError(
+                f"{self.path} has a corrupt MCAP summary ({type(exc).__name__}: {exc}); {_RECOVER_HINT}") from None
         if self._summary is None:
             self._file.close()
             raise NotFinalisedError(f"{self.path} has no summary section; run `heavylift capture --recover` on it")
+        if any(topics.BUS_KEY not in c.metadata for c in self.raw_channels.values()):
+            self._file.close()
+            raise CorruptCaptureError(f"{self.path}: a raw channel has no {topics.BUS_KEY!r} metadata; {_RECOVER_HINT}")
+
+    def _guard(self, what: str, records):
+        """Re-raise any failure while reading records as a CorruptCaptureError naming the file."""
+        try:
+            yield from records
+        except CorruptCaptureError:
+            raise
+        except Exception as exc:  # noqa: BLE001 - McapError, struct.error, ZstdError, lz4 RuntimeError, ...
+            raise CorruptCaptureError(
+                f"{self.path}: cannot read its {what} ({type(exc).__name__}: {exc}); {_RECOVER_HINT}") from None
 
     def close(self) -> None:
         self._file.close()
@@ -87,13 +142,13 @@ class CaptureReader:
         return {c.topic: counts.get(i, 0) for i, c in self._summary.channels.items()}
 
     def metadata(self) -> dict[str, dict[str, str]]:
-        return {m.name: dict(m.metadata) for m in self._reader.iter_metadata()}
+        return {m.name: dict(m.metadata) for m in self._guard("metadata", self._reader.iter_metadata())}
 
     def attachments(self) -> dict[str, bytes]:
-        return {a.name: a.data for a in self._reader.iter_attachments()}
+        return {a.name: a.data for a in self._guard("attachments", self._reader.iter_attachments())}
 
     def iter_messages(self, topics_=None, *, log_time_order: bool = True) -> Iterator[tuple[Schema, Channel, Message]]:
-        return self._reader.iter_messages(topics=topics_, log_time_order=log_time_order)
+        return self._guard("messages", self._reader.iter_messages(topics=topics_, log_time_order=log_time_order))
 
     def iter_raw(self, buses=None, *, log_time_order: bool = True) -> Iterator[RawRecord]:
         """Raw frames of all (or the named) buses; `log_time_order=False` keeps file
@@ -104,7 +159,7 @@ class CaptureReader:
         if not wanted:
             return
         topic_names = [raw[i].topic for i in wanted]
-        for _schema, channel, message in self._reader.iter_messages(topics=topic_names, log_time_order=log_time_order):
+        for _schema, channel, message in self.iter_messages(topic_names, log_time_order=log_time_order):
             bus = wanted.get(channel.id)
             if bus is not None:
                 yield RawRecord(bus, message.log_time, message.sequence, message.data)
