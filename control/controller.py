@@ -28,6 +28,7 @@ import pinocchio as pin
 from .actuators import BaseActuators
 from .admittance import Admittance, AdmittanceParams, contact_wrench, rotate_wrench, shift_wrench
 from .feedforward import AccelerationEstimate
+from .friction.models import DirectDriveFrictionParams
 from .friction.observer import ObserverGains
 from .friction.scheduler import FrictionScheduler, SchedulerConfig
 from .gravity import DEFAULT_ACCEL_CUTOFF_HZ, GravityCompensation, LowPass
@@ -37,6 +38,18 @@ from .rigid_model import PAYLOAD_FRAME, RigidModel, read_fixed_site_pose
 from .tuning import LoopDesign, design_for_payload
 
 END_JOINTS = slice(3, 6)  # J4-J6, the direct drives
+
+
+def _body_diag_inertia(mjcf_path, body: str) -> np.ndarray:
+    """diaginertia of a body's <inertial> in the MJCF (zeros if absent)."""
+    import xml.etree.ElementTree as ET
+
+    for el in ET.parse(mjcf_path).getroot().iter("body"):
+        if el.get("name") == body:
+            inertial = el.find("inertial")
+            if inertial is not None and inertial.get("diaginertia"):
+                return np.array([float(v) for v in inertial.get("diaginertia").split()])
+    return np.zeros(3)
 
 
 class Mode(enum.Enum):
@@ -99,7 +112,8 @@ class Commands:
 class FrictionCompensator(Protocol):
     """Per-joint friction torque term added to PID + gravity."""
 
-    def torque(self, now, insertion_mode, contact_force, qd, tau_pid, inertia, motor_torques) -> np.ndarray: ...
+    def torque(self, now, insertion_mode, contact_force, qd, tau_applied, inertia, motor_torques,
+               v_ref, tau_other) -> np.ndarray: ...
 
     @property
     def a_hat(self) -> np.ndarray: ...
@@ -109,7 +123,7 @@ class FrictionCompensator(Protocol):
 
 
 class NoFriction:
-    def torque(self, now, insertion_mode, contact_force, qd, tau_pid, inertia, motor_torques):
+    def torque(self, now, insertion_mode, contact_force, qd, tau_applied, inertia, motor_torques, v_ref, tau_other):
         return np.zeros(6)
 
     @property
@@ -133,10 +147,13 @@ class DirectDriveFriction:
         self.scheduler = FrictionScheduler(config)
         self.refit_inline = refit_inline
 
-    def torque(self, now, insertion_mode, contact_force, qd, tau_pid, inertia, motor_torques):
+    def torque(self, now, insertion_mode, contact_force, qd, tau_applied, inertia, motor_torques, v_ref, tau_other):
+        """tau_applied: j4..j6 torque actually applied apart from friction (3);
+        qd, inertia, v_ref, tau_other (this command's torque before friction compensation): j1..j6."""
         out = np.zeros(6)
         out[END_JOINTS] = self.scheduler.step(
-            now, insertion_mode, contact_force, qd[END_JOINTS], tau_pid[END_JOINTS], inertia[END_JOINTS], motor_torques
+            now, insertion_mode, contact_force, qd[END_JOINTS], tau_applied, inertia[END_JOINTS], motor_torques,
+            v_ref[END_JOINTS], tau_other[END_JOINTS],
         )
         if self.refit_inline and self.scheduler.refit_due(now):
             self.scheduler.refit(now)
@@ -157,8 +174,24 @@ class DirectDriveFriction:
 
 def default_observer_gains() -> tuple[ObserverGains, ...]:
     # mu = 1: constant adaptation rate k (time constant 1/k = 20 ms), no singular
-    # power near rest; cut-off 5 mrad/s (half the fit's 0.01 rad/s threshold).
-    return tuple(ObserverGains(k=50.0, mu=1.0, v_cutoff=0.005, max_rate=500.0, sign_smoothing=0.002) for _ in range(3))
+    # power near rest. Cut-off 20 mrad/s (the fit's transient speed): below it the
+    # plant's Coulomb part is partly *sticking* (the friction force is whatever
+    # holds the joint, below the level), and an observer adapting there learns a
+    # level far too low at every stop (light J6: 380 -> 190 N m, then stuck).
+    return tuple(ObserverGains(k=50.0, mu=1.0, v_cutoff=0.02, max_rate=500.0, sign_smoothing=0.002) for _ in range(3))
+
+
+def default_friction_prior() -> tuple[DirectDriveFrictionParams, ...]:
+    """Nominal eq. (2) models of J4-J6, the compensation's model-based term at start-up.
+
+    J5 and J6 carry the same 8 kN m motor as the paper's joint 6: its *identified*
+    Table I row (a previous run's fit). J4's 20 kN m motor: the same row with the
+    level scaled by the torque rating (x 2.5, a4 / 2.5 keeps the load curve's shape
+    over the torque range). The observer refines the level online and the refits
+    replace the whole model in insertion mode."""
+    j6 = DirectDriveFrictionParams(a1=10.19, a2=352.29, a3=0.182, a4=-1.3e-6)
+    j4 = DirectDriveFrictionParams(a1=j6.a1, a2=2.5 * j6.a2, a3=j6.a3, a4=j6.a4 / 2.5)
+    return (j4, j6, j6)
 
 
 def default_admittance(payload: str) -> AdmittanceParams:
@@ -179,7 +212,9 @@ class ControllerConfig:
     accel_cutoff_hz: float = DEFAULT_ACCEL_CUTOFF_HZ
     admittance: AdmittanceParams | None = None  # default: scheduled by payload, see default_admittance
     observer_gains: tuple = field(default_factory=default_observer_gains)
-    scheduler: SchedulerConfig | None = None  # overrides observer_gains if given
+    scheduler: SchedulerConfig | None = None  # overrides observer_gains and friction_prior if given
+    # nominal friction model per end joint (None: the paper's observer from a_hat = 0, a1 = 0)
+    friction_prior: tuple | None = field(default_factory=default_friction_prior)
     integral_torque_fraction: float = 0.3  # i_limit as a fraction of each joint's torque limit
     clik_gain: float = 5.0
     force_limits: tuple | None = None  # [la_a, la_b, la_j3] N; default from the MJCF custom numerics
@@ -194,6 +229,14 @@ class ControllerConfig:
     # Contact-estimate tare, learned while maneuvering (free space by definition of
     # position mode) and held in insertion; see Controller.step. 0 disables it.
     contact_tare_cutoff_hz: float = 0.5
+    # Subtract the payload's own inertial wrench (m a, I alpha from the rigid model and
+    # the filtered derivative of the measured joint rates) from the contact estimate.
+    # Without it the F/T sensor reads -m a as contact: the admittance (virtual mass
+    # 200 kg) then sees the 1350 kg payload's inertia with the position loop's lag
+    # in the feedback path, and in insertion the heavy payload's motion excites itself
+    # (Fz ~ 3.5 kN, Ty ~ 10 kN m with no contact at all). 0 disables it.
+    payload_accel_cutoff_hz: float = 0.0  # off: see the report (loop goes unstable in insertion on the heavy payload)
+    payload_accel_source: str = "measured"  # or "desired" (last cycle's filtered qdd_des)
 
 
 class Controller:
@@ -223,13 +266,21 @@ class Controller:
         if config.friction_compensation == "none":
             self.friction: FrictionCompensator = NoFriction()
         elif config.friction_compensation == "compensated":
-            self.friction = DirectDriveFriction(config.scheduler or SchedulerConfig(tuple(config.observer_gains)))
+            self.friction = DirectDriveFriction(config.scheduler or SchedulerConfig(
+                tuple(config.observer_gains), prior=config.friction_prior))
         else:
             raise ValueError(f"friction_compensation must be 'none' or 'compensated', got {config.friction_compensation!r}")
+        self.payload_inertia = _body_diag_inertia(m.path, "payload")
+        self.joint_accel = (AccelerationEstimate(m.n, config.payload_accel_cutoff_hz)
+                            if config.payload_accel_cutoff_hz > 0 else None)
         self.contact_tare = LowPass(config.contact_tare_cutoff_hz) if config.contact_tare_cutoff_hz > 0 else None
         self.mode = Mode.HOLD
         self._last_now: float | None = None
         self._saturated = np.zeros(6)
+        # j4..j6 torque the last command spent on gravity and inertial coupling (see step)
+        self._non_friction_prev: np.ndarray | None = None
+        g = self.pid.gains
+        self._ref_gain = np.divide(g.kp, g.kd, out=np.zeros_like(g.kp), where=g.kd > 0)
 
     def set_friction_compensator(self, compensator: FrictionCompensator) -> None:
         self.friction = compensator
@@ -247,6 +298,13 @@ class Controller:
         p_pl, _ = poses[PAYLOAD_FRAME]
         contact_ft = contact_wrench(rotate_wrench(r_ft, ft_wrench), self.payload_mass, p_pl, p_ft, g_base)
         return shift_wrench(contact_ft, p_ft, p_pl), poses
+
+    def _payload_inertial_wrench(self, q, qdd, rotation):
+        """(m a, I alpha) of the payload about its centre (payload_site), base frame,
+        from J(q) qdd (the J-dot qd term is negligible at maneuver speeds)."""
+        acc = self.model.frame_jacobian(q, PAYLOAD_FRAME) @ qdd
+        inertia_world = (rotation * self.payload_inertia) @ rotation.T
+        return np.concatenate([self.payload_mass * acc[:3], inertia_world @ acc[3:]])
 
     def _handle_at_payload(self, handle_wrench, poses):
         """The operator's handle wrench as a payload command, base frame.
@@ -283,6 +341,10 @@ class Controller:
         mass = self.model.mass_matrix(q)
         inertia = np.diag(mass).copy()
         contact, poses = self._contact_at_payload(q, np.asarray(meas.ft_wrench, dtype=float), g_base)
+        if self.joint_accel is not None:
+            qdd = self.joint_accel.step(dt, qd) if self.config.payload_accel_source == "measured" else self.accel.qdd
+            if not first:
+                contact = contact + self._payload_inertial_wrench(q, qdd, poses[PAYLOAD_FRAME][1])
         # The quasi-static contact estimate is off by the payload's weight times the
         # model's orientation error at the F/T sensor (boom flex, deck tilt filter):
         # 3 mrad on the heavy payload is ~40 N and ~25 N m, far above the admittance
@@ -320,15 +382,27 @@ class Controller:
         if self.config.inertial_feedforward and not first:
             qdd_des = self.accel.step(dt, qd_des)
             tau_ff = mass @ qdd_des
-            # the observer models each joint as J_ii qdd = applied + friction; the
-            # off-diagonal feed-forward cancels coupling it does not model
-            tau_applied = tau_pid + inertia * qdd_des
         else:
+            qdd_des = np.zeros(6)
             tau_ff = np.zeros(6)
-            tau_applied = tau_pid
+        # Observer input: the torque the motors actually applied (measured, i.e. after
+        # the current-loop lag and any clipping) minus what the previous command
+        # spent on gravity and on cancelling the other joints' inertial coupling
+        # (the off-diagonal M_ij qdd_j); what remains drives J_ii qdd against
+        # friction. The command itself is not what was applied (1-2 ms lag, and
+        # in saturation an observer fed the command reads the clipped torque as
+        # friction and runs away).
+        motor = np.asarray(meas.motor_torques, dtype=float)
+        non_friction = tau_g[END_JOINTS] + tau_ff[END_JOINTS] - inertia[END_JOINTS] * qdd_des[END_JOINTS]
+        prev = self._non_friction_prev if self._non_friction_prev is not None else non_friction
+        tau_applied = motor - prev
+        self._non_friction_prev = non_friction
+        # direction the joint is meant to move: the compensation breaks it away
+        # from rest (sgn(qd) = 0 there) toward where the PID wants it
+        v_ref = qd_des + self._ref_gain * (q_des - q)
         tau_fc = self.friction.torque(
             now, self.mode == Mode.INSERTION, float(np.linalg.norm(contact[:3])), qd, tau_applied, inertia,
-            np.asarray(meas.motor_torques, dtype=float),
+            motor, v_ref, tau_pid + tau_ff + tau_g,
         )
         tau_request = tau_pid + tau_ff + tau_g + tau_fc
         arms = self.actuators.moment_arms(q)

@@ -31,6 +31,8 @@ class FrictionFeedforward:
         self.params = params
         self.smoothing_speed = smoothing_speed
 
+    def magnitude(self, qd, tau_motor):
+        return np.maximum(direct_drive_friction_magnitude(self.params, qd, tau_motor), 0.0)
+
     def torque(self, qd, tau_motor):
-        magnitude = np.maximum(direct_drive_friction_magnitude(self.params, qd, tau_motor), 0.0)
-        return magnitude * smooth_sign(qd, self.smoothing_speed)
+        return self.magnitude(qd, tau_motor) * smooth_sign(qd, self.smoothing_speed)

@@ -159,3 +159,87 @@ class FrictionObserver:
         self._last_qd = qd
         self._last_tau_pid = tau_pid
         return self.compensation(qd)
+
+
+class LevelObserver:
+    """Friedland-Park observer (mu = 1) with the known velocity factor of eq. (2).
+
+    The paper's observer estimates one constant magnitude a. The direct drives'
+    friction is (1 + a1|qd|) L(tau_m): with a1 = 10 s/rad its magnitude doubles
+    between rest and 0.1 rad/s, so a constant-a estimate lags every speed change
+    by 1/k and, used as compensation, cancels the (large) viscous part only with
+    that lag, which acts like extra inertia (a1 L / k ~ 70 kg m^2 on the light J6,
+    six times its own). Here the regressor w(qd) = 1 + a1|qd| is known (prior a1)
+    and the observer estimates the slowly varying level L only:
+
+        J qdd = u - L w(qd) sgn(qd)            u: torque actually applied (net of
+                                                gravity and inertial coupling)
+        L_hat = z - J k |qd|
+        z_dot = k (u sgn(qd) - w(qd) L_hat)   =>  dL_hat/dt = k w (L - L_hat)
+
+    With a1 = 0 this is exactly the paper's equations (4)-(8) with mu = 1. The
+    update uses the torque *actually applied* (the drive's measured motor torque),
+    not the controller's command: the command differs by the current-loop lag
+    and, in saturation, by the clipped part, and an observer fed the command
+    reads an unapplied torque as friction and runs away. ``a_hat`` reports the
+    total magnitude L_hat w(qd), the quantity the paper's observer estimates
+    (and the fit pipeline fits eq. (2) to). Adaptation stops below v_cutoff
+    and while frozen (contact), like FrictionObserver.
+    """
+
+    def __init__(self, gains: ObserverGains, velocity_factor: float = 0.0, level0: float = 0.0,
+                 lower: float = 0.0):
+        if gains.mu != 1.0:
+            raise ValueError(f"LevelObserver implements mu = 1 only, got mu={gains.mu}")
+        if not velocity_factor >= 0:
+            raise ValueError(f"velocity_factor (a1) must be >= 0 s/rad, got {velocity_factor}")
+        self.gains = gains
+        self.a1 = float(velocity_factor)
+        self.lower = float(lower)  # < 0 when the level is a correction to a prior model
+        self._level = float(level0)
+        self._last_time: float | None = None
+        self._last_qd = 0.0
+        self._last_u = 0.0
+        self.skipped_updates = 0
+
+    @property
+    def level(self) -> float:
+        return self._level
+
+    def factor(self, qd: float) -> float:
+        return 1.0 + self.a1 * abs(qd)
+
+    @property
+    def a_hat(self) -> float:
+        """Estimated total friction magnitude at the last velocity [N*m]."""
+        return self._level * self.factor(self._last_qd)
+
+    def set_level(self, level: float) -> None:
+        self._level = min(max(float(level), self.lower), self.gains.a_max)
+
+    def step(self, now: float, qd: float, u: float, inertia: float, adapt: bool = True) -> float:
+        """Advance to ``now``; u: torque applied to the joint (excluding friction),
+        measured this cycle. Returns the level estimate."""
+        qd, u, inertia = float(qd), float(u), float(inertia)
+        if not inertia > 0:
+            raise ValueError(f"effective inertia must be > 0, got {inertia}")
+        if self._last_time is not None:
+            dt = now - self._last_time
+            if not dt > 0:
+                raise ValueError(f"observer time must increase: now={now}, previous={self._last_time}")
+            g = self.gains
+            prev_speed = abs(self._last_qd)
+            if adapt and prev_speed >= g.v_cutoff:
+                rate = min(g.k, g.max_rate)
+                w = self.factor(prev_speed)
+                if rate * w * dt > 1.0:
+                    self.skipped_updates += 1
+                else:
+                    sign = (self._last_qd > 0.0) - (self._last_qd < 0.0)
+                    level = (self._level + dt * rate * (self._last_u * sign - w * self._level)
+                             - inertia * (g.phi(abs(qd)) - g.phi(prev_speed)))
+                    self._level = min(max(level, self.lower), g.a_max)
+        self._last_time = now
+        self._last_qd = qd
+        self._last_u = u
+        return self._level

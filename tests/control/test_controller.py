@@ -25,7 +25,7 @@ class Plant:
         return Measurements(
             q=d.qpos[self.qa].copy(), qd=d.qvel[self.va].copy(),
             ft_wrench=np.concatenate([d.sensor("ft_force").data, d.sensor("ft_torque").data]),
-            accel=d.sensor("imu_acc").data.copy(), **kw)
+            accel=d.sensor("imu_acc").data.copy(), motor_torques=d.ctrl[self.act[3:]].copy(), **kw)
 
     def apply(self, cmd: Commands):
         self.d.ctrl[self.act] = np.concatenate([cmd.actuator_forces, cmd.motor_torques])
@@ -34,7 +34,10 @@ class Plant:
 
 @pytest.mark.parametrize("friction", ["compensated", "none"])
 def test_hold_move_hold_tracks_within_spec(heavy_path, friction):
-    ctl = Controller(ControllerConfig(heavy_path, payload="heavy", friction_compensation=friction))
+    # this bare plant has no friction: a friction prior (a model of the real drives)
+    # would describe another machine, so the observer starts from 0 as in the paper
+    ctl = Controller(ControllerConfig(heavy_path, payload="heavy", friction_compensation=friction,
+                                      friction_prior=None))
     plant = Plant(heavy_path, ctl.model.nominal_q)
     now, dt = 0.0, 1e-3
     errors, q_des_prev, jumps = [], None, []
@@ -65,7 +68,7 @@ def test_hold_move_hold_tracks_within_spec(heavy_path, friction):
 
 
 def test_insertion_mode_moves_with_handle_force_and_contact_freezes_observer(heavy_path):
-    ctl = Controller(ControllerConfig(heavy_path, payload="heavy"))
+    ctl = Controller(ControllerConfig(heavy_path, payload="heavy", friction_prior=None))  # frictionless plant
     plant = Plant(heavy_path, ctl.model.nominal_q)
     now = 0.0
     for _ in range(500):
