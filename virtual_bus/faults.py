@@ -11,9 +11,30 @@ Kinds of fault, as seen by the receivers:
 - corrupt: `bits` random bits of the data are flipped in what the receivers get
            (a corruption the CRC missed; the bus itself saw a valid frame).
 - error:   the transmission fails: an error frame follows and the sender retries
-           the frame (CAN's automatic retransmission). This is the medium's
-           "transmission failed" path that error confinement (error counters,
-           bus-off) builds on; see `Medium._fail_transmission`.
+           the frame (CAN's automatic retransmission). Counted as an error the
+           transmitter detected: TEC += 8, every receiver REC += 1 (see
+           error_confinement.py); repeated, the sender goes error-passive, bus-off.
+- biterror: the same, reported as a bit error on the sender's transmission
+           (CAN_ERR_PROT_BIT | CAN_ERR_PROT_TX for the sender). With `node=` only
+           that port's frames, with `ids=` only those IDs: "bit errors on the
+           frames 0x195,0x715 from the plant port".
+
+Node and bus faults (time windows; `p` must be 1):
+
+- stuck:   the bus is stuck dominant from `start` to `end`: nothing is
+           transmitted; every 8 bit times each controller with a frame to send
+           gets TEC += 8 and each other one REC += 8: senders go bus-off,
+           listeners error-passive.
+- unplug:  `node`'s port is disconnected: it receives nothing, its frames reach
+           nobody and are not acknowledged (ACK errors, TEC += 8 per attempt
+           until error-passive, where the ISO exception stops it: it stays
+           error-passive, never bus-off). Others' traffic is unaffected.
+- babble:  a babbling node `node` (default "babbler", a port of its own) sends
+           the one ID in `ids` (default 0x001) back to back: lower-priority
+           traffic waits (its arbitration latency grows) or starves.
+
+Every rule takes `start=` and `end=` (bus time, seconds; default: always):
+outside its window a rule draws no random number and does nothing.
 
 Command-line spec (`heavylift bus serve --fault SPEC`), e.g.
 
@@ -21,10 +42,16 @@ Command-line spec (`heavylift bus serve --fault SPEC`), e.g.
     delay:ids=0x201,0x202:seconds=0.002
     corrupt:p=0.01:bits=2
     error:ids=0x100:p=0.05
+    biterror:node=gateway:start=1.5:end=1.6
+    biterror:node=plant:ids=0x195,0x715
+    stuck:start=2.0:end=2.01
+    unplug:node=gateway:start=1.0:end=1.5
+    babble:ids=0x001:start=1.0:end=1.2
 """
 
 from __future__ import annotations
 
+import math
 import random
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -33,8 +60,16 @@ DROP = "drop"
 DELAY = "delay"
 CORRUPT = "corrupt"
 ERROR = "error"
-FAULT_KINDS = (DROP, DELAY, CORRUPT, ERROR)
-_SPEC_KEYS = ("ids", "p", "seconds", "bits")
+BIT_ERROR = "biterror"
+STUCK = "stuck"
+UNPLUG = "unplug"
+BABBLE = "babble"
+FAULT_KINDS = (DROP, DELAY, CORRUPT, ERROR, BIT_ERROR, STUCK, UNPLUG, BABBLE)
+TRANSMISSION_KINDS = frozenset((DROP, DELAY, CORRUPT, ERROR, BIT_ERROR))  # decided per transmission
+WINDOW_KINDS = frozenset((STUCK, UNPLUG, BABBLE))  # act on the bus or a node over a time window
+FAILING_KINDS = frozenset((ERROR, BIT_ERROR))  # the transmission fails (error frame, retry)
+DEFAULT_BABBLE_ID = 0x001
+_SPEC_KEYS = ("ids", "p", "seconds", "bits", "node", "start", "end")
 
 
 @dataclass(frozen=True)
@@ -96,10 +131,31 @@ class FaultRule:
     probability: float = 1.0
     seconds: float = 0.0  # delay only
     bits: int = 1  # corrupt only
+    node: str | None = None  # the sending port's node (None: any); unplug and babble: the node
+    start: float = -math.inf  # bus time the rule starts to act
+    end: float = math.inf  # bus time it stops (exclusive)
 
     def __post_init__(self) -> None:
         if self.kind not in FAULT_KINDS:
             raise ValueError(f"unknown fault kind {self.kind!r}; valid kinds: {', '.join(FAULT_KINDS)}")
+        if not self.start < self.end:
+            raise ValueError(f"a fault window needs start < end, got start={self.start!r}, end={self.end!r}")
+        if self.kind in WINDOW_KINDS:
+            if self.probability != 1.0:
+                raise ValueError(f"a {self.kind} fault acts over its window; p must be 1, got {self.probability!r}")
+            if self.kind == UNPLUG and not self.node:
+                raise ValueError("an unplug fault needs node=NAME (the port to disconnect)")
+            if self.kind == BABBLE and not (self.ids.matches_all or (len(self.ids.ids) == 1 and not self.ids.ranges)):
+                raise ValueError(f"a babble fault sends one ID: ids=0x001, got {self.ids!r}")
+            if self.kind == STUCK and (self.node or not self.ids.matches_all):
+                raise ValueError("a stuck fault acts on the whole bus; it takes no node= or ids=")
+
+    def active(self, t: float) -> bool:
+        return self.start <= t < self.end
+
+    @property
+    def babble_id(self) -> int:
+        return next(iter(self.ids.ids)) if self.ids.ids else DEFAULT_BABBLE_ID
         if not 0.0 <= self.probability <= 1.0:
             raise ValueError(f"fault probability must be in [0, 1], got {self.probability!r}")
         if self.kind == DELAY and self.seconds <= 0:
@@ -124,6 +180,9 @@ def parse_fault(spec: str) -> FaultRule:
             probability=float(values.get("p", 1.0)),
             seconds=float(values.get("seconds", 0.0)),
             bits=int(values.get("bits", 1)),
+            node=values.get("node") or None,
+            start=float(values.get("start", -math.inf)),
+            end=float(values.get("end", math.inf)),
         )
     except ValueError as error:
         raise ValueError(f"bad fault spec {spec!r}: {error}") from None
@@ -145,22 +204,32 @@ class FaultInjector:
         self.rules = tuple(rules)
         self.seed = seed
         self._random = random.Random(seed)
-        self._rules_by_id: dict[int, tuple[FaultRule, ...]] = {}
+        self._transmission_rules = tuple(rule for rule in self.rules if rule.kind in TRANSMISSION_KINDS)
+        self.window_rules = tuple(rule for rule in self.rules if rule.kind in WINDOW_KINDS)
+        self.can_fail = any(rule.kind in FAILING_KINDS for rule in self.rules)  # the medium then plays its timed loop
+        self._rules_by_node: dict[str | None, dict[int, tuple[FaultRule, ...]]] = {}
         self.counts: dict[str, int] = dict.fromkeys(FAULT_KINDS, 0)
 
-    def _rules_for(self, arbitration_id: int) -> tuple[FaultRule, ...]:
-        rules = self._rules_by_id.get(arbitration_id)
+    def _rules_for(self, arbitration_id: int, node: str | None = None) -> tuple[FaultRule, ...]:
+        by_id = self._rules_by_node.get(node)
+        if by_id is None:
+            by_id = self._rules_by_node[node] = {}
+        rules = by_id.get(arbitration_id)
         if rules is None:
-            rules = tuple(rule for rule in self.rules if rule.ids.matches(arbitration_id))
-            self._rules_by_id[arbitration_id] = rules
+            rules = tuple(
+                rule for rule in self._transmission_rules
+                if rule.ids.matches(arbitration_id) and (rule.node is None or rule.node == node)
+            )
+            by_id[arbitration_id] = rules
         return rules
 
-    def decide(self, arbitration_id: int) -> Fault | None:
-        """The fault for this transmission, or None. The first matching rule that fires wins."""
-        for rule in self._rules_for(arbitration_id):
-            # draws happen only for matching rules, in rule order, so the random
-            # stream depends on the traffic alone: same seed + same traffic = same faults
-            if self._random.random() < rule.probability:
+    def decide(self, arbitration_id: int, node: str | None = None, t: float = 0.0) -> Fault | None:
+        """The fault for a transmission of `arbitration_id` by `node` starting at bus time
+        `t`, or None. The first matching rule (in its window) that fires wins."""
+        for rule in self._rules_for(arbitration_id, node):
+            # draws happen only for matching rules in their window, in rule order, so the
+            # random stream depends on the traffic alone: same seed + same traffic = same faults
+            if rule.start <= t < rule.end and self._random.random() < rule.probability:
                 self.counts[rule.kind] += 1
                 return Fault(rule.kind, rule.seconds, rule.bits)
         return None

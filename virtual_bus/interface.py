@@ -14,15 +14,25 @@ Like SocketCAN: the sender gets its own frames back only with
 unless `ignore_rx_error_frames=True` and bypass the ID filters. Unlike
 python-can's socketcan default, FD frames are on (`fd=True`); with `fd=False` a
 node neither sends nor sees FD frames.
+
+Error confinement (in process; see virtual_bus/error_confinement.py): `state` is
+python-can's BusState: ACTIVE (error-active, also error-warning), PASSIVE
+(error-passive, or listen-only set through the setter: python-can uses PASSIVE
+for both), ERROR (bus-off: python-can has no bus-off member). `error_state`
+(our ErrorState enum), `error_counters` (tec, rec) and `bus_off` say it without
+ambiguity; `restart()` is the commanded bus-off recovery. A bus-off node's
+`send` raises CanOperationError with error_code ENETDOWN, as SocketCAN does.
 """
 
 from __future__ import annotations
 
+import errno
 import logging
 
 import can
 from can import BusState, CanProtocol, Message
 
+from virtual_bus.error_confinement import AUTO, BusOffError, Controller, ErrorCounters, ErrorState
 from virtual_bus.medium import DEFAULT_RX_LIMIT, DEFAULT_TX_LIMIT, TransmitQueueFull
 from virtual_bus.socketcan_frame import FrameFormatError
 from virtual_bus.statistics import BusStatistics
@@ -48,6 +58,8 @@ class HeavyliftBus(can.BusABC):
         ignore_rx_error_frames: bool = False,
         rx_limit: int = DEFAULT_RX_LIMIT,
         tx_limit: int = DEFAULT_TX_LIMIT,
+        recovery: str = AUTO,
+        bus_error_reporting: bool = True,
         connect_timeout: float = 5.0,
         **kwargs: object,  # python-can passes generic options (single_handle, timing, ...)
     ):
@@ -69,6 +81,8 @@ class HeavyliftBus(can.BusABC):
                     fd=fd,
                     rx_limit=rx_limit,
                     tx_limit=tx_limit,
+                    recovery=recovery,
+                    bus_error_reporting=bus_error_reporting,
                 )
             except ValueError as error:
                 raise can.CanInitializationError(str(error)) from error
@@ -80,6 +94,8 @@ class HeavyliftBus(can.BusABC):
 
             if reaction_delay:
                 raise can.CanInitializationError("reaction_delay applies only in process (network=...)")
+            if recovery != AUTO or not bus_error_reporting:
+                raise can.CanInitializationError("recovery= and bus_error_reporting= apply only in process (network=...)")
             self._link = RemoteLink(
                 channel,
                 node=node,
@@ -116,6 +132,8 @@ class HeavyliftBus(can.BusABC):
             raise can.CanOperationError(f"invalid frame for bus {self.channel!r}: {error}") from error
         except TransmitQueueFull as error:
             raise can.CanOperationError(str(error)) from error
+        except BusOffError as error:
+            raise can.CanOperationError(str(error), error_code=errno.ENETDOWN) from error
 
     def recv(self, timeout: float | None = None) -> Message | None:
         rx = self._local_rx
@@ -141,6 +159,11 @@ class HeavyliftBus(can.BusABC):
 
     @property
     def state(self) -> BusState:
+        """ACTIVE, PASSIVE (error-passive or listen-only) or ERROR (bus-off)."""
+        if self._local_rx is not None:
+            bus_state = self._link.port.controller.state.bus_state
+            if bus_state is not BusState.ACTIVE:
+                return bus_state
         return BusState.PASSIVE if self._listen_only else BusState.ACTIVE
 
     @state.setter
@@ -162,6 +185,34 @@ class HeavyliftBus(can.BusABC):
         return [{"interface": "heavylift", "channel": channel} for channel in running_channels()]
 
     # -- heavylift extras ---------------------------------------------------------------
+
+    @property
+    def controller(self) -> Controller:
+        """This node's CAN controller (error counters, state, history); in process only."""
+        if self._local_rx is None:
+            raise NotImplementedError(
+                "error counters are kept by the bus server; a served bus reports them in error frames "
+                "(data[6] TEC, data[7] REC, see error_confinement.describe_error_frame)"
+            )
+        return self._link.port.controller
+
+    @property
+    def error_state(self) -> ErrorState:
+        return self.controller.state
+
+    @property
+    def error_counters(self) -> ErrorCounters:
+        return self.controller.counters
+
+    @property
+    def bus_off(self) -> bool:
+        return self.controller.bus_off
+
+    def restart(self, *, immediate: bool = False) -> bool:
+        """Commanded bus-off recovery: the controller rejoins after 128 x 11 recessive bits
+        (immediate=True: at once, like `ip link set canX type can restart`). False if
+        the node was not bus-off."""
+        return self._link.medium.restart(self.controller, immediate=immediate)
 
     @property
     def rx_pending(self) -> int:

@@ -25,7 +25,15 @@ Model
 
 The fault path (`faults.FaultInjector`) is consulted once per transmission start;
 `_fail_transmission` is the single place a transmission fails (error frame, then
-the frame is retried), where CAN error confinement will hook in.
+the frame is retried) and where CAN error confinement counts it (TEC, REC,
+error-passive, bus-off: see error_confinement.py and errors.py).
+
+Costs: with no failing fault rule and every counter at zero, the only additions
+to the frame path are one attribute test per frame (`_dirty`) and two per
+`run_until` (`_timeline`, `faults.can_fail`). Window faults (stuck, unplug),
+passive "suspend transmission" and bus-off recovery are timeline events played
+by a slower loop (`_play_timed`), used only while any is pending or a rule that
+fails transmissions (error, biterror) is installed.
 """
 
 from __future__ import annotations
@@ -39,7 +47,8 @@ from typing import NamedTuple
 from can import Message
 
 from dbc.frame_time import FD_LENGTHS, error_frame_bits, frame_seconds
-from virtual_bus.faults import CORRUPT, DELAY, DROP, ERROR, FaultInjector
+from virtual_bus.errors import ErrorConfinementMixin
+from virtual_bus.faults import CORRUPT, DELAY, DROP, FAILING_KINDS, FaultInjector
 from virtual_bus.frame import (
     ERROR_PRIORITY,
     EXTENDED_KEY,
@@ -98,7 +107,7 @@ class TransmissionRecord(NamedTuple):
     fault: str | None  # None, or the faults.* kind that struck
 
 
-class Medium:
+class Medium(ErrorConfinementMixin):
     """One CAN bus. Time is passed in; see the module docstring for the model."""
 
     def __init__(
@@ -120,7 +129,7 @@ class Medium:
         self.bitrate = float(bitrate)
         self.data_bitrate = float(data_bitrate)
         self.stuffing = stuffing
-        self.faults = faults
+        self._faults = None
         self.start_time = start_time
         self.now = start_time
         self.load_window = load_window
@@ -144,6 +153,9 @@ class Medium:
         self.busy_time = 0.0
         self._recent: deque[tuple[float, float]] = deque()  # (start, end) inside the load window
         self._per_id: dict[int, list] = {}  # filter_key -> [count, bytes, last_end, min_iv, max_iv, max_lat, sum_lat]
+        self._contenders: list[Port] = []  # ports whose FIFO heads arbitrate (not unplugged, not suspended)
+        self._init_confinement()
+        self.faults = faults  # binds window faults (see ErrorConfinementMixin.faults)
 
     # -- ports -------------------------------------------------------------------------
 
@@ -153,14 +165,19 @@ class Medium:
 
     def attach_port(self, port: Port) -> Port:
         self.ports.append(port)
+        self._contenders.append(port)
         return port
 
     def detach(self, port: Port) -> None:
         """Remove a port; its unsent frames are discarded (as closing a socket does)."""
         if port in self.ports:
             self.ports.remove(port)
+        if port in self._contenders:
+            self._contenders.remove(port)
         port.tx.clear()
         port.attached = False
+        port._update_confinement()
+        self._forget_port(port)
 
     # -- submitting ----------------------------------------------------------------------
 
@@ -270,8 +287,11 @@ class Medium:
             raise ValueError(
                 f"bus {self.channel!r} is already at t={self.now!r} s; cannot submit a frame at t={frame.submit_time!r} s"
             )
-        if not port.attached:
-            raise ValueError(f"port {port.node!r} is detached from bus {self.channel!r}")
+        if not port.accepting:
+            if not port.attached:
+                raise ValueError(f"port {port.node!r} is detached from bus {self.channel!r}")
+            if not self._admit_while_bus_off(port, frame):
+                return  # a bus-off sub-controller's frame: discarded and counted
         tx = port.tx
         if len(tx) >= port.tx_limit:
             raise TransmitQueueFull(
@@ -307,7 +327,7 @@ class Medium:
         earliest = math.inf  # earliest submit among heads, if none is ready when the bus frees
         early_best = None
         early_priority = 0
-        for port in self.ports:
+        for port in self._contenders:
             tx = port.tx
             if not tx:
                 continue
@@ -331,9 +351,17 @@ class Medium:
         """
         if self._current is not None:
             t = self._current_end
+        elif self._stuck is not None:
+            t = None  # nothing starts on a stuck-dominant bus
         else:
             winner = self._arbitrate()
             t = None if winner is None else max(self._bus_free_at, winner.submit_time) + winner.duration
+        if self._timeline:
+            self._poll_windows()
+            if self._timeline:
+                first = self._timeline[0][0]
+                if first != math.inf and (t is None or first < t):
+                    t = first
         if self._delayed:
             first = self._delayed[0][0]
             if t is None or first < t:
@@ -352,12 +380,23 @@ class Medium:
 
     def run_until_idle(self) -> int:
         """Play the bus until everything queued has been delivered; the clock stops at
-        the last delivery (the bus server's sim clock: idle time takes no time)."""
+        the last delivery (the bus server's sim clock: idle time takes no time).
+        An endless babble fault never lets the bus go idle: it raises ValueError."""
+        if any(q.end == math.inf for q in self._babblers):
+            raise ValueError(f"bus {self.channel!r} has an endless babble fault: it never goes idle; give the rule an end=")
         delivered = self._play(math.inf)
         self.now = max(self.now, self._bus_free_at, self._last_delayed_delivery)
         return delivered
 
     def _play(self, t: float) -> int:
+        faults = self._faults
+        if self._timeline or self._babblers or (faults is not None and faults.can_fail):
+            # window faults, suspension, recovery, or failures that may start them: the timed loop
+            return self._play_timed(t)
+        return self._play_fast(t)
+
+    def _play_fast(self, t: float) -> int:
+        """The loop without timeline events: nothing in it can fail a transmission."""
         delivered = 0
         while True:
             if self._delayed and self._delayed[0][0] <= t and (self._current is None or self._delayed[0][0] <= self._current_end):
@@ -384,13 +423,13 @@ class Medium:
     def _start(self, frame: Frame, start: float) -> None:
         frame.port.tx.popleft()
         fault = None
-        faults = self.faults
+        faults = self._faults
         if faults is not None and not frame.is_error_frame:
-            fault = faults.decide(frame.arbitration_id)
+            fault = faults.decide(frame.arbitration_id, frame.port.node, start)
         self._current = frame
         self._current_start = start
         self._current_fault = fault
-        if fault is not None and fault.kind == ERROR:
+        if fault is not None and fault.kind in FAILING_KINDS:
             self._current_end = start + frame.duration + self._error_frame_seconds
         else:
             self._current_end = start + frame.duration
@@ -417,11 +456,13 @@ class Medium:
             self.error_frames += 1
             frame.port.tx_frames += 1
             return self._deliver(frame, end, frame.data, include_sender=True)
-        if fault is not None and fault.kind == ERROR:
-            return self._fail_transmission(frame, end)
+        if fault is not None and fault.kind in FAILING_KINDS:
+            return self._fail_transmission(frame, end, fault.kind)
         self.frames += 1
         frame.port.tx_frames += 1
         self._count(frame, start, end)
+        if self._dirty:  # some error counter is not zero: TEC/REC -1 per success
+            self._count_success(frame, end)
         if fault is None:
             # the common case, inlined: every other port, and the sender if it asked
             delivered = 0
@@ -441,28 +482,15 @@ class Medium:
             heapq.heappush(self._delayed, (end + fault.seconds, self._delayed_seq, frame, frame.data))
             return delivered
         if kind == CORRUPT:
-            return delivered + self._deliver_others(frame, end, self.faults.corrupt(frame.data, fault.bits))
+            return delivered + self._deliver_others(frame, end, self._faults.corrupt(frame.data, fault.bits))
         raise AssertionError(f"unhandled fault kind {kind!r}")
-
-    def _fail_transmission(self, frame: Frame, end: float) -> int:
-        """The transmission of `frame` failed: every node sees an error frame and the
-        sender retries the frame at the head of its FIFO (automatic retransmission).
-        Error confinement (TEC/REC, error passive, bus-off) belongs here."""
-        port = frame.port
-        port.tx_errors += 1
-        self.error_frames += 1
-        if port.attached:
-            port.tx.appendleft(frame)
-        error_frame = self.make_frame(
-            CAN_ERR_PROT | CAN_ERR_BUSERROR, False, False, True, False, False, False, _INJECTED_ERROR_DATA, 8, end
-        )
-        error_frame.port = port
-        return self._deliver(error_frame, end, error_frame.data, include_sender=True)
 
     def _deliver(self, frame: Frame, timestamp: float, data: bytes, *, include_sender: bool) -> int:
         sender = frame.port
         delivered = 0
         for port in self.ports:
+            if port.offline and port is not sender:
+                continue  # a bus-off or unplugged node sees nothing of the bus
             if port is sender:
                 if include_sender or port.receive_own_messages:
                     delivered += port.deliver(frame, timestamp, data, not include_sender)
@@ -552,7 +580,7 @@ class Medium:
             frames=self.frames,
             error_frames=self.error_frames,
             busy_time=self.busy_time,
-            faults=dict(self.faults.counts) if self.faults is not None else {},
+            faults=dict(self._faults.counts) if self._faults is not None else {},
             per_id=tuple(per_id),
             ports=tuple(port.statistics() for port in self.ports),
         )

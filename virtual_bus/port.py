@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 
 from can import Message
 
+from virtual_bus.error_confinement import AUTO, Controller
 from virtual_bus.frame import EXTENDED_KEY, Frame
 from virtual_bus.socketcan_frame import CAN_EFF_MASK, CAN_SFF_MASK
 from virtual_bus.statistics import PortStatistics
@@ -37,6 +38,8 @@ class Port:
         fd: bool = True,
         rx_limit: int = DEFAULT_RX_LIMIT,
         tx_limit: int = DEFAULT_TX_LIMIT,
+        recovery: str = AUTO,
+        bus_error_reporting: bool = True,
     ):
         self.medium = medium
         self.node = node
@@ -53,6 +56,16 @@ class Port:
         self.rx_dropped = 0
         self.tx_errors = 0
         self.attached = True
+        # error confinement (error_confinement.py): this port's CAN controller, and any
+        # sub-controllers owning some of its transmit IDs (Medium.add_controller)
+        self.controller = Controller(node, self, recovery=recovery)
+        self.controllers: tuple[Controller, ...] = (self.controller,)
+        self.owners: dict[int, Controller] = {}  # filter key -> sub-controller transmitting it
+        self.bus_error_reporting = bus_error_reporting  # deliver CAN_ERR_BUSERROR frames (SocketCAN berr-reporting)
+        self.offline = False  # bus-off or unplugged: receives no frames from the bus
+        self.unplugged = False
+        self.accepting = True  # submit_frame's one check: False when detached or a controller is bus-off
+        self._rx_blocked: frozenset[int] = frozenset()  # keys of bus-off sub-controllers' receptions
         self._exact_keys: frozenset[int] | None = None  # None: no filters, accept all
         self._masked: tuple[tuple[int, int, bool], ...] = ()
         self._update_fast_path()
@@ -85,11 +98,26 @@ class Port:
 
     def _update_fast_path(self) -> None:
         # most ports take every frame: one flag test instead of the full check
-        self._accepts_everything = self._exact_keys is None and self.fd and self.receive_error_frames
+        self._accepts_everything = (
+            self._exact_keys is None and self.fd and self.receive_error_frames and not self.offline and not self._rx_blocked
+        )
+
+    def _update_confinement(self) -> None:
+        """Recompute the flags the hot paths read, after an error-state change."""
+        self.offline = self.unplugged or self.controller.bus_off
+        blocked = set()
+        for controller in self.controllers[1:]:
+            if controller.bus_off:
+                blocked |= controller.rx_keys
+        self._rx_blocked = frozenset(blocked)
+        self.accepting = self.attached and not any(c.bus_off for c in self.controllers)
+        self._update_fast_path()
 
     def accepts(self, frame: Frame) -> bool:
         if frame.is_error_frame:
             return self.receive_error_frames  # SocketCAN: the error filter, not the ID filters
+        if self.offline or frame.filter_key in self._rx_blocked:
+            return False  # bus-off or unplugged: nothing reaches this controller
         if frame.is_fd and not self.fd:
             return False  # a socket without CAN_RAW_FD_FRAMES never sees FD frames
         exact = self._exact_keys
@@ -133,5 +161,14 @@ class Port:
     def detach(self) -> None:
         self.medium.detach(self)
 
+    def owner(self, frame: Frame) -> Controller:
+        """The controller that transmits `frame` (a sub-controller's ID, or the port's own)."""
+        owners = self.owners
+        return owners.get(frame.filter_key, self.controller) if owners else self.controller
+
     def statistics(self) -> PortStatistics:
-        return PortStatistics(self.node, self.tx_frames, self.rx_frames, len(self.tx), len(self.rx), self.rx_dropped, self.tx_errors)
+        c = self.controller
+        return PortStatistics(
+            self.node, self.tx_frames, self.rx_frames, len(self.tx), len(self.rx), self.rx_dropped, self.tx_errors,
+            c.tec, c.rec, c.state.value, c.bus_off_count,
+        )

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import fcntl
 import logging
+import math
 import selectors
 import socket
 import struct
@@ -29,7 +30,8 @@ from collections.abc import Callable
 
 from virtual_bus import wire
 from virtual_bus.clock import RealTimeClock
-from virtual_bus.faults import FaultInjector
+from virtual_bus.error_confinement import BusOffError
+from virtual_bus.faults import BABBLE, FaultInjector
 from virtual_bus.medium import (
     DEFAULT_BITRATE,
     DEFAULT_DATA_BITRATE,
@@ -117,9 +119,10 @@ class _SocketPort(Port):
 
     def statistics(self) -> PortStatistics:
         # rx_pending: frames sent to this client that it has not read yet
+        c = self.controller
         return PortStatistics(
             self.node, self.tx_frames, self.rx_frames, len(self.tx), self.unread_bytes() // wire.FRAME_RECORD_SIZE,
-            self.rx_dropped, self.tx_errors,
+            self.rx_dropped, self.tx_errors, c.tec, c.rec, c.state.value, c.bus_off_count,
         )
 
 
@@ -141,6 +144,8 @@ class BusServer:
     ):
         if clock not in CLOCKS:
             raise ValueError(f"unknown clock {clock!r}; valid clocks: {', '.join(CLOCKS)}")
+        if clock == "sim" and faults is not None and any(r.kind == BABBLE and r.end == math.inf for r in faults.window_rules):
+            raise ValueError("a babble fault without end= never lets a sim-clock bus go idle; give it end= or use --clock real")
         self.channel = channel
         self.address = wire.socket_address(channel)
         self.clock_name = clock
@@ -330,7 +335,7 @@ class BusServer:
                         remote = template[TEMPLATE_IS_REMOTE]
                         frame = frame_from_template(template, b"" if remote else data[:dlc], submit_time)
                     medium.submit_frame(port, frame)
-                except (FrameFormatError, ValueError, TransmitQueueFull) as error:
+                except (FrameFormatError, ValueError, TransmitQueueFull, BusOffError) as error:
                     self.protocol_errors += 1
                     connection.outbox += wire.json_record(wire.ERROR, {"message": f"frame rejected: {error}"})
             elif kind == wire.HELLO:

@@ -34,6 +34,10 @@ class PortStatistics:
     rx_pending: int  # in process exact; on a served bus frames not yet read by the client (approximate: kernel accounting)
     rx_dropped: int  # receive queue full: counted, never silent
     tx_errors: int  # failed transmissions (error frames) of this node's frames
+    tec: int = 0  # transmit error counter of the port's controller
+    rec: int = 0  # receive error counter
+    error_state: str = "error-active"  # error_confinement.ErrorState value
+    bus_off_count: int = 0  # times it went bus-off
 
 
 @dataclass(frozen=True)
@@ -78,10 +82,14 @@ class BusStatistics:
         if any(self.faults.values()):
             lines.append("faults injected: " + ", ".join(f"{k} {v}" for k, v in self.faults.items() if v))
         if self.ports:
-            lines.append(f"{'node':<20} {'tx':>9} {'rx':>9} {'tx queue':>9} {'rx queue':>9} {'rx dropped':>10} {'tx errors':>9}")
+            lines.append(
+                f"{'node':<20} {'tx':>9} {'rx':>9} {'tx queue':>9} {'rx queue':>9} {'rx dropped':>10} {'tx errors':>9} "
+                f"{'tec':>4} {'rec':>4} {'state':<13} {'bus-off':>7}"
+            )
             for p in self.ports:
                 lines.append(
-                    f"{p.node:<20} {p.tx_frames:>9} {p.rx_frames:>9} {p.tx_pending:>9} {p.rx_pending:>9} {p.rx_dropped:>10} {p.tx_errors:>9}"
+                    f"{p.node:<20} {p.tx_frames:>9} {p.rx_frames:>9} {p.tx_pending:>9} {p.rx_pending:>9} {p.rx_dropped:>10} {p.tx_errors:>9} "
+                    f"{p.tec:>4} {p.rec:>4} {p.error_state:<13} {p.bus_off_count:>7}"
                 )
         if self.per_id:
             lines.append(
