@@ -101,6 +101,7 @@ class Simulation:
         self.gateway = GatewayDaemon(self.cycle, gateway_buses, on_cycle=self._record_result)
         self.period = 1.0 / setup.rate_hz
         self.load_peak = {b: 0.0 for b in BUSES}
+        self.plant_send_errors = 0
         self.k = 0
 
     def attach_operator(self, operator) -> None:
@@ -119,9 +120,12 @@ class Simulation:
 
     def _send(self, frames) -> None:
         for bus, frame in frames:
-            self.plant_buses[bus].send(can.Message(arbitration_id=frame.frame_id, data=frame.data,
-                                                   is_extended_id=False, is_fd=True, bitrate_switch=True,
-                                                   check=False))
+            try:
+                self.plant_buses[bus].send(can.Message(arbitration_id=frame.frame_id, data=frame.data,
+                                                       is_extended_id=False, is_fd=True, bitrate_switch=True,
+                                                       check=False))
+            except can.CanError:  # bus-off or a full queue: the frame is lost, as on the wire
+                self.plant_send_errors += 1
 
     def _poll(self) -> None:
         now = self.network.now
