@@ -35,7 +35,7 @@ from .gravity import DEFAULT_ACCEL_CUTOFF_HZ, GravityCompensation, LowPass
 from .pid import JointPid
 from .resolved_rate import ResolvedRate, ResolvedRateParams
 from .rigid_model import PAYLOAD_FRAME, RigidModel, read_fixed_site_pose
-from .tuning import LoopDesign, design_for_payload
+from .tuning import PAYLOAD_BANDWIDTH_HZ, LoopDesign, design_for_payload
 
 END_JOINTS = slice(3, 6)  # J4-J6, the direct drives
 
@@ -194,13 +194,24 @@ def default_friction_prior() -> tuple[DirectDriveFrictionParams, ...]:
     return (j4, j6, j6)
 
 
+# The admittance's own pole D/M must sit well inside the position loop's bandwidth:
+# the F/T-based contact estimate reads the payload's inertial reaction (-m a) as
+# contact, and with a fast admittance on a slow (0.5 Hz) arm that delayed feedback
+# turns a heavy insertion into a growing pitch oscillation (seen: +-15 kN m on the
+# 1350 kg payload with M = 50 kg m^2). At a third of the loop bandwidth the
+# arm follows the admittance with little lag and the inertial term only adds mass.
+ADMITTANCE_POLE_FRACTION = 0.3
+
+
 def default_admittance(payload: str) -> AdmittanceParams:
-    """Insertion admittance per payload. The linear damping sets the speed an
-    operator's push gives (v = F / D): ~200 N on the heavy handle and ~60 N on
-    the light one should both insert at 3-5 cm/s (0.35-0.5 m in ~12 s).
-    4000 N s/m for both gave the light payload 1.4 cm/s."""
+    """Insertion admittance per payload. The damping sets the speed an operator's
+    push gives (v = F / D): ~200 N on the heavy handle and ~60 N on the light one
+    insert at 3-5 cm/s; the virtual mass puts the pole D/M at a fraction of the
+    position loop's bandwidth (PAYLOAD_BANDWIDTH_HZ)."""
     linear = {"heavy": 4000.0}.get(payload, 1500.0)
-    return AdmittanceParams(mass=[200.0] * 3 + [50.0] * 3, damping=[linear] * 3 + [2000.0] * 3)
+    angular = 2000.0
+    pole = ADMITTANCE_POLE_FRACTION * 2.0 * np.pi * PAYLOAD_BANDWIDTH_HZ[payload]
+    return AdmittanceParams(mass=[linear / pole] * 3 + [angular / pole] * 3, damping=[linear] * 3 + [angular] * 3)
 
 
 @dataclass(frozen=True)
