@@ -69,6 +69,9 @@ class GatewayDaemon:
     def handle(self, bus_name: str, msg: can.Message) -> CycleResult | None:
         self._last_rx_timestamp = msg.timestamp
         if self.capture is not None:
+            # received, whatever python-can says: SocketCAN flags frames from other local
+            # sockets (vcan, a co-located plant) MSG_DONTROUTE, which python-can reports as is_rx=False
+            msg.is_rx = True
             self.capture.write_frame(bus_name, msg)
         start = self._clock()
         result = self.cycle.on_frame(bus_name, msg)

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 import logging
+import os
 import signal
 import threading
 
@@ -19,6 +21,8 @@ def register(subparsers) -> None:
     p.add_argument("--config", metavar="FILE", help="TOML configuration (example: gateway/deploy/heavylift.toml)")
     p.add_argument("--check-config", metavar="FILE", help="validate a configuration file and exit")
     p.add_argument("--capture", metavar="FILE.mcap", help="record this gateway's buses and telemetry to MCAP")
+    p.add_argument("--stats", metavar="FILE.json",
+                   help="on exit, write cycles, received/dropped frame counters and compute times as JSON")
     p.set_defaults(handler=run)
 
 
@@ -86,4 +90,26 @@ def run(args) -> int:
             stats = capture.close()
             log.info("capture %s: %s", config.capture, stats.report() if hasattr(stats, "report") else stats)
     log.info("gateway exited: %d cycles, dropped %s", cycle.stats.cycles, dict(cycle.store.dropped))
+    if args.stats:
+        write_stats(args.stats, cycle, daemon)
     return 0
+
+
+def write_stats(path: str, cycle: GatewayCycle, daemon: GatewayDaemon) -> None:
+    """The exit statistics as JSON, written atomically (a reader never sees half a file)."""
+    stats = {
+        "cycles": cycle.stats.cycles,
+        "last_sync_cycle": cycle.cycle,
+        "missed_cycles": cycle.stats.missed_cycles,
+        "not_computed": cycle.stats.not_computed,
+        "send_errors": daemon.send_errors,
+        "phase": cycle.supervisor.phase.name.lower(),
+        "events": [[t, e] for t, e in cycle.stats.events],
+        "compute": daemon.compute.summary(),
+        **cycle.store.counters(),
+    }
+    tmp = f"{path}.tmp"
+    with open(tmp, "w") as f:
+        json.dump(stats, f, indent=1, sort_keys=True)
+        f.write("\n")
+    os.replace(tmp, path)

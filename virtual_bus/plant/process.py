@@ -11,6 +11,7 @@ With `realtime` it paces to the wall clock and counts overruns.
 from __future__ import annotations
 
 import logging
+import select
 import threading
 import time
 from dataclasses import dataclass
@@ -39,6 +40,16 @@ class PlantProcess:
         self.wait_s = wait_s
         self.stats = PlantStats()
         self._setpoint_ids = {host.protocol.by_name(f"SP_{d}").frame_id for d in host.drives}
+        self._fds = self._filenos(buses)
+
+    @staticmethod
+    def _filenos(buses: dict[str, can.BusABC]) -> list[int] | None:
+        """The buses' sockets if every bus has one (SocketCAN): then waiting is one select
+        over all of them instead of polling, which would take the CPU from the gateway."""
+        try:
+            return sorted({bus.fileno() for bus in buses.values()})
+        except (NotImplementedError, AttributeError, OSError):
+            return None
 
     def _send(self, frames) -> None:
         for bus, frame in frames:
@@ -70,7 +81,9 @@ class PlantProcess:
             remaining = deadline - time.monotonic()
             if remaining <= 0:
                 return
-            if not got:
+            if not got and self._fds is not None:
+                select.select(self._fds, [], [], min(remaining, 0.05))  # until any bus has a frame
+            elif not got:
                 # block briefly on one bus rather than spin
                 bus_name, bus = next(iter(self.buses.items()))
                 msg = bus.recv(min(remaining, 0.002))
