@@ -20,6 +20,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import math
+
 import numpy as np
 
 from .rigid_model import RigidModel, read_fixed_site_pose
@@ -80,9 +82,11 @@ class BaseActuators:
     def _checked(self, a: np.ndarray) -> np.ndarray:
         # 2x2 condition number in closed form (np.linalg.cond costs ~10 us):
         # smax^2 + smin^2 = |A|_F^2, smax * smin = |det A|
-        det = abs(a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0])
-        fro2 = float(np.sum(a * a))
-        smax2 = 0.5 * (fro2 + np.sqrt(max(fro2 * fro2 - 4.0 * det * det, 0.0)))
+        # Python floats: element access on a 2x2 ndarray costs more than the maths
+        (a00, a01), (a10, a11) = a.tolist()
+        det = abs(a00 * a11 - a01 * a10)
+        fro2 = a00 * a00 + a01 * a01 + a10 * a10 + a11 * a11
+        smax2 = 0.5 * (fro2 + math.sqrt(max(fro2 * fro2 - 4.0 * det * det, 0.0)))
         cond = smax2 / det if det > 0 else np.inf
         if not cond < self.max_condition:
             raise ActuatorGeometryError(
@@ -95,10 +99,11 @@ class BaseActuators:
         """[F_la_a, F_la_b] (N, push > 0) producing joint torques (tau_j1, tau_j2).
         ``arms``: A already computed at q this cycle (saves the kinematics)."""
         a = self._checked(self.moment_arms(q) if arms is None else arms)
-        t1, t2 = np.asarray(tau_12, dtype=float)
-        # solve A^T F = tau explicitly (2x2)
-        det = a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]
-        return np.array([a[1, 1] * t1 - a[1, 0] * t2, -a[0, 1] * t1 + a[0, 0] * t2]) / det
+        t1, t2 = np.asarray(tau_12, dtype=float).tolist()
+        # solve A^T F = tau explicitly (2x2), in floats (same operations as the ndarray form)
+        (a00, a01), (a10, a11) = a.tolist()
+        det = a00 * a11 - a01 * a10
+        return np.array([(a11 * t1 - a10 * t2) / det, (-a01 * t1 + a00 * t2) / det])
 
     def torques_from_forces(self, q, forces_ab, arms=None) -> np.ndarray:
         """(tau_j1, tau_j2) from load-cell forces [F_la_a, F_la_b]."""

@@ -290,6 +290,8 @@ class Controller:
         self._saturated = np.zeros(6)
         # j4..j6 torque the last command spent on gravity and inertial coupling (see step)
         self._non_friction_prev: np.ndarray | None = None
+        # negated limits for the per-cycle clip (np.minimum/np.maximum: same values as np.clip, less overhead)
+        self._neg_force_limits, self._neg_torque_limits = -self.force_limits, -self.torque_limits
         g = self.pid.gains
         self._ref_gain = np.divide(g.kp, g.kd, out=np.zeros_like(g.kp), where=g.kd > 0)
 
@@ -444,10 +446,10 @@ class Controller:
     def _limit(self, q, tau_request, arms):
         """Clip actuator forces / motor torques; return (forces, achieved joint torques, saturation signs)."""
         forces = self.actuators.setpoints(q, tau_request, arms)
-        clipped = np.clip(forces, -self.force_limits, self.force_limits)
+        clipped = np.minimum(np.maximum(forces, self._neg_force_limits), self.force_limits)
         tau = tau_request.copy()
         tau[:3] = self.actuators.joint_torques(q, clipped, arms)
-        tau[END_JOINTS] = np.clip(tau_request[END_JOINTS], -self.torque_limits, self.torque_limits)
+        tau[END_JOINTS] = np.minimum(np.maximum(tau_request[END_JOINTS], self._neg_torque_limits), self.torque_limits)
         diff = tau_request - tau
         saturated = np.where(np.abs(diff) > 1e-9 * (1.0 + np.abs(tau_request)), np.sign(diff), 0.0)
         return clipped, tau, saturated

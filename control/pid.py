@@ -60,9 +60,19 @@ class JointPid:
     """Vector PID; ``step(dt, q_des, q, qd, ...) -> torque``."""
 
     def __init__(self, gains: PidGains):
-        self._gains = gains
         self._integral = np.zeros(gains.n)  # integral of position error [rad*s]
         self._qd_filtered: np.ndarray | None = None
+        self._use_gains(gains)
+
+    def _use_gains(self, gains: PidGains) -> None:
+        # the integral's bound and the filter constant only change with the gains
+        # (and dt): computing them once keeps the per-cycle step to a few ufuncs
+        self._gains = gains
+        with np.errstate(divide="ignore", invalid="ignore"):
+            self._bound = np.where(gains.ki > 0, gains.i_limit / gains.ki, 0.0)
+        self._neg_bound = -self._bound
+        self._alpha_dt = None
+        self._alpha = 0.0
 
     @property
     def gains(self) -> PidGains:
@@ -75,7 +85,7 @@ class JointPid:
         old_torque = self._gains.ki * self._integral
         with np.errstate(divide="ignore", invalid="ignore"):
             self._integral = np.where(gains.ki > 0, old_torque / gains.ki, 0.0)
-        self._gains = gains
+        self._use_gains(gains)
 
     @property
     def integral_torque(self) -> np.ndarray:
@@ -103,8 +113,10 @@ class JointPid:
         if self._qd_filtered is None or not np.isfinite(g.d_cutoff_hz):
             self._qd_filtered = qd.copy()
         else:
-            alpha = 1.0 - np.exp(-2.0 * np.pi * g.d_cutoff_hz * dt)
-            self._qd_filtered += alpha * (qd - self._qd_filtered)
+            if dt != self._alpha_dt:  # constant period in practice: exp() once
+                self._alpha_dt = dt
+                self._alpha = 1.0 - np.exp(-2.0 * np.pi * g.d_cutoff_hz * dt)
+            self._qd_filtered += self._alpha * (qd - self._qd_filtered)
         velocity_term = -self._qd_filtered
         if qd_des is not None and g.velocity_weight != 0.0:
             velocity_term = velocity_term + g.velocity_weight * np.asarray(qd_des, dtype=float)
@@ -115,8 +127,8 @@ class JointPid:
             sat = np.sign(np.asarray(saturated, dtype=float))
             increment = np.where(sat * increment > 0, 0.0, increment)
         self._integral += increment
-        with np.errstate(divide="ignore", invalid="ignore"):
-            bound = np.where(g.ki > 0, g.i_limit / g.ki, 0.0)
-        np.clip(self._integral, -bound, bound, out=self._integral)
+        # = np.clip(integral, -bound, bound) in place, without clip's Python wrapper
+        np.maximum(self._integral, self._neg_bound, out=self._integral)
+        np.minimum(self._integral, self._bound, out=self._integral)
 
         return g.kp * error + g.ki * self._integral + g.kd * velocity_term

@@ -22,6 +22,7 @@ LOCAL_WORLD_ALIGNED Jacobian of the rigid model.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Callable
 
@@ -65,38 +66,84 @@ def damped_pseudo_inverse_solve(jacobian: np.ndarray, twist: np.ndarray, damping
     return vt.T @ (gain * (u.T @ twist)), float(s_min), float(np.sqrt(lam2))
 
 
+def well_conditioned_solve(jacobian: np.ndarray, twist: np.ndarray, threshold: float):
+    """J^-1 v when J is square and provably far from singular, else None.
+
+    Every cycle away from a singularity pays only an inverse instead of an SVD:
+    s_min = 1 / |J^-1|_2 >= 1 / |J^-1|_F, so a Frobenius bound >= threshold proves
+    lam = 0, where damped_pseudo_inverse_solve is the exact inverse too (equal up
+    to rounding). Anything else (tall J at a joint limit, near-singular, singular)
+    is left to the SVD."""
+    rows, cols = jacobian.shape
+    if rows != cols:
+        return None
+    try:
+        inv = np.linalg.inv(jacobian)
+    except np.linalg.LinAlgError:
+        return None
+    flat = inv.ravel()
+    fro = math.sqrt(flat.dot(flat))
+    if not fro * threshold <= 1.0:  # also refuses NaN / inf
+        return None
+    return inv @ twist
+
+
 def _rotation_log(r: np.ndarray) -> np.ndarray:
-    """so(3) log as a rotation vector (robust near 0 and pi)."""
-    cos = np.clip((np.trace(r) - 1.0) * 0.5, -1.0, 1.0)
-    angle = np.arccos(cos)
-    w = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]])
+    """so(3) log as a rotation vector (robust near 0 and pi). Scalar maths on
+    Python floats: the 3x3 numpy calls cost more than the arithmetic."""
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = r.tolist()
+    cos = min(max((r00 + r11 + r22 - 1.0) * 0.5, -1.0), 1.0)
+    angle = math.acos(cos)
+    wx, wy, wz = r21 - r12, r02 - r20, r10 - r01
     if angle < 1e-6:
-        return 0.5 * w
-    if np.pi - angle < 1e-4:
+        return np.array([0.5 * wx, 0.5 * wy, 0.5 * wz])
+    if math.pi - angle < 1e-4:
         # axis from the diagonal of R = I + 2 sin^2(angle/2) K^2 ... use eigenvector
         vals, vecs = np.linalg.eigh(0.5 * (r + r.T))
         axis = vecs[:, np.argmax(vals)]
-        if axis @ w < 0:
+        if axis @ np.array([wx, wy, wz]) < 0:
             axis = -axis
         return angle * axis
-    return angle / (2.0 * np.sin(angle)) * w
+    f = angle / (2.0 * math.sin(angle))
+    return np.array([f * wx, f * wy, f * wz])
 
 
 def _rotation_exp(w: np.ndarray) -> np.ndarray:
-    angle = float(np.linalg.norm(w))
-    k = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
+    """Rodrigues, I + sin K + (1 - cos) K^2 with K the unit skew matrix, in scalars."""
+    x, y, z = w.tolist()
+    angle = math.sqrt(x * x + y * y + z * z)
     if angle < 1e-9:
-        return np.eye(3) + k
-    k /= angle
-    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * (k @ k)
+        return np.array([[1.0, -z, y], [z, 1.0, -x], [-y, x, 1.0]])
+    x, y, z = x / angle, y / angle, z / angle
+    s, c = math.sin(angle), 1.0 - math.cos(angle)
+    return np.array([
+        [1.0 - c * (y * y + z * z), c * x * y - s * z, c * x * z + s * y],
+        [c * x * y + s * z, 1.0 - c * (x * x + z * z), c * y * z - s * x],
+        [c * x * z - s * y, c * y * z + s * x, 1.0 - c * (x * x + y * y)],
+    ])
 
 
-@dataclass
 class RateStatus:
-    sigma_min: float = float("nan")
-    damping: float = 0.0
-    scale: float = 1.0
-    at_limit: np.ndarray | None = None
+    """Diagnostics of the last step. sigma_min (smallest singular value of the
+    free Jacobian) is computed on first read when the step skipped the SVD."""
+
+    __slots__ = ("_sigma_min", "_jacobian", "damping", "scale", "at_limit")
+
+    def __init__(self, sigma_min: float = float("nan"), damping: float = 0.0, scale: float = 1.0,
+                 at_limit: np.ndarray | None = None, jacobian: np.ndarray | None = None):
+        self._sigma_min, self._jacobian = sigma_min, jacobian
+        self.damping, self.scale, self.at_limit = damping, scale, at_limit
+
+    @property
+    def sigma_min(self) -> float:
+        if self._jacobian is not None:
+            s = np.linalg.svd(self._jacobian, compute_uv=False)
+            self._sigma_min, self._jacobian = float(s[-1]) if s.size else 0.0, None
+        return self._sigma_min
+
+    def __repr__(self):
+        return (f"RateStatus(sigma_min={self.sigma_min}, damping={self.damping}, scale={self.scale}, "
+                f"at_limit={self.at_limit})")
 
 
 class ResolvedRate:
@@ -156,7 +203,8 @@ class ResolvedRate:
         if p.clik_gain > 0:
             err = np.concatenate([self._ref_pos - pos, _rotation_log(self._ref_rot @ rot.T)])
             for sl in (slice(0, 3), slice(3, 6)):  # cap stored error: move the reference
-                norm = float(np.linalg.norm(err[sl]))
+                part = err[sl]
+                norm = math.sqrt(part.dot(part))  # = np.linalg.norm, without its dispatch
                 if norm > p.max_drift:
                     err[sl] *= p.max_drift / norm
             self._ref_pos = pos + err[:3]
@@ -176,23 +224,29 @@ class ResolvedRate:
         free = np.ones(n, dtype=bool)
         qd = np.zeros(n)
         residual = twist.copy()
-        sigma, lam = float("nan"), 0.0
+        sigma, lam, sigma_jac = float("nan"), 0.0, None
         for _ in range(n):
             if not free.any():
                 break
-            sol, sigma, lam = damped_pseudo_inverse_solve(jac[:, free], residual, p.damping_max, p.singular_threshold)
+            sub = jac if free.all() else jac[:, free]
+            sol = well_conditioned_solve(sub, residual, p.singular_threshold)
+            if sol is None:
+                sol, sigma, lam = damped_pseudo_inverse_solve(sub, residual, p.damping_max, p.singular_threshold)
+                sigma_jac = None
+            else:
+                lam, sigma_jac = 0.0, sub
             qd[free] = sol
             nxt = self._q_des + qd * dt
             over = free & ((nxt > p.q_upper) | (nxt < p.q_lower))
             if not over.any():
                 break
-            target = np.clip(nxt, p.q_lower, p.q_upper)
+            target = np.minimum(np.maximum(nxt, p.q_lower), p.q_upper)
             qd[over] = (target[over] - self._q_des[over]) / dt
             residual = residual - jac[:, over] @ qd[over]
             free &= ~over
         at_limit = ~free
         scale = _common_scale(qd, p.qd_max)
-        self.status = RateStatus(sigma_min=sigma, damping=lam, scale=scale, at_limit=at_limit)
+        self.status = RateStatus(sigma_min=sigma, damping=lam, scale=scale, at_limit=at_limit, jacobian=sigma_jac)
         return qd * scale
 
     def _limit_to_range(self, dt, qd):
@@ -207,7 +261,8 @@ class ResolvedRate:
 
     def _integrate(self, dt, qd):
         self._qd_des = qd
-        self._q_des = np.clip(self._q_des + qd * dt, self.params.q_lower, self.params.q_upper)
+        # = np.clip(..., q_lower, q_upper) without clip's Python-level dispatch
+        self._q_des = np.minimum(np.maximum(self._q_des + qd * dt, self.params.q_lower), self.params.q_upper)
         return self._q_des.copy()
 
 

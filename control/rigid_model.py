@@ -122,6 +122,10 @@ class RigidModel:
         self._q = np.zeros(self.model.nq)
         self._jac = np.zeros((6, self.model.nv))
         self._payload_id = self.frame_id(PAYLOAD_FRAME)
+        # strict lower triangle: mass_matrix mirrors crba's upper triangle into it
+        # by index (np.triu(m) + np.triu(m, 1).T gives the same bits at ~5x the cost)
+        self._lower = np.tril_indices(self.model.nv, -1)
+        self._upper_of_lower = (self._lower[1], self._lower[0])
 
     # --- ordering helpers -------------------------------------------------
     def _pin_q(self, q) -> np.ndarray:
@@ -152,8 +156,8 @@ class RigidModel:
 
     def mass_matrix(self, q) -> np.ndarray:
         pin.crba(self.model, self.data, self._pin_q(q))
-        m = self.data.M
-        m = np.triu(m) + np.triu(m, 1).T  # crba fills the upper triangle only
+        m = self.data.M.copy()
+        m[self._lower] = m[self._upper_of_lower]  # crba fills the upper triangle only
         return m if self._identity_order else m[np.ix_(self._to_pin, self._to_pin)]
 
     def effective_inertia(self, q) -> np.ndarray:

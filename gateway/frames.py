@@ -14,6 +14,8 @@ import can
 
 from dbc import AliveCounter, Protocol
 
+_new_message = can.Message.__new__  # _message fills the slots directly: a third of Message(...)'s cost
+
 SETPOINT_SIGNAL = {"LA_A": "ForceSetpoint", "LA_B": "ForceSetpoint", "LA_J3": "ForceSetpoint",
                    "DD_J4": "TorqueSetpoint", "DD_J5": "TorqueSetpoint", "DD_J6": "TorqueSetpoint"}
 
@@ -29,9 +31,15 @@ class FrameBuilder:
             self._limits[drive] = min(own, spec.maximum, -spec.minimum)
         self.clamped: Counter[str] = Counter()
         self._heartbeat_counter = 0
+        # per-drive (codec, signal, bus) of SP_<drive>: no name lookups in the 1 kHz path
+        self._setpoint_codecs = {drive: (protocol.by_name(f"SP_{drive}"), signal)
+                                 for drive, signal in SETPOINT_SIGNAL.items()}
+        self._codecs: dict[str, object] = {}
 
     def _message(self, name: str, values: dict, bus: str) -> tuple[str, can.Message]:
-        codec = self.protocol.by_name(name)
+        codec = self._codecs.get(name)
+        if codec is None:
+            codec = self._codecs[name] = self.protocol.by_name(name)
         if codec.e2e:
             # one counter per (message, bus): receivers check each bus separately
             counter = self._counters.get((name, bus))
@@ -40,8 +48,7 @@ class FrameBuilder:
             data = codec.encode_e2e(values, counter.next())
         else:
             data = codec.encode(values)
-        return bus, can.Message(arbitration_id=codec.frame_id, data=data, is_extended_id=codec.is_extended,
-                                is_fd=codec.is_fd, bitrate_switch=codec.brs, check=False)
+        return bus, _message(codec.frame_id, data, codec.is_extended, codec.is_fd, codec.brs)
 
     def setpoints(self, setpoints: dict[str, float], state_request: int) -> list[tuple[str, can.Message]]:
         """SP_<drive> for each drive: force (N) for LA_*, torque (N*m) for DD_*."""
@@ -51,9 +58,8 @@ class FrameBuilder:
             if not -limit <= value <= limit:  # also catches NaN
                 self.clamped[drive] += 1
                 value = 0.0 if value != value else max(-limit, min(limit, value))
-            codec = self.protocol.by_name(f"SP_{drive}")
-            frames.append(self._message(codec.name, {SETPOINT_SIGNAL[drive]: value, "StateRequest": state_request},
-                                        codec.buses[0]))
+            codec, signal = self._setpoint_codecs[drive]
+            frames.append(self._message(codec.name, {signal: value, "StateRequest": state_request}, codec.buses[0]))
         return frames
 
     def drive_command(self, drive: str, command: int) -> tuple[str, can.Message]:
@@ -75,3 +81,22 @@ class FrameBuilder:
         codec = self.protocol.by_name("ESTOP")
         return [self._message(codec.name, {"EStopActive": int(active), "EStopSource": source_node}, bus)
                 for bus in codec.buses]
+
+
+def _message(frame_id: int, data, extended: bool, fd: bool, brs: bool) -> can.Message:
+    """can.Message(arbitration_id=frame_id, data=data, is_extended_id=extended, is_fd=fd,
+    bitrate_switch=brs, check=False), slot by slot (same attribute values)."""
+    msg = _new_message(can.Message)
+    msg.timestamp = 0.0
+    msg.arbitration_id = frame_id
+    msg.is_extended_id = extended
+    msg.is_remote_frame = False
+    msg.is_error_frame = False
+    msg.channel = None
+    msg.is_fd = fd
+    msg.is_rx = True
+    msg.bitrate_switch = brs
+    msg.error_state_indicator = False
+    msg.data = data if isinstance(data, bytearray) else bytearray(data)
+    msg.dlc = len(msg.data)
+    return msg

@@ -21,7 +21,7 @@ def smooth_sign(qd, smoothing_speed: float):
     qd = np.asarray(qd, dtype=float)
     if smoothing_speed <= 0:
         return np.sign(qd)
-    return np.clip(qd / smoothing_speed, -1.0, 1.0)
+    return np.minimum(np.maximum(qd / smoothing_speed, -1.0), 1.0)  # = np.clip, minus its dispatch cost
 
 
 class FrictionFeedforward:

@@ -127,9 +127,15 @@ class FrictionScheduler:
         if fitted is not None:
             level_of = lambda t: float(fitted.magnitude(qd, t))  # noqa: E731 (eq. 2 with the fit, incl. velocity)
         else:
-            w = obs.factor(qd)
+            # w (prior(t) + delta), written out: the fixed point below calls it 4x per joint
+            # per cycle; same operations in the same order as factor() and _prior_level()
+            w = 1.0 + obs.a1 * abs(qd)
             p, delta = self.prior[i], obs.level
-            level_of = lambda t: w * (self._prior_level(p, t) + delta)  # noqa: E731
+            if p is None:
+                level_of = lambda t: w * (0.0 + delta)  # noqa: E731
+            else:
+                a2, a3, a4 = p.a2, p.a3, p.a4
+                level_of = lambda t: w * (a2 + a3 * abs(t) + a4 * t * t + delta)  # noqa: E731
         if tau_other is None:
             return max(level_of(tau_motor), 0.0)
         c = max(level_of(tau_motor), 0.0)
@@ -150,14 +156,18 @@ class FrictionScheduler:
             self._last_refit = now
         contact = self.contact.step(float(contact_force))
         adapt = not (insertion_mode or contact)
-        sign = smooth_sign(qd if v_ref is None else v_ref, self.config.reference_smoothing)
-        out = np.zeros(self.n)
+        sign = smooth_sign(qd if v_ref is None else v_ref, self.config.reference_smoothing).tolist()
+        # plain floats for the per-joint scalar maths (numpy scalars cost ~10x per operation)
+        qd_l, tm_l = np.asarray(qd, dtype=float).tolist(), np.asarray(tau_motor, dtype=float).tolist()
+        ta_l, in_l = np.asarray(tau_applied, dtype=float).tolist(), np.asarray(inertia, dtype=float).tolist()
+        other_l = None if tau_other is None else np.asarray(tau_other, dtype=float).tolist()
+        out = [0.0] * self.n
         for i, obs in enumerate(self.observers):
-            q_i, tm = float(qd[i]), float(tau_motor[i])
+            q_i, tm = qd_l[i], tm_l[i]
             # the observer sees the applied torque minus the prior's friction: it estimates the correction
             known = obs.factor(q_i) * self._prior_level(self.prior[i], tm) * ((q_i > 0.0) - (q_i < 0.0))
-            obs.step(now, q_i, float(tau_applied[i]) - known, float(inertia[i]), adapt)
-            other = None if tau_other is None else float(tau_other[i])
+            obs.step(now, q_i, ta_l[i] - known, in_l[i], adapt)
+            other = None if other_l is None else other_l[i]
             if adapt:
                 self.recorders[i].record(now, self.estimate(i, q_i, tm), tm, q_i)
                 fitted, self.sources[i] = None, SOURCE_OBSERVER
@@ -165,9 +175,9 @@ class FrictionScheduler:
                 fitted, self.sources[i] = self.feedforward[i], SOURCE_FEEDFORWARD
             else:
                 fitted, self.sources[i] = None, SOURCE_FROZEN
-            out[i] = self._magnitude(i, q_i, other, tm, float(sign[i]), fitted) * sign[i]
-        self._a_hat = np.array([self.estimate(i, float(qd[i]), float(tau_motor[i])) for i in range(self.n)])
-        return out
+            out[i] = self._magnitude(i, q_i, other, tm, sign[i], fitted) * sign[i]
+        self._a_hat = np.array([self.estimate(i, qd_l[i], tm_l[i]) for i in range(self.n)])
+        return np.array(out)
 
     def estimate(self, i: int, qd: float, tau_motor: float) -> float:
         """Observer estimate of joint i's friction magnitude (prior + correction)."""

@@ -71,7 +71,8 @@ def test_insertion_mode_moves_with_handle_force_and_contact_freezes_observer(hea
     ctl = Controller(ControllerConfig(heavy_path, payload="heavy", friction_prior=None))  # frictionless plant
     plant = Plant(heavy_path, ctl.model.nominal_q)
     now = 0.0
-    for _ in range(500):
+    # 2 s: two admittance time constants M/D (~1 s: its pole sits at 0.3 x the 0.5 Hz loop)
+    for _ in range(2000):
         cmd = ctl.step(now, plant.measure(mode=Mode.INSERTION, handle_wrench=np.array([0, 200.0, 0, 0, 0, 0])))
         plant.apply(cmd)
         now += 1e-3
