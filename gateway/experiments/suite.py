@@ -1,0 +1,46 @@
+"""Runs a selection of experiments: gathers their scenarios, runs each distinct one
+once, analyses, and writes results.json, results.md and the figures to one folder."""
+
+from __future__ import annotations
+
+import pickle
+import time
+from pathlib import Path
+
+from . import estimator, identification, repeatability, robustness, tracking
+from .output import write_json
+from .scenarios import run_all
+
+EXPERIMENTS = {  # name -> module with scenarios(quick, seed), analyse(runs, out, quick, seed), markdown(results)
+    "tracking": tracking,
+    "repeatability": repeatability,
+    "estimator": estimator,
+    "fit": identification,
+    "robustness": robustness,
+}
+
+
+def run_experiments(names, out: Path, *, quick: bool = False, seed: int = 0, jobs: int = 1, log=None,
+                    keep_runs: bool = False) -> dict:
+    """keep_runs: also pickle the runs (runs.pkl) so the analyses can be redone without re-simulating."""
+    out.mkdir(parents=True, exist_ok=True)
+    wanted = {n: EXPERIMENTS[n].scenarios(quick, seed) for n in names}
+    start = time.perf_counter()
+    runs = run_all([sc for scs in wanted.values() for sc in scs], jobs=jobs, log=log)
+    if keep_runs:
+        with open(out / "runs.pkl", "wb") as f:
+            pickle.dump(runs, f)
+    results = {"quick": quick, "seed": seed, "jobs": jobs, "wall_s": time.perf_counter() - start, "experiments": {},
+               "runs": {sc.key + ("" if sc.duration_s is None else f"-{sc.duration_s}s"): {"sim_s": r.sim_s, "wall_s": r.wall_s}
+                        for sc, r in runs.items()}}
+    sections = [f"# heavylift experiments{' (reduced, --quick)' if quick else ''}\n",
+                f"Seed {seed}; {len(runs)} closed-loop runs, {results['wall_s']:.0f} s wall with {jobs} worker(s).\n"]
+    for name in names:
+        module = EXPERIMENTS[name]
+        res = module.analyse(runs, out, quick, seed)
+        res["wall_s"] = sum(runs[sc].wall_s for sc in dict.fromkeys(wanted[name]))
+        results["experiments"][name] = res
+        sections.append(module.markdown(res) + f"\n(closed-loop run time of this experiment: {res['wall_s']:.0f} s wall)\n")
+    write_json(out / "results.json", results)
+    (out / "results.md").write_text("\n".join(sections))
+    return results
