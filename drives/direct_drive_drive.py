@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from dbc import Protocol
 from drives.direct_drive import MotorModel, MotorModelConfig
 from drives.io import ActuatorCommand, DirectDriveSensors
+from drives.model_numbers import numbers_from_model
 from drives.node import DriveNode, NodeConfig
 from drives.safe_action import PositionHoldConfig
 
@@ -38,17 +39,8 @@ class DirectDriveConfig:
     @classmethod
     def from_mujoco(cls, model, name: str, **overrides) -> "DirectDriveConfig":
         """Read `jN_max_torque`, `jN_rotor_inertia` (N from DD_JN) from a mujoco.MjModel."""
-        prefix = name.split("_")[-1].lower()
-        numbers = {}
-        for key in ("max_torque", "rotor_inertia"):
-            if key in overrides:
-                continue
-            try:
-                numbers[key] = float(model.numeric(f"{prefix}_{key}").data[0])
-            except KeyError:
-                raise KeyError(f"MJCF has no <numeric name=\"{prefix}_{key}\"> for drive {name}") from None
-        numbers.update(overrides)
-        return cls.from_numbers(**numbers)
+        keys = {"max_torque": "max_torque", "rotor_inertia": "rotor_inertia"}
+        return cls.from_numbers(**numbers_from_model(model, name.split("_")[-1].lower(), keys, overrides, name))
 
 
 class DirectDriveDrive(DriveNode):

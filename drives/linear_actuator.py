@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from dbc import Protocol
 from drives.force_loop import ForceLoop, ForceLoopConfig
 from drives.io import ActuatorCommand, LinearActuatorSensors
+from drives.model_numbers import numbers_from_model
 from drives.node import DriveNode, NodeConfig
 from drives.safe_action import PositionHoldConfig
 
@@ -48,18 +49,9 @@ class LinearActuatorConfig:
         """Read `<prefix>_lead`, `_gear_ratio`, `_max_force`, `_reflected_mass` from
         a mujoco.MjModel's custom numerics (prefix = name.lower(), e.g. la_a).
         Missing numerics raise KeyError naming them; keyword overrides win."""
-        prefix = name.lower()
-        numbers = {}
-        for key, arg in (("lead", "lead_m"), ("gear_ratio", "gear_ratio"), ("max_force", "max_force"),
-                         ("reflected_mass", "reflected_mass")):
-            if arg in overrides:
-                continue
-            try:
-                numbers[arg] = float(model.numeric(f"{prefix}_{key}").data[0])
-            except KeyError:
-                raise KeyError(f"MJCF has no <numeric name=\"{prefix}_{key}\"> for drive {name}") from None
-        numbers.update(overrides)
-        return cls.from_numbers(**numbers)
+        keys = {"lead": "lead_m", "gear_ratio": "gear_ratio", "max_force": "max_force",
+                "reflected_mass": "reflected_mass"}
+        return cls.from_numbers(**numbers_from_model(model, name.lower(), keys, overrides, name))
 
 
 class LinearActuatorDrive(DriveNode):
