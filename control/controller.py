@@ -295,6 +295,16 @@ class Controller:
         g = self.pid.gains
         self._ref_gain = np.divide(g.kp, g.kd, out=np.zeros_like(g.kp), where=g.kd > 0)
 
+    def restart(self, q) -> None:
+        """Hold where the arm is, with nothing wound up: for every cycle the drives are
+        braked or being re-enabled. The PID integrators would otherwise integrate the
+        error between a frozen desired pose and the braked arm, and release it as a jerk
+        when the brakes open. Learned friction is kept: it is still the machine's."""
+        self.rate.seed(np.asarray(q, dtype=float))
+        self.pid.reset()
+        self.accel.reset()
+        self.admittance.reset()
+
     def set_friction_compensator(self, compensator: FrictionCompensator) -> None:
         self.friction = compensator
 

@@ -126,8 +126,8 @@ class GatewayCycle:
         meas = self._measurements(number, sup, joystick)
         commands = None
         if meas is not None:
-            if sup.phase is Phase.RUNNING and self._last_phase is not Phase.RUNNING:
-                self.controller.rate.seed(meas.q)  # bumpless: hold where the arm is
+            if sup.phase is not Phase.RUNNING:
+                self.controller.restart(meas.q)  # braked or re-enabling: bumpless when it runs again
             commands = self.controller.step(now, meas)
             self._last_commands = commands
         else:

@@ -84,3 +84,21 @@ def test_emergency_stop_holds_the_arm_and_latches_the_drives():
     assert set(states.values()) == {DRIVE_FAULT}, states
     assert all(d.machine.estop_active for d in sim.host.drives.values())
     assert_arm_stays(sim)
+
+
+def test_after_a_drive_fault_the_system_recovers_without_a_jerk():
+    from drives.state_machine import Event
+
+    sim = start()
+    sim.host.drives["LA_B"]._event(FAULT_AT_S, Event.SENSOR_FAULT)  # an internal fault latches FAULT
+    run_until_phase(sim, Phase.SAFE_HOLD, 0.01)
+    held_at = sim.plant.payload_pose()[0].copy()
+    run_until_phase(sim, Phase.ENABLING, 2.0)  # the supervisor resets the drive and enables again
+    assert np.linalg.norm(sim.plant.payload_pose()[0] - held_at) < 0.001  # braked: nothing moved
+    t_back = run_until_phase(sim, Phase.RUNNING, 0.2)
+    sim.run(0.8)
+    trace = sim.trace.arrays()
+    after = trace["t"] >= t_back
+    # the operator's maneuver goes on; the arm takes it up from standstill within the spec
+    assert trace["tracking_error"][after].max() < 0.025
+    assert {int(d.state) for d in sim.host.drives.values()} == {1}  # all ENABLED again
