@@ -130,7 +130,13 @@ def test_python_can_logger_records_a_served_bus(request, tmp_path, shared_bus):
         # then for it to be back in its receive wait (state S), i.e. done writing them
         wait_for(lambda: open(f"/proc/{logger.pid}/stat").read().split(")")[1].split()[0] == "S", what="logger idle")
     logger.send_signal(signal.SIGINT)
-    logger.wait(10)
+    try:
+        logger.wait(30)
+    except subprocess.TimeoutExpired:
+        # seen once on a loaded CI machine: the first SIGINT did not end can.logger in 10 s;
+        # a second one does (KeyboardInterrupt during its shutdown); the recording is what counts
+        logger.send_signal(signal.SIGINT)
+        logger.wait(30)
     recorded = list(can.LogReader(str(log_file)))
     assert [m.arbitration_id for m in recorded] == [0x200 + i for i in range(count)]
     assert [m.data[0] for m in recorded] == list(range(count))
