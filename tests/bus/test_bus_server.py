@@ -28,7 +28,10 @@ def unique_channel() -> str:
 
 def start(command, request, ready_text):
     """Start a subprocess, wait for `ready_text` on its stdout, kill it at teardown."""
-    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+    # SIGINT back to its default: a CI job started in the background inherits SIGINT ignored,
+    # and Python then never installs KeyboardInterrupt, so can.logger would not stop on it
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
 
     def stop():
         if process.poll() is None:
@@ -130,13 +133,7 @@ def test_python_can_logger_records_a_served_bus(request, tmp_path, shared_bus):
         # then for it to be back in its receive wait (state S), i.e. done writing them
         wait_for(lambda: open(f"/proc/{logger.pid}/stat").read().split(")")[1].split()[0] == "S", what="logger idle")
     logger.send_signal(signal.SIGINT)
-    try:
-        logger.wait(30)
-    except subprocess.TimeoutExpired:
-        # seen once on a loaded CI machine: the first SIGINT did not end can.logger in 10 s;
-        # a second one does (KeyboardInterrupt during its shutdown); the recording is what counts
-        logger.send_signal(signal.SIGINT)
-        logger.wait(30)
+    logger.wait(10)
     recorded = list(can.LogReader(str(log_file)))
     assert [m.arbitration_id for m in recorded] == [0x200 + i for i in range(count)]
     assert [m.data[0] for m in recorded] == list(range(count))
