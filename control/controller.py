@@ -185,9 +185,9 @@ def default_friction_prior() -> tuple[DirectDriveFrictionParams, ...]:
     """Nominal eq. (2) models of J4-J6, the compensation's model-based term at start-up.
 
     J5 and J6 carry the same 8 kN m motor as the paper's joint 6: its *identified*
-    Table I row (a previous run's fit). J4's 20 kN m motor: the same row with the
-    level scaled by the torque rating (x 2.5, a4 / 2.5 keeps the load curve's shape
-    over the torque range). The observer refines the level online and the refits
+    Table I row (a previous run's fit). J4, the larger end-pitch motor: the same row
+    with the level scaled x 2.5 (a4 / 2.5 keeps the load curve's shape over its
+    torque range). The observer refines the level online and the refits
     replace the whole model in insertion mode."""
     j6 = DirectDriveFrictionParams(a1=10.19, a2=352.29, a3=0.182, a4=-1.3e-6)
     j4 = DirectDriveFrictionParams(a1=j6.a1, a2=2.5 * j6.a2, a3=j6.a3, a4=j6.a4 / 2.5)

@@ -103,7 +103,7 @@ TABLE_I_J6 = Eq2Params(a1=10.0, a2=350.0, a3=0.187, a4=-1e-6)
 
 
 def default_eq2() -> dict[str, Eq2Params]:
-    """J6 from Table I; J5 has the same 8 kN m motor; J4 (20 kN m) scaled by 2.5:
+    """J6 from Table I; J5 has the same 8 kN m motor; J4 (the larger end-pitch motor) scaled by 2.5:
     a2 x 2.5 and a4 / 2.5 keep the load-curve shape relative to the torque range."""
     return {
         "j4": Eq2Params(a1=10.0, a2=875.0, a3=0.187, a4=-4e-7),

@@ -29,7 +29,7 @@
     <numeric name="la_j3_screw_inertia" data="0.002"/>
     <numeric name="la_j3_max_force" data="40000"/>
     <numeric name="la_j3_reflected_mass" data="4342.63"/>
-    <numeric name="j4_max_torque" data="20000"/>
+    <numeric name="j4_max_torque" data="30000"/>
     <numeric name="j4_rotor_inertia" data="5"/>
     <numeric name="j5_max_torque" data="8000"/>
     <numeric name="j5_rotor_inertia" data="3"/>
