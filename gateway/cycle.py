@@ -11,7 +11,6 @@ compute identically and tests need no sleeps.
 from __future__ import annotations
 
 import logging
-from collections import Counter
 from dataclasses import dataclass, field
 
 import can
@@ -78,9 +77,6 @@ class GatewayCycle:
         self._estop_sent_at = 0
         self._collisions_seen = 0
         self._collision_cycle: int | None = None
-        self._last_phase = Phase.WAIT_NODES
-        self._last_commands: Commands | None = None
-        self.drop_log: Counter[str] = Counter()
 
     # -- input -----------------------------------------------------------------
     def on_frame(self, bus: str, msg: can.Message) -> CycleResult | None:
@@ -129,10 +125,8 @@ class GatewayCycle:
             if sup.phase is not Phase.RUNNING:
                 self.controller.restart(meas.q)  # braked or re-enabling: bumpless when it runs again
             commands = self.controller.step(now, meas)
-            self._last_commands = commands
         else:
             self.stats.not_computed += 1
-        self._last_phase = sup.phase
 
         frames = self.frames.setpoints(self._setpoints(commands), sup.state_request)
         frames += self._relay_estop(number, bool(joystick and joystick["EStopButton"]))

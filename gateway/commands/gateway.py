@@ -9,7 +9,13 @@ import os
 import signal
 import threading
 
+from typing import TYPE_CHECKING
+
 from gateway.config import ConfigError, GatewayConfig, load_config, parse_bus_arguments
+
+if TYPE_CHECKING:  # imported inside run(): `heavylift --help` must not load the control stack
+    from gateway.cycle import GatewayCycle
+    from gateway.daemon import GatewayDaemon
 
 log = logging.getLogger("heavylift.gateway")
 
@@ -88,7 +94,7 @@ def run(args) -> int:
         close_buses(buses)
         if capture is not None:
             stats = capture.close()
-            log.info("capture %s: %s", config.capture, stats.report() if hasattr(stats, "report") else stats)
+            log.info("capture %s: %s", config.capture, stats.report())
     log.info("gateway exited: %d cycles, dropped %s", cycle.stats.cycles, dict(cycle.store.dropped))
     if args.stats:
         write_stats(args.stats, cycle, daemon)

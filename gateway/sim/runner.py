@@ -121,9 +121,7 @@ class Simulation:
     def _send(self, frames) -> None:
         for bus, frame in frames:
             try:
-                self.plant_buses[bus].send(can.Message(arbitration_id=frame.frame_id, data=frame.data,
-                                                       is_extended_id=False, is_fd=True, bitrate_switch=True,
-                                                       check=False))
+                self.plant_buses[bus].send(frame.to_message())
             except can.CanError:  # bus-off or a full queue: the frame is lost, as on the wire
                 self.plant_send_errors += 1
 
@@ -165,10 +163,10 @@ class Simulation:
 
     def _record(self, t: float) -> None:
         result, self._last_result = self._last_result, None
-        tr = self.trace
-        truth_pos = self.plant.payload_pose()[0]
         if result is None or result.commands is None:
             return
+        tr = self.trace
+        truth_pos = self.plant.payload_pose()[0]
         c = result.commands
         x_des = self.controller.model.frame_pose(c.q_des, PAYLOAD_FRAME)[0]
         tr.t.append(t)
