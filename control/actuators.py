@@ -62,21 +62,31 @@ class BaseActuators:
         # base sites are on the base body (fixed); pinocchio drops them, read the file
         self._base_points = [read_fixed_site_pose(model.path, b)[0] for b, _ in self.SITES]
         self._boom_names = [m for _, m in self.SITES]
+        self._boom_ids = [model.frame_id(m) for m in self._boom_names]
         self._cols = [model.joint_names.index("j1_yaw"), model.joint_names.index("j2_pitch")]
 
     def lengths(self, q) -> np.ndarray:
         booms = self.model.frame_points(q, self._boom_names)
         return np.array([np.linalg.norm(b - a) for a, b in zip(self._base_points, booms)])
 
-    def moment_arms(self, q) -> np.ndarray:
-        """A[i, j] = dL_i / dq_j, i in (la_a, la_b), j in (j1, j2); metres per radian."""
+    def moment_arms(self, q, *, kinematics_done: bool = False) -> np.ndarray:
+        """A[i, j] = dL_i / dq_j, i in (la_a, la_b), j in (j1, j2); metres per radian.
+        kinematics_done: the model's data already holds the joint Jacobians at q
+        (RigidModel.joint_jacobians(q) this cycle): no second kinematics pass."""
+        m = self.model
+        if not kinematics_done:
+            m.joint_jacobians(q)
         a = np.empty((2, 2))
         c1, c2 = self._cols
-        for i, (base, (boom, jac)) in enumerate(zip(self._base_points, self.model.frames_kinematics(q, self._boom_names))):
+        for i, (base, fid) in enumerate(zip(self._base_points, self._boom_ids)):
+            boom = m.frame_placement(fid).translation
+            jac = m.frame_jacobian_computed(fid)
             d = boom - base
-            u = d / np.sqrt(d @ d)
-            a[i, 0] = u @ jac[:3, c1]
-            a[i, 1] = u @ jac[:3, c2]
+            # = d / np.sqrt(d @ d) and u @ jac[:3, c]: the same sqrt and the same dot routine
+            # (matmul of two 1-D arrays is np.dot's), without the ufunc dispatch
+            u = d / math.sqrt(d.dot(d))
+            a[i, 0] = u.dot(jac[:3, c1])
+            a[i, 1] = u.dot(jac[:3, c2])
         return a
 
     def _checked(self, a: np.ndarray) -> np.ndarray:

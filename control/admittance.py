@@ -12,6 +12,7 @@ dt, and exact in steady state (v = W / D). Twist and wrench ordering is
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -42,20 +43,27 @@ class AdmittanceParams:
 
 
 def _cross(a, b) -> np.ndarray:
-    """3-vector cross product (np.cross costs ~15 us on 3-vectors)."""
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+    """3-vector cross product (np.cross costs ~15 us on 3-vectors); the products on Python floats
+    (numpy scalars do the same IEEE operations, at ten times the cost per element)."""
+    a0, a1, a2 = a.tolist() if isinstance(a, np.ndarray) else a
+    b0, b1, b2 = b.tolist() if isinstance(b, np.ndarray) else b
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
+def _cross_floats(a0, a1, a2, b0, b1, b2) -> tuple[float, float, float]:
+    return a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
 
 
 def _deadband(vec: np.ndarray, width: float) -> np.ndarray:
     """Norm deadband that is continuous: shrinks the vector by `width`."""
-    norm = float(np.linalg.norm(vec))
+    norm = math.sqrt(vec.dot(vec))  # = float(np.linalg.norm(vec)) on a 1-D float vector, without its dispatch
     if norm <= width:
         return np.zeros(3)
     return vec * (1.0 - width / norm)
 
 
 def _limit_norm(vec: np.ndarray, limit: float) -> np.ndarray:
-    norm = float(np.linalg.norm(vec))
+    norm = math.sqrt(vec.dot(vec))  # = float(np.linalg.norm(vec))
     return vec * (limit / norm) if norm > limit else vec
 
 
@@ -89,16 +97,21 @@ class Admittance:
 
 def shift_wrench(wrench, from_point, to_point) -> np.ndarray:
     """Same wrench (world-aligned), moment taken about to_point instead of from_point."""
-    w = np.asarray(wrench, dtype=float)
-    force = w[:3]
-    torque = w[3:] + _cross(np.asarray(from_point) - np.asarray(to_point), force)
-    return np.concatenate([force, torque])
+    # elementwise on Python floats: the same IEEE operations as the 3-vector numpy form
+    f0, f1, f2, t0, t1, t2 = _floats(wrench)
+    p0, p1, p2 = _floats(from_point)
+    q0, q1, q2 = _floats(to_point)
+    c0, c1, c2 = _cross_floats(p0 - q0, p1 - q1, p2 - q2, f0, f1, f2)
+    return np.array([f0, f1, f2, t0 + c0, t1 + c1, t2 + c2])
 
 
 def rotate_wrench(rotation, wrench) -> np.ndarray:
     """Express a wrench given in a sensor frame in the world frame (R = world_R_sensor)."""
     w = np.asarray(wrench, dtype=float)
-    return np.concatenate([rotation @ w[:3], rotation @ w[3:]])
+    out = np.empty(6)
+    np.matmul(rotation, w[:3], out=out[:3])  # = np.concatenate([R @ w[:3], R @ w[3:]])
+    np.matmul(rotation, w[3:], out=out[3:])
+    return out
 
 
 def contact_wrench(ft_wrench_world, payload_mass: float, payload_com_world, ft_point_world, gravity_world):
@@ -112,8 +125,17 @@ def contact_wrench(ft_wrench_world, payload_mass: float, payload_com_world, ft_p
     payload are neglected: at insertion speeds (cm/s) they are far below the
     contact forces of interest.
     """
-    g = np.asarray(gravity_world, dtype=float)
-    weight = payload_mass * g
-    lever = np.asarray(payload_com_world, dtype=float) - np.asarray(ft_point_world, dtype=float)
-    gravity_wrench = np.concatenate([weight, _cross(lever, weight)])
-    return -np.asarray(ft_wrench_world, dtype=float) - gravity_wrench
+    # elementwise on Python floats: the same IEEE operations as the 3-vector numpy form
+    m = float(payload_mass)
+    g0, g1, g2 = _floats(gravity_world)
+    w0, w1, w2 = m * g0, m * g1, m * g2
+    c0, c1, c2 = _floats(payload_com_world)
+    p0, p1, p2 = _floats(ft_point_world)
+    t0, t1, t2 = _cross_floats(c0 - p0, c1 - p1, c2 - p2, w0, w1, w2)
+    s0, s1, s2, s3, s4, s5 = _floats(ft_wrench_world)
+    return np.array([-s0 - w0, -s1 - w1, -s2 - w2, -s3 - t0, -s4 - t1, -s5 - t2])
+
+
+def _floats(v) -> list:
+    """The elements of a vector as Python floats (what np.asarray(v, dtype=float) would hold)."""
+    return v.tolist() if isinstance(v, np.ndarray) and v.dtype == np.float64 else np.asarray(v, dtype=float).tolist()

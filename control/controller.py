@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import dataclasses
 import enum
+import math
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -38,6 +39,12 @@ from .rigid_model import PAYLOAD_FRAME, RigidModel, read_fixed_site_pose
 from .tuning import PAYLOAD_BANDWIDTH_HZ, LoopDesign, design_for_payload
 
 END_JOINTS = slice(3, 6)  # J4-J6, the direct drives
+
+
+def _norm3(v) -> float:
+    """float(np.linalg.norm(v[:3])): the same sqrt of the same dot product, without its dispatch."""
+    w = v[:3]
+    return math.sqrt(w.dot(w))
 
 
 def _body_diag_inertia(mjcf_path, body: str) -> np.ndarray:
@@ -113,7 +120,7 @@ class FrictionCompensator(Protocol):
     """Per-joint friction torque term added to PID + gravity."""
 
     def torque(self, now, insertion_mode, contact_force, qd, tau_applied, inertia, motor_torques,
-               v_ref, tau_other) -> np.ndarray: ...
+               v_ref, tau_other, qd_des=None) -> np.ndarray: ...
 
     @property
     def a_hat(self) -> np.ndarray: ...
@@ -123,7 +130,8 @@ class FrictionCompensator(Protocol):
 
 
 class NoFriction:
-    def torque(self, now, insertion_mode, contact_force, qd, tau_applied, inertia, motor_torques, v_ref, tau_other):
+    def torque(self, now, insertion_mode, contact_force, qd, tau_applied, inertia, motor_torques, v_ref, tau_other,
+               qd_des=None):
         return np.zeros(6)
 
     @property
@@ -147,13 +155,14 @@ class DirectDriveFriction:
         self.scheduler = FrictionScheduler(config)
         self.refit_inline = refit_inline
 
-    def torque(self, now, insertion_mode, contact_force, qd, tau_applied, inertia, motor_torques, v_ref, tau_other):
+    def torque(self, now, insertion_mode, contact_force, qd, tau_applied, inertia, motor_torques, v_ref, tau_other,
+               qd_des=None):
         """tau_applied: j4..j6 torque actually applied apart from friction (3);
-        qd, inertia, v_ref, tau_other (this command's torque before friction compensation): j1..j6."""
+        qd, inertia, v_ref, tau_other (this command's torque before friction compensation), qd_des: j1..j6."""
         out = np.zeros(6)
         out[END_JOINTS] = self.scheduler.step(
             now, insertion_mode, contact_force, qd[END_JOINTS], tau_applied, inertia[END_JOINTS], motor_torques,
-            v_ref[END_JOINTS], tau_other[END_JOINTS],
+            v_ref[END_JOINTS], tau_other[END_JOINTS], None if qd_des is None else qd_des[END_JOINTS],
         )
         if self.refit_inline and self.scheduler.refit_due(now):
             self.scheduler.refit(now)
@@ -178,19 +187,44 @@ def default_observer_gains() -> tuple[ObserverGains, ...]:
     # plant's Coulomb part is partly *sticking* (the friction force is whatever
     # holds the joint, below the level), and an observer adapting there learns a
     # level far too low at every stop (light J6: 380 -> 190 N m, then stuck).
-    return tuple(ObserverGains(k=50.0, mu=1.0, v_cutoff=0.02, max_rate=500.0, sign_smoothing=0.002) for _ in range(3))
+    # settle_time (ObserverGains): adapting only after some sliding one way keeps the
+    # observer off dynamic (LuGre) friction's pre-sliding transients after each start
+    # and reversal (light LuGre task: 0 -> 75 mm, 0.05 -> 50 mm, 0.075 -> 17 mm,
+    # 0.1 -> 14 mm), but from 0.05 on the drift case degrades (18 -> 26 mm) and from
+    # 0.075 on the light paper-friction task no longer inserts: off by default.
+    return tuple(ObserverGains(k=50.0, mu=1.0, v_cutoff=0.02, max_rate=500.0, sign_smoothing=0.002,
+                               settle_time=0.0) for _ in range(3))
 
 
-def default_friction_prior() -> tuple[DirectDriveFrictionParams, ...]:
+# J4 with the heavy payload, commissioning identification: the paper's fit pipeline
+# (control.friction.fit, downsample 10) on the observer's data from
+# gateway.experiments.operators.JointSweeps on J4 (heavy plant, paper friction,
+# compensated, seed 0, start pose = the heavy task's, peaks 0.06 rad/s x 3, 0.4 rad
+# legs, data after the warm-up leg): usable, max 3.9 %, mean 0.93 % at the fit
+# points, over a 13 kN m span of motor torque. Why J4 needs its own: the heavy task loads J4 with
+# 13-21 kN m of gravity, where the scaled Table I row below is 3-4 % under the level
+# (a3 0.182), i.e. 150 N m; J4 rarely exceeds the observer's 0.02 rad/s cut-off there
+# (not before t = 11.4 s), the PID's stiffness is ~20 kN m/rad, and that deficit
+# alone was the 12.5 mm of the compensated run's 13.8 mm peak (with the plant's true
+# parameters as the prior: 3.5 mm). Eq. (2) fitted over one payload's torque range
+# does not extrapolate to another's (this fit is 6 % low at the light payload's
+# ~1.5 kN m), so the prior is scheduled by payload, like the gains.
+HEAVY_J4_PRIOR = DirectDriveFrictionParams(a1=10.43, a2=794.3, a3=0.194, a4=-6.89e-7)
+
+
+def default_friction_prior(payload: str | None = None) -> tuple[DirectDriveFrictionParams, ...]:
     """Nominal eq. (2) models of J4-J6, the compensation's model-based term at start-up.
 
     J5 and J6 carry the same 8 kN m motor as the paper's joint 6: its *identified*
     Table I row (a previous run's fit). J4, the larger end-pitch motor: the same row
     with the level scaled x 2.5 (a4 / 2.5 keeps the load curve's shape over its
-    torque range). The observer refines the level online and the refits
+    torque range), except with the heavy payload (HEAVY_J4_PRIOR, its own fit at
+    that load). The observer refines the level online and the refits
     replace the whole model in insertion mode."""
     j6 = DirectDriveFrictionParams(a1=10.19, a2=352.29, a3=0.182, a4=-1.3e-6)
     j4 = DirectDriveFrictionParams(a1=j6.a1, a2=2.5 * j6.a2, a3=j6.a3, a4=j6.a4 / 2.5)
+    if payload == "heavy":
+        j4 = HEAVY_J4_PRIOR
     return (j4, j6, j6)
 
 
@@ -201,17 +235,34 @@ def default_friction_prior() -> tuple[DirectDriveFrictionParams, ...]:
 # 1350 kg payload with M = 50 kg m^2). At a third of the loop bandwidth the
 # arm follows the admittance with little lag and the inertial term only adds mass.
 ADMITTANCE_POLE_FRACTION = 0.3
+# The rotational virtual masses are this many times the translational pole's (the
+# rotational pole 4x slower), same damping. In the 2 mm-clearance light slot a wall
+# contact at the payload's front end (0.25 m ahead of its centre) is an impulsive
+# moment, and the admittance turns an impulse into a velocity (impulse / M): with
+# the translational pole the rotation it gave pitched the front across the 2 mm gap
+# into the opposite wall within ~50 ms, and the end joints' stick-slip under those
+# reversals kept it bouncing (light, friction compensated: 2-6 kN contacts, stuck
+# 0.08 m deep). Four times the mass gives a quarter of that rebound; the steady
+# response to a moment (T / D) is unchanged. The translations keep the fast pole:
+# the operator's lateral alignment before the mouth needs it (4x on y and z too
+# stopped the reduced frictionless light insertion at the mouth, 3-4 mm off axis),
+# and the push along the slot sets the insertion speed (the 0.15 pole fraction on
+# every axis had fixed the bounce but jammed that test and halved the speed).
+ADMITTANCE_ROTATION_MASS_RATIO = 4.0
 
 
 def default_admittance(payload: str) -> AdmittanceParams:
     """Insertion admittance per payload. The damping sets the speed an operator's
     push gives (v = F / D): ~200 N on the heavy handle and ~60 N on the light one
     insert at 3-5 cm/s; the virtual mass puts the pole D/M at a fraction of the
-    position loop's bandwidth (PAYLOAD_BANDWIDTH_HZ)."""
+    position loop's bandwidth (PAYLOAD_BANDWIDTH_HZ), for the rotations a quarter
+    of that (ADMITTANCE_ROTATION_MASS_RATIO)."""
     linear = {"heavy": 4000.0}.get(payload, 1500.0)
     angular = 2000.0
     pole = ADMITTANCE_POLE_FRACTION * 2.0 * np.pi * PAYLOAD_BANDWIDTH_HZ[payload]
-    return AdmittanceParams(mass=[linear / pole] * 3 + [angular / pole] * 3, damping=[linear] * 3 + [angular] * 3)
+    ratio = ADMITTANCE_ROTATION_MASS_RATIO
+    return AdmittanceParams(mass=[linear / pole] * 3 + [ratio * angular / pole] * 3,
+                            damping=[linear] * 3 + [angular] * 3)
 
 
 @dataclass(frozen=True)
@@ -225,7 +276,8 @@ class ControllerConfig:
     observer_gains: tuple = field(default_factory=default_observer_gains)
     scheduler: SchedulerConfig | None = None  # overrides observer_gains and friction_prior if given
     # nominal friction model per end joint (None: the paper's observer from a_hat = 0, a1 = 0)
-    friction_prior: tuple | None = field(default_factory=default_friction_prior)
+    # "payload": default_friction_prior(payload)
+    friction_prior: tuple | str | None = "payload"
     integral_torque_fraction: float = 0.3  # i_limit as a fraction of each joint's torque limit
     clik_gain: float = 5.0
     force_limits: tuple | None = None  # [la_a, la_b, la_j3] N; default from the MJCF custom numerics
@@ -278,7 +330,9 @@ class Controller:
             self.friction: FrictionCompensator = NoFriction()
         elif config.friction_compensation == "compensated":
             self.friction = DirectDriveFriction(config.scheduler or SchedulerConfig(
-                tuple(config.observer_gains), prior=config.friction_prior))
+                tuple(config.observer_gains),
+                prior=(default_friction_prior(config.payload) if config.friction_prior == "payload"
+                       else config.friction_prior)))
         else:
             raise ValueError(f"friction_compensation must be 'none' or 'compensated', got {config.friction_compensation!r}")
         self.payload_inertia = _body_diag_inertia(m.path, "payload")
@@ -294,6 +348,7 @@ class Controller:
         self._neg_force_limits, self._neg_torque_limits = -self.force_limits, -self.torque_limits
         g = self.pid.gains
         self._ref_gain = np.divide(g.kp, g.kd, out=np.zeros_like(g.kp), where=g.kd > 0)
+        self._contact_frames = tuple((n, m.frame_id(n)) for n in ("ft_site", "handle_site", PAYLOAD_FRAME))
 
     def restart(self, q) -> None:
         """Hold where the arm is, with nothing wound up: for every cycle the drives are
@@ -312,10 +367,11 @@ class Controller:
         """Environment wrench on the payload about payload_site, base frame; and the
         handle wrench moved to the same point."""
         m = self.model
-        m.frame_pose(q, PAYLOAD_FRAME)  # runs forward kinematics once
+        # once, for the three frames below and the actuators' moment arms (step reads them next)
+        m.joint_jacobians(q)
         poses = {}
-        for name in ("ft_site", "handle_site", PAYLOAD_FRAME):
-            oMf = pin.updateFramePlacement(m.model, m.data, m.frame_id(name))
+        for name, fid in self._contact_frames:
+            oMf = m.frame_placement(fid)
             poses[name] = (oMf.translation.copy(), oMf.rotation.copy())
         p_ft, r_ft = poses["ft_site"]
         p_pl, _ = poses[PAYLOAD_FRAME]
@@ -362,8 +418,9 @@ class Controller:
         tau_g = self.gravity.step(dt, q, meas.accel)
         g_base = self.gravity.g_base
         mass = self.model.mass_matrix(q)
-        inertia = np.diag(mass).copy()
+        inertia = mass.diagonal().copy()  # = np.diag(mass).copy(), without np.diag's dispatch
         contact, poses = self._contact_at_payload(q, np.asarray(meas.ft_wrench, dtype=float), g_base)
+        arms = self.actuators.moment_arms(q, kinematics_done=True)  # the Jacobians at q are in the model's data
         if self.joint_accel is not None:
             qdd = self.joint_accel.step(dt, qd) if self.config.payload_accel_source == "measured" else self.accel.qdd
             if not first:
@@ -423,16 +480,16 @@ class Controller:
         # direction the joint is meant to move: the compensation breaks it away
         # from rest (sgn(qd) = 0 there) toward where the PID wants it
         v_ref = qd_des + self._ref_gain * (q_des - q)
+        tau_other = tau_pid + tau_ff + tau_g  # the command before friction compensation (read-only below)
         tau_fc = self.friction.torque(
-            now, self.mode == Mode.INSERTION, float(np.linalg.norm(contact[:3])), qd, tau_applied, inertia,
-            motor, v_ref, tau_pid + tau_ff + tau_g,
+            now, self.mode == Mode.INSERTION, _norm3(contact), qd, tau_applied, inertia,
+            motor, v_ref, tau_other, qd_des,
         )
-        tau_request = tau_pid + tau_ff + tau_g + tau_fc
-        arms = self.actuators.moment_arms(q)
+        tau_request = tau_other + tau_fc  # = tau_pid + tau_ff + tau_g + tau_fc, summed in that order
         forces, tau, saturated = self._limit(q, tau_request, arms)
         self._saturated = saturated
 
-        x_des = self.model.frame_pose(q_des, PAYLOAD_FRAME)[0]
+        x_des = self.model.frame_position(q_des, PAYLOAD_FRAME)
         return Commands(
             mode=self.mode,
             q_des=q_des,
@@ -447,7 +504,7 @@ class Controller:
             a_hat=self.friction.a_hat,
             saturated=saturated,
             joint_error=q_des - q,
-            tracking_error=float(np.linalg.norm(x_des - poses[PAYLOAD_FRAME][0])),
+            tracking_error=_norm3(x_des - poses[PAYLOAD_FRAME][0]),
             contact_wrench=contact,
             in_contact=bool(getattr(self.friction, "in_contact", False)),
             measured_torque_j13=self.actuators.joint_torques(q, meas.load_cells, arms),
@@ -461,7 +518,9 @@ class Controller:
         tau[:3] = self.actuators.joint_torques(q, clipped, arms)
         tau[END_JOINTS] = np.minimum(np.maximum(tau_request[END_JOINTS], self._neg_torque_limits), self.torque_limits)
         diff = tau_request - tau
-        saturated = np.where(np.abs(diff) > 1e-9 * (1.0 + np.abs(tau_request)), np.sign(diff), 0.0)
+        # = np.where(np.abs(diff) > 1e-9 * (1.0 + np.abs(tau_request)), np.sign(diff), 0.0), on floats
+        saturated = np.array([(1.0 if d > 0.0 else -1.0) if abs(d) > 1e-9 * (1.0 + abs(r)) else 0.0
+                              for d, r in zip(diff.tolist(), tau_request.tolist())])
         return clipped, tau, saturated
 
     @property

@@ -15,6 +15,8 @@ sample so the arm does not start with zero gravity compensation.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .rigid_model import RigidModel
@@ -30,6 +32,8 @@ class LowPass:
             raise ValueError(f"low-pass cutoff must be > 0 Hz, got {cutoff_hz}")
         self.cutoff_hz = cutoff_hz
         self._y: np.ndarray | None = None
+        self._gains: dict[float, float] = {}  # gain per dt, for cutoff _fc
+        self._fc = cutoff_hz
 
     @property
     def value(self):
@@ -39,14 +43,25 @@ class LowPass:
         self._y = None if value is None else np.array(value, dtype=float)
 
     def step(self, dt: float, x) -> np.ndarray:
+        return self._update(dt, x).copy()
+
+    def _update(self, dt: float, x) -> np.ndarray:
+        """step() without the copy: the filter's own state, for callers that only read it."""
         x = np.asarray(x, dtype=float)
         if self._y is None:
             self._y = x.copy()
         else:
             if not dt > 0:
                 raise ValueError(f"low-pass dt must be > 0 s, got {dt}")
-            self._y += (1.0 - np.exp(-2.0 * np.pi * self.cutoff_hz * dt)) * (x - self._y)
-        return self._y.copy()
+            if self.cutoff_hz != self._fc:
+                self._fc, self._gains = self.cutoff_hz, {}
+            gain = self._gains.get(dt)
+            if gain is None:  # a handful of dt values in practice (the period, rounded): exp() once each
+                gain = 1.0 - np.exp(-2.0 * np.pi * self.cutoff_hz * dt)
+                if len(self._gains) < 64:
+                    self._gains[dt] = gain
+            self._y += gain * (x - self._y)
+        return self._y
 
 
 class AccelGravity:
@@ -58,9 +73,9 @@ class AccelGravity:
 
     def step(self, dt: float, specific_force) -> np.ndarray:
         f = np.asarray(specific_force, dtype=float)
-        if f.shape != (3,) or not np.all(np.isfinite(f)):
+        if f.shape != (3,) or not all(map(math.isfinite, f.tolist())):  # = np.isfinite(f).all(), cheaper
             raise ValueError(f"accelerometer specific force must be 3 finite values, got {f}")
-        return -(self.imu_rotation @ self.filter.step(dt, f))
+        return -(self.imu_rotation @ self.filter._update(dt, f))  # a new array: the state is only read
 
 
 class GravityCompensation:

@@ -18,6 +18,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import math
+
 import numpy as np
 
 
@@ -71,6 +73,9 @@ class JointPid:
         with np.errstate(divide="ignore", invalid="ignore"):
             self._bound = np.where(gains.ki > 0, gains.i_limit / gains.ki, 0.0)
         self._neg_bound = -self._bound
+        # the same numbers as float lists, for _step_floats
+        self._gain_lists = tuple(zip(gains.kp.tolist(), gains.ki.tolist(), gains.kd.tolist(),
+                                     self._neg_bound.tolist(), self._bound.tolist()))
         self._alpha_dt = None
         self._alpha = 0.0
 
@@ -108,9 +113,14 @@ class JointPid:
         q_des = np.asarray(q_des, dtype=float)
         q = np.asarray(q, dtype=float)
         qd = np.asarray(qd, dtype=float)
+        shape = g.kp.shape
+        if (self._qd_filtered is not None and math.isfinite(g.d_cutoff_hz) and q_des.shape == shape
+                and q.shape == shape and qd.shape == shape and (qd_des is None or np.shape(qd_des) == shape)
+                and (saturated is None or np.shape(saturated) == shape)):
+            return self._step_floats(dt, g, q_des, q, qd, qd_des, saturated)
         error = q_des - q
 
-        if self._qd_filtered is None or not np.isfinite(g.d_cutoff_hz):
+        if self._qd_filtered is None or not math.isfinite(g.d_cutoff_hz):
             self._qd_filtered = qd.copy()
         else:
             if dt != self._alpha_dt:  # constant period in practice: exp() once
@@ -132,3 +142,36 @@ class JointPid:
         np.minimum(self._integral, self._bound, out=self._integral)
 
         return g.kp * error + g.ki * self._integral + g.kd * velocity_term
+
+    def _step_floats(self, dt, g, q_des, q, qd, qd_des, saturated) -> np.ndarray:
+        """step() of the steady state on Python floats: the same IEEE operations per
+        joint in the same order as the array code above (so the same numbers),
+        without a dozen ufunc calls on 6-vectors."""
+        if dt != self._alpha_dt:  # constant period in practice: exp() once
+            self._alpha_dt = dt
+            self._alpha = 1.0 - np.exp(-2.0 * np.pi * g.d_cutoff_hz * dt)
+        alpha = float(self._alpha)
+        weight = g.velocity_weight if qd_des is not None else 0.0
+        qdd = np.asarray(qd_des, dtype=float).tolist() if weight != 0.0 else None
+        sat = np.asarray(saturated, dtype=float).tolist() if saturated is not None else None
+        filtered, integral, out = [], [], []
+        for i, (qdes_i, q_i, qd_i, f, s_i, (kp, ki, kd, lo, hi)) in enumerate(zip(
+                q_des.tolist(), q.tolist(), qd.tolist(), self._qd_filtered.tolist(), self._integral.tolist(),
+                self._gain_lists)):
+            error = qdes_i - q_i
+            f += alpha * (qd_i - f)
+            filtered.append(f)
+            velocity = -f if qdd is None else -f + weight * qdd[i]
+            increment = error * dt
+            if sat is not None:  # np.where(sign(sat) * increment > 0, 0.0, increment)
+                c = sat[i]
+                if (c > 0.0 and increment > 0.0) or (c < 0.0 and increment < 0.0):
+                    increment = 0.0
+            s_i += increment
+            s_i = lo if s_i < lo else s_i  # np.maximum / np.minimum (NaN stays NaN)
+            s_i = hi if s_i > hi else s_i
+            integral.append(s_i)
+            out.append(kp * error + ki * s_i + kd * velocity)
+        self._qd_filtered = np.array(filtered)
+        self._integral = np.array(integral)
+        return np.array(out)

@@ -28,6 +28,11 @@ from typing import Callable
 
 import numpy as np
 
+try:  # the gufunc behind np.linalg.inv, without its per-call checks and error-state setup
+    from numpy.linalg._umath_linalg import inv as _inv_gufunc
+except ImportError:  # pragma: no cover - other numpy layouts
+    _inv_gufunc = None
+
 # kinematics(q) -> (position (3,), rotation (3,3), jacobian (6,n)) of the tracked point
 Kinematics = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]
 
@@ -77,10 +82,16 @@ def well_conditioned_solve(jacobian: np.ndarray, twist: np.ndarray, threshold: f
     rows, cols = jacobian.shape
     if rows != cols:
         return None
-    try:
-        inv = np.linalg.inv(jacobian)
-    except np.linalg.LinAlgError:
-        return None
+    if _inv_gufunc is not None and jacobian.dtype == np.float64:
+        # same LAPACK call and bits as np.linalg.inv; a singular J gives NaN (refused below)
+        # where np.linalg.inv raises
+        with np.errstate(all="ignore"):
+            inv = _inv_gufunc(jacobian, signature="d->d")
+    else:
+        try:
+            inv = np.linalg.inv(jacobian)
+        except np.linalg.LinAlgError:
+            return None
     flat = inv.ravel()
     fro = math.sqrt(flat.dot(flat))
     if not fro * threshold <= 1.0:  # also refuses NaN / inf
@@ -111,6 +122,11 @@ def _rotation_log(r: np.ndarray) -> np.ndarray:
 def _rotation_exp(w: np.ndarray) -> np.ndarray:
     """Rodrigues, I + sin K + (1 - cos) K^2 with K the unit skew matrix, in scalars."""
     x, y, z = w.tolist()
+    return _rotation_exp_floats(x, y, z)
+
+
+def _rotation_exp_floats(x: float, y: float, z: float) -> np.ndarray:
+    """_rotation_exp of the rotation vector (x, y, z) given as floats."""
     angle = math.sqrt(x * x + y * y + z * z)
     if angle < 1e-9:
         return np.array([[1.0, -z, y], [z, 1.0, -x], [-y, x, 1.0]])
@@ -156,6 +172,8 @@ class ResolvedRate:
         self._ref_pos: np.ndarray | None = None
         self._ref_rot: np.ndarray | None = None
         self.status = RateStatus()
+        self._limits_of: ResolvedRateParams | None = None
+        self._limits: tuple = ()
 
     @property
     def q_des(self) -> np.ndarray:
@@ -200,42 +218,69 @@ class ResolvedRate:
         if self._ref_pos is None:
             self._ref_pos, self._ref_rot = np.array(pos, dtype=float), np.array(rot, dtype=float)
         v_cmd = v
+        # the 3-vector arithmetic on Python floats (the same IEEE operations, element by element,
+        # as the numpy form it replaces); the norms stay numpy dot products (the same reduction)
+        v0, v1, v2, v3, v4, v5 = v.tolist()
         if p.clik_gain > 0:
-            err = np.concatenate([self._ref_pos - pos, _rotation_log(self._ref_rot @ rot.T)])
-            for sl in (slice(0, 3), slice(3, 6)):  # cap stored error: move the reference
-                part = err[sl]
-                norm = math.sqrt(part.dot(part))  # = np.linalg.norm, without its dispatch
-                if norm > p.max_drift:
-                    err[sl] *= p.max_drift / norm
-            self._ref_pos = pos + err[:3]
-            self._ref_rot = _rotation_exp(err[3:]) @ rot
-            v_cmd = v + p.clik_gain * err
+            r0, r1, r2 = self._ref_pos.tolist()
+            p0, p1, p2 = pos.tolist()
+            e0, e1, e2 = r0 - p0, r1 - p1, r2 - p2
+            e3, e4, e5 = _rotation_log(self._ref_rot @ rot.T).tolist()
+            err = np.array([e0, e1, e2, e3, e4, e5])
+            lin, ang = err[:3], err[3:]
+            norm = math.sqrt(lin.dot(lin))  # = np.linalg.norm, without its dispatch
+            if norm > p.max_drift:  # cap stored error: move the reference
+                k = p.max_drift / norm
+                e0, e1, e2 = e0 * k, e1 * k, e2 * k
+            norm = math.sqrt(ang.dot(ang))
+            if norm > p.max_drift:
+                k = p.max_drift / norm
+                e3, e4, e5 = e3 * k, e4 * k, e5 * k
+            ref_p = [p0 + e0, p1 + e1, p2 + e2]
+            self._ref_rot = _rotation_exp_floats(e3, e4, e5) @ rot
+            g = p.clik_gain
+            v_cmd = np.array([v0 + g * e0, v1 + g * e1, v2 + g * e2, v3 + g * e3, v4 + g * e4, v5 + g * e5])
+        else:
+            ref_p = self._ref_pos.tolist()
 
         qd = self._solve_with_limits(dt, jac, v_cmd)
         scale = self.status.scale
         # the reference moves with the twist actually achievable this cycle
-        self._ref_pos = self._ref_pos + scale * v[:3] * dt
-        self._ref_rot = _rotation_exp(scale * v[3:] * dt) @ self._ref_rot
+        self._ref_pos = np.array([ref_p[0] + scale * v0 * dt, ref_p[1] + scale * v1 * dt, ref_p[2] + scale * v2 * dt])
+        self._ref_rot = _rotation_exp_floats(scale * v3 * dt, scale * v4 * dt, scale * v5 * dt) @ self._ref_rot
         return self._integrate(dt, qd)
 
     def _solve_with_limits(self, dt, jac, twist):
         p = self.params
         n = self._q_des.size
-        free = np.ones(n, dtype=bool)
+        free = None  # None: every joint free, the common case, without the mask arithmetic
         qd = np.zeros(n)
-        residual = twist.copy()
+        residual = twist
         sigma, lam, sigma_jac = float("nan"), 0.0, None
         for _ in range(n):
-            if not free.any():
-                break
-            sub = jac if free.all() else jac[:, free]
+            if free is None:
+                sub = jac
+            else:
+                if not free.any():
+                    break
+                sub = jac if free.all() else jac[:, free]
             sol = well_conditioned_solve(sub, residual, p.singular_threshold)
             if sol is None:
                 sol, sigma, lam = damped_pseudo_inverse_solve(sub, residual, p.damping_max, p.singular_threshold)
                 sigma_jac = None
             else:
                 lam, sigma_jac = 0.0, sub
-            qd[free] = sol
+            if free is None:
+                qd = sol
+            else:
+                qd[free] = sol
+            if free is None:
+                # (q_des + qd dt > q_upper) | (... < q_lower), on floats (the same operations)
+                lower, upper, _ = self._limit_lists(p)
+                if not any(x > hi or x < lo for x, lo, hi in zip(
+                        [q0 + v * dt for q0, v in zip(self._q_des.tolist(), qd.tolist())], lower, upper)):
+                    break
+                free = np.ones(n, dtype=bool)
             nxt = self._q_des + qd * dt
             over = free & ((nxt > p.q_upper) | (nxt < p.q_lower))
             if not over.any():
@@ -244,10 +289,17 @@ class ResolvedRate:
             qd[over] = (target[over] - self._q_des[over]) / dt
             residual = residual - jac[:, over] @ qd[over]
             free &= ~over
-        at_limit = ~free
-        scale = _common_scale(qd, p.qd_max)
+        at_limit = np.zeros(n, dtype=bool) if free is None else ~free
+        scale = _common_scale_floats(qd.tolist(), self._limit_lists(p)[2])
         self.status = RateStatus(sigma_min=sigma, damping=lam, scale=scale, at_limit=at_limit, jacobian=sigma_jac)
         return qd * scale
+
+    def _limit_lists(self, p: ResolvedRateParams) -> tuple[list, list, list]:
+        """q_lower, q_upper, qd_max of the params as float lists (per params object)."""
+        if self._limits_of is not p:
+            self._limits_of = p
+            self._limits = (p.q_lower.tolist(), p.q_upper.tolist(), p.qd_max.tolist())
+        return self._limits
 
     def _limit_to_range(self, dt, qd):
         p = self.params
@@ -267,7 +319,18 @@ class ResolvedRate:
 
 
 def _common_scale(qd, qd_max) -> float:
-    ratio = np.max(np.abs(qd) / qd_max) if qd.size else 0.0
+    ratio = (np.abs(qd) / qd_max).max() if qd.size else 0.0  # the method: no np.max dispatch
+    return 1.0 / ratio if ratio > 1.0 else 1.0
+
+
+def _common_scale_floats(qd: list, qd_max: list) -> float:
+    """_common_scale on floats: the same ratios and the same result (NaN included)."""
+    if not qd:
+        return 1.0
+    ratios = [abs(v) / m for v, m in zip(qd, qd_max)]
+    ratio = max(ratios)
+    if ratio != ratio or any(r != r for r in ratios):  # np.max propagates NaN; max() need not
+        return 1.0
     return 1.0 / ratio if ratio > 1.0 else 1.0
 
 

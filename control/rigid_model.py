@@ -126,6 +126,10 @@ class RigidModel:
         # by index (np.triu(m) + np.triu(m, 1).T gives the same bits at ~5x the cost)
         self._lower = np.tril_indices(self.model.nv, -1)
         self._upper_of_lower = (self._lower[1], self._lower[0])
+        # the same two index sets flat (indexing the raveled matrix is the cheaper copy)
+        nv2 = (self.model.nv, self.model.nv)
+        self._lower_flat = np.ravel_multi_index(self._lower, nv2)
+        self._upper_of_lower_flat = np.ravel_multi_index(self._upper_of_lower, nv2)
 
     # --- ordering helpers -------------------------------------------------
     def _pin_q(self, q) -> np.ndarray:
@@ -157,7 +161,8 @@ class RigidModel:
     def mass_matrix(self, q) -> np.ndarray:
         pin.crba(self.model, self.data, self._pin_q(q))
         m = self.data.M.copy()
-        m[self._lower] = m[self._upper_of_lower]  # crba fills the upper triangle only
+        flat = m.reshape(-1)  # a view: m is a fresh C-ordered copy
+        flat[self._lower_flat] = flat[self._upper_of_lower_flat]  # crba fills the upper triangle only
         return m if self._identity_order else m[np.ix_(self._to_pin, self._to_pin)]
 
     def effective_inertia(self, q) -> np.ndarray:
@@ -173,6 +178,16 @@ class RigidModel:
         pin.forwardKinematics(self.model, self.data, self._pin_q(q))
         oMf = pin.updateFramePlacement(self.model, self.data, fid)
         return oMf.translation.copy(), oMf.rotation.copy()
+
+    def frame_position(self, q, name: str = PAYLOAD_FRAME) -> np.ndarray:
+        """frame_pose(q, name)[0] without copying the rotation."""
+        fid = self.frame_id(name)
+        pin.forwardKinematics(self.model, self.data, self._pin_q(q))
+        return pin.updateFramePlacement(self.model, self.data, fid).translation.copy()
+
+    def forward_kinematics(self, q) -> None:
+        """Joint placements at q into self.data (then pin.updateFramePlacement per frame)."""
+        pin.forwardKinematics(self.model, self.data, self._pin_q(q))
 
     def frame_jacobian(self, q, name: str = PAYLOAD_FRAME) -> np.ndarray:
         """6 x n LOCAL_WORLD_ALIGNED Jacobian [v; w] of a frame (columns in our joint order)."""
@@ -191,6 +206,21 @@ class RigidModel:
         """Positions of several frames after one forward-kinematics pass."""
         pin.forwardKinematics(self.model, self.data, self._pin_q(q))
         return [pin.updateFramePlacement(self.model, self.data, self.frame_id(n)).translation.copy() for n in names]
+
+    def joint_jacobians(self, q) -> None:
+        """Joint placements and joint Jacobians at q into self.data, in one pass (what
+        forward_kinematics computes, plus the Jacobians): then frame_placement and
+        frame_jacobian_computed read any frame without another pass."""
+        pin.computeJointJacobians(self.model, self.data, self._pin_q(q))
+
+    def frame_placement(self, fid: int):
+        """The frame's placement (pin.SE3) from the joint placements in self.data."""
+        return pin.updateFramePlacement(self.model, self.data, fid)
+
+    def frame_jacobian_computed(self, fid: int) -> np.ndarray:
+        """6 x n LWA Jacobian of a frame from the joint Jacobians in self.data (see joint_jacobians)."""
+        jac = pin.getFrameJacobian(self.model, self.data, fid, LWA)  # a fresh array
+        return jac if self._identity_order else jac[:, self._to_pin]
 
     def frames_kinematics(self, q, names):
         """[(position, 6xn LWA Jacobian)] of several frames after one pass."""

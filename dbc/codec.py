@@ -200,8 +200,8 @@ def _raw_bits(carrier: int, s: SignalSpec, first_byte: int) -> int:
     return raw
 
 
-def _generate(name: str, length: int, fields: list[_Field], tables: dict) -> tuple[str, str]:
-    """Source of `decode(data)` and `encode(values)` for one message.
+def _generate(name: str, length: int, fields: list[_Field], tables: dict) -> tuple[str, str, str]:
+    """Source of `decode(data)`, `encode(values)` and `encode_args(*values)` for one message.
 
     Lookup tables the decoder needs are added to `tables`.
     """
@@ -289,7 +289,18 @@ def _generate(name: str, length: int, fields: list[_Field], tables: dict) -> tup
         carrier = " | ".join(parts)
         args.append(carrier if not f.code.endswith("s") else f"({carrier}).to_bytes({f.size}, 'little')")
     enc.append(f"    return _pack({', '.join(args)})")
-    return "\n".join(dec), "\n".join(enc)
+    # the same checks and packing with the values as positional arguments in
+    # `signals` order: no mapping to build or look up (the 1 kHz senders' path)
+    known = tuple(s.name for s in signals)
+    head = [f"def encode_args({', '.join(f'v{i}' for i in range(len(signals)))}):", "    try:"]
+    checks = enc[body_start:body_start + 5 * len(signals)] or ["        pass"]
+    tail = ["    except _EncodeError:", "        raise",
+            "    except (TypeError, ValueError, ArithmeticError) as exc:",
+            f"        _not_a_number({name!r}, dict(zip({known!r}, ({''.join(f'v{i}, ' for i in range(len(signals)))}))), "
+            f"{known!r}, exc)",
+            enc[-1]]
+    positional = head + checks + tail
+    return "\n".join(dec), "\n".join(enc), "\n".join(positional)
 
 
 def _show(value, limit: int = 200) -> str:
@@ -353,11 +364,15 @@ class MessageCodec:
         namespace = {"_unpack": packer.unpack_from, "_pack": packer.pack, "_from_bytes": int.from_bytes,
                      "_EncodeError": EncodeError, "_out_of_range": _out_of_range, "_unknown": _unknown,
                      "_int_raw": _int_raw, "_not_a_number": _not_a_number}
-        decode_src, encode_src = _generate(self.name, self.length, fields, namespace)
+        decode_src, encode_src, args_src = _generate(self.name, self.length, fields, namespace)
         exec(compile(decode_src, f"<codec {self.name}.decode>", "exec"), namespace)
         exec(compile(encode_src, f"<codec {self.name}.encode>", "exec"), namespace)
+        exec(compile(args_src, f"<codec {self.name}.encode_args>", "exec"), namespace)
         self.decode = namespace["decode"]
         self.encode = namespace["encode"]
+        # encode_args(*values) with the values in `encode_order`: encode() without the mapping
+        self.encode_args = namespace["encode_args"]
+        self.encode_order: tuple[str, ...] = tuple(s.name for f in fields for s in f.signals)
         self.decode.__doc__ = f"Decode the {self.length} data bytes of {self.name} into physical values."
         self.encode.__doc__ = f"Encode physical values of {self.name}; raises EncodeError naming the signal."
 
@@ -391,16 +406,47 @@ class MessageCodec:
         """
         if not self.e2e:
             raise EncodeError(self.name, None, "has no Counter/CRC signals; use encode()")
-        if not isinstance(values, Mapping):
+        # exact-type checks first: the abc isinstance checks cost more than the encoding
+        if type(values) is not dict and not isinstance(values, Mapping):
             raise EncodeError(self.name, None, f"expected a mapping of signal values, got {type(values).__name__}")
-        if isinstance(counter, bool) or not isinstance(counter, numbers.Integral):
+        if type(counter) is not int and (isinstance(counter, bool) or not isinstance(counter, numbers.Integral)):
             raise EncodeError(self.name, COUNTER_SIGNAL, f"the alive counter must be an integer, got {_show(counter)}")
         full = dict(values)
         full[COUNTER_SIGNAL] = int(counter) & 0xFF
         full[CRC_SIGNAL] = 0
-        data = bytearray(self.encode(full))
-        data[-2:] = self.crc(data).to_bytes(2, "little")
-        return bytes(data)
+        head = self.encode(full)[: self.length - 2]
+        return head + binascii.crc_hqx(head, self._crc_seed).to_bytes(2, "little")
+
+    def encoder(self, names: tuple[str, ...]):
+        """A straight-line encoder for callers that always send the same signals.
+
+        Returns f(*values) -> bytearray with the values of `names` in that order
+        (every signal; for an E2E message every signal but Counter and CRC, and
+        then f(counter, *values), the CRC computed). Same checks, errors and bytes
+        as encode() / encode_e2e(), without building or reading a mapping.
+        """
+        names = tuple(names)
+        given = set(names)
+        auto = {COUNTER_SIGNAL, CRC_SIGNAL} if self.e2e else set()
+        if len(given) != len(names) or given & auto or given | auto != set(self.encode_order):
+            raise ValueError(f"{self.name}: encoder needs each of {sorted(set(self.encode_order) - auto)} once, "
+                             f"got {list(names)}")
+        params = [f"a{i}" for i in range(len(names))]
+        args = ", ".join("counter & 255" if n == COUNTER_SIGNAL else "0" if n == CRC_SIGNAL else params[names.index(n)]
+                         for n in self.encode_order)
+        namespace = {"_args": self.encode_args, "_bytearray": bytearray, "_crc": binascii.crc_hqx}
+        if self.e2e:
+            n = self.length - 2
+            src = (f"def encoder(counter, {', '.join(params)}):\n"
+                   f"    data = _bytearray(_args({args}))\n"
+                   f"    crc = _crc(data[:{n}], {self._crc_seed})\n"
+                   f"    data[{n}] = crc & 255\n"
+                   f"    data[{n + 1}] = crc >> 8\n"
+                   f"    return data")
+        else:
+            src = f"def encoder({', '.join(params)}):\n    return _bytearray(_args({args}))"
+        exec(compile(src, f"<codec {self.name}.encoder>", "exec"), namespace)
+        return namespace["encoder"]
 
     def __repr__(self) -> str:
         return f"MessageCodec({self.name}, id=0x{self.frame_id:03X}, {self.length} B, buses={self.buses})"

@@ -33,6 +33,8 @@ class DriveDiagnostics:
     watchdog_trips: int = 0
     estops: int = 0
     sensor_faults: int = 0
+    encoder_faults: int = 0  # of those, encoder implausible against the motor (encoder_check)
+    stuck_load_cell: int = 0  # of those, a load cell that kept repeating one reading (stuck_signal)
     transitions: deque = field(default_factory=lambda: deque(maxlen=256))
 
     def reject(self, message: str | None, reason: RejectReason) -> None:

@@ -12,10 +12,12 @@ from dataclasses import dataclass, field
 
 from dbc import Protocol
 from drives.direct_drive import MotorModel, MotorModelConfig
+from drives.encoder_check import EncoderCheck, EncoderCheckConfig
 from drives.io import ActuatorCommand, DirectDriveSensors
 from drives.model_numbers import numbers_from_model
 from drives.node import DriveNode, NodeConfig
 from drives.safe_action import PositionHoldConfig
+from drives.state_machine import Event
 
 DIRECT_DRIVES = ("DD_J4", "DD_J5", "DD_J6")
 
@@ -30,6 +32,7 @@ class DirectDriveConfig:
     rotor_inertia: float = 1.0
     load_inertia: float | None = None
     node: NodeConfig = field(default_factory=NodeConfig)
+    encoder_check: EncoderCheckConfig = field(default_factory=EncoderCheckConfig)
 
     @classmethod
     def from_numbers(cls, max_torque: float, *, rotor_inertia: float = 1.0, load_inertia: float | None = None,
@@ -55,6 +58,7 @@ class DirectDriveDrive(DriveNode):
         super().__init__(name, protocol, config.node, hold)
         self.config = config
         self.motor = MotorModel(config.motor)
+        self.encoder_check = EncoderCheck(config.encoder_check)
         self._command = ActuatorCommand(0.0, True)
 
     def measured_effort(self) -> float:
@@ -62,6 +66,7 @@ class DirectDriveDrive(DriveNode):
 
     def control_step(self, now: float, sensors: DirectDriveSensors) -> ActuatorCommand:
         dt = self._begin_step(now, sensors)
+        self._check_encoder(now, dt, sensors)
         if self.machine.follows_setpoint and self.setpoint is not None:
             self._start_following()
             wanted, brake = self.setpoint, False
@@ -71,6 +76,17 @@ class DirectDriveDrive(DriveNode):
         self._flag_overload |= out.limited
         self._command = ActuatorCommand(out.torque, brake)
         return self._command
+
+    def _check_encoder(self, now: float, dt: float, sensors: DirectDriveSensors) -> None:
+        """A frozen or implausible encoder is a sensor fault (FAULT, safe action), checked
+        while the drive follows setpoints; otherwise the check starts afresh."""
+        if sensors.motor_velocity is None or not self.machine.follows_setpoint:
+            self.encoder_check.reset()
+            return
+        if self.encoder_check.step(dt, sensors.position, sensors.motor_velocity):
+            self.diagnostics.encoder_faults += 1
+            self._event(now, Event.SENSOR_FAULT)
+            self.encoder_check.reset()
 
     @property
     def command(self) -> ActuatorCommand:

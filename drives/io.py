@@ -39,10 +39,13 @@ class LinearActuatorSensors:
 
 @dataclass(frozen=True)
 class DirectDriveSensors:
-    """position [rad] and velocity [rad/s] of the joint (= rotor: direct drive)."""
+    """position [rad] and velocity [rad/s] of the joint (= rotor: direct drive) from
+    the encoder; motor_velocity [rad/s]: the rotor speed the drive estimates from
+    its back-EMF, independent of the encoder (None: not available, no cross-check)."""
 
     position: float
     velocity: float
+    motor_velocity: float | None = None
 
     @property
     def finite(self) -> bool:

@@ -20,6 +20,8 @@ from drives.io import ActuatorCommand, LinearActuatorSensors
 from drives.model_numbers import numbers_from_model
 from drives.node import DriveNode, NodeConfig
 from drives.safe_action import PositionHoldConfig
+from drives.state_machine import Event
+from drives.stuck_signal import StuckSignal
 
 LINEAR_ACTUATORS = ("LA_A", "LA_B", "LA_J3")
 
@@ -32,6 +34,9 @@ class LinearActuatorConfig:
     force_loop: ForceLoopConfig
     reflected_mass: float = 10_000.0
     node: NodeConfig = field(default_factory=NodeConfig)
+    # identical load-cell readings in a row that mean a stuck amplifier/ADC (drives/stuck_signal.py);
+    # None: no check. Off by default: only a host whose load cell really carries noise may enable it
+    stuck_load_cell_samples: int | None = None
 
     @classmethod
     def from_numbers(cls, lead_m: float, gear_ratio: float, max_force: float, *, reflected_mass: float = 10_000.0,
@@ -65,6 +70,8 @@ class LinearActuatorDrive(DriveNode):
         super().__init__(name, protocol, config.node, hold)
         self.config = config
         self.loop = ForceLoop(config.force_loop)
+        n = config.stuck_load_cell_samples
+        self.load_cell_check = StuckSignal(n) if n else None
         self._command = ActuatorCommand(0.0, True)
 
     def measured_effort(self) -> float:
@@ -72,6 +79,7 @@ class LinearActuatorDrive(DriveNode):
 
     def control_step(self, now: float, sensors: LinearActuatorSensors) -> ActuatorCommand:
         dt = self._begin_step(now, sensors)
+        self._check_load_cell(now, sensors)
         if self.machine.follows_setpoint and self.setpoint is not None:
             if self._start_following():
                 self.loop.reset(sensors.load_cell_force)
@@ -88,6 +96,20 @@ class LinearActuatorDrive(DriveNode):
         torque = max(-c.max_torque, min(c.max_torque, torque))
         self._command = ActuatorCommand(torque, brake)
         return self._command
+
+    def _check_load_cell(self, now: float, sensors: LinearActuatorSensors) -> None:
+        """A stuck load cell is a sensor fault (FAULT, brake). Checked while the drive follows
+        setpoints: that is when the force loop acts on it."""
+        check = self.load_cell_check
+        if check is None:
+            return
+        if not self.machine.follows_setpoint:
+            check.reset()
+            return
+        if check.step(sensors.load_cell_force):
+            self.diagnostics.stuck_load_cell += 1
+            self._event(now, Event.SENSOR_FAULT)
+            check.reset()
 
     @property
     def command(self) -> ActuatorCommand:

@@ -69,6 +69,7 @@ class DriveNode:
         self.watchdog = SetpointWatchdog(node.watchdog)
         self._gate = FrameGate(protocol, name, self.diagnostics, node.e2e_max_delta)
         self._fb = protocol.by_name(f"FB_{name}")
+        self._fb_range = {x.name: (x.minimum, x.maximum) for x in self._fb.signals}  # for _clamped, per SYNC
         self._fb_counter = 0
         self._heartbeat = Heartbeat(protocol.by_name(f"HB_{name}"), node.heartbeat_period_s)
         self._hold = PositionHold(hold)
@@ -162,11 +163,11 @@ class DriveNode:
 
     # ---- feedback ------------------------------------------------------------
     def _clamped(self, values: dict, signal: str, value: float) -> None:
-        spec = self._fb.signal(signal)
+        minimum, maximum = self._fb_range[signal]
         if not math.isfinite(value):
             value, self._flag_range = 0.0, True
-        elif not spec.minimum <= value <= spec.maximum:
-            value, self._flag_range = min(spec.maximum, max(spec.minimum, value)), True
+        elif not minimum <= value <= maximum:
+            value, self._flag_range = min(maximum, max(minimum, value)), True
         values[signal] = value
 
     def measured_effort(self) -> float:
@@ -181,10 +182,15 @@ class DriveNode:
         self._clamped(values, self.EFFORT_SIGNAL, self.measured_effort())
         values["DriveState"] = int(self.state)
         m = self.machine
-        bits = {"FaultWatchdog": m.watchdog_latched, "FaultE2E": self._flag_e2e, "FaultOverload": self._flag_overload,
-                "FaultRateLimit": self._flag_rate, "FaultSensor": m.sensor_latched or self._flag_range or s is None,
-                "FaultEStop": m.estop_latched, "FaultOverTemp": False, "FaultInternal": False}
-        values.update({k: int(bits[k]) for k in _FAULT_BITS})
+        # the _FAULT_BITS, in that order, without a dict of flags to copy from
+        values["FaultWatchdog"] = int(m.watchdog_latched)
+        values["FaultE2E"] = int(self._flag_e2e)
+        values["FaultOverload"] = int(self._flag_overload)
+        values["FaultRateLimit"] = int(self._flag_rate)
+        values["FaultSensor"] = int(m.sensor_latched or self._flag_range or s is None)
+        values["FaultEStop"] = int(m.estop_latched)
+        values["FaultOverTemp"] = 0
+        values["FaultInternal"] = 0
         return values
 
     def feedback_frame(self) -> Frame:

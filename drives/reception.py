@@ -41,6 +41,7 @@ class FrameGate:
         sp, cmd = protocol.by_name(f"SP_{node}"), protocol.by_name(f"DRIVE_CMD_{node}")
         estop, sync = protocol.by_name("ESTOP"), protocol.by_name("SYNC")
         self._kinds = {sync.frame_id: "SYNC", estop.frame_id: "ESTOP", sp.frame_id: "SP", cmd.frame_id: "CMD"}
+        self._codecs = {c.frame_id: c for c in (sync, estop, sp, cmd) if not c.is_extended}
         self._counters = {fid: E2EReceiver(max_delta=max_delta) for fid in (estop.frame_id, sp.frame_id, cmd.frame_id)}
         self._max_delta = max_delta
 
@@ -61,12 +62,29 @@ class FrameGate:
             else:
                 self._diag.ignored += 1
             return None
-        decoded = self._protocol.decode_frame(frame_id, bytes(data), is_fd=is_fd)
-        name = decoded.codec.name if decoded.codec else None
-        if not decoded.ok:
-            self._diag.reject(name, _DECODE_REASONS.get(decoded.status, RejectReason.UNKNOWN_ID))
-            return None
-        values = decoded.values
+        codec = self._codecs.get(frame_id)
+        if codec is not None:
+            # Protocol.decode_frame's checks, in its order, without a Decoded record
+            name = codec.name
+            if type(data) is not bytes:
+                data = bytes(data)
+            if len(data) != codec.length:
+                self._diag.reject(name, RejectReason.WRONG_LENGTH)
+                return None
+            if is_fd is not None and is_fd != codec.is_fd:
+                self._diag.reject(name, RejectReason.WRONG_FORMAT)
+                return None
+            if codec.e2e and not codec.crc_ok(data):
+                self._diag.reject(name, RejectReason.CRC)
+                return None
+            values = codec.decode(data)
+        else:
+            decoded = self._protocol.decode_frame(frame_id, bytes(data), is_fd=is_fd)
+            name = decoded.codec.name if decoded.codec else None
+            if not decoded.ok:
+                self._diag.reject(name, _DECODE_REASONS.get(decoded.status, RejectReason.UNKNOWN_ID))
+                return None
+            values = decoded.values
         if frame_id in self._counters:
             status = self._counters[frame_id].check(int(values["Counter"]))
             if not status.accepted:

@@ -54,6 +54,11 @@ class SetpointWatchdog:
         self.armed = False
         self.missed = 0
 
+    @property
+    def last_valid(self) -> float:
+        """When the last valid setpoint arrived (or the watchdog was armed): an outage's start."""
+        return self._last_valid
+
     def setpoint_valid(self, now: float) -> None:
         self._fresh = True
         self._last_valid = now

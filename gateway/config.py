@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import tomllib
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -67,12 +67,25 @@ class Controller:
 
 
 @dataclass(frozen=True)
+class Capture:
+    path: str | None = None  # None: no capture
+    # rotation, as `heavylift capture --max-size MB / --rotate-seconds S`: a new file <stem>-0002.mcap ... at
+    # this size (MB, 10^6 bytes) or after this many seconds, whichever comes first; both None: one file
+    max_size_mb: float | None = None
+    rotate_seconds: float | None = None
+
+    @property
+    def max_bytes(self) -> int | None:
+        return None if self.max_size_mb is None else int(self.max_size_mb * 1e6)
+
+
+@dataclass(frozen=True)
 class GatewayConfig:
     buses: dict[str, str] = field(default_factory=lambda: {b: f"heavylift:{b}" for b in LOGICAL_BUSES})
     controller: Controller = field(default_factory=Controller)
     limits: Limits = field(default_factory=Limits)
     supervision: Supervision = field(default_factory=Supervision)
-    capture: str | None = None
+    capture: Capture = field(default_factory=Capture)
     source: str | None = None
 
 
@@ -89,14 +102,18 @@ _RANGES: dict[str, tuple[float, float]] = {
     "supervision.hold_before_disable_s": (0.0, 60.0),
     "supervision.startup_timeout_s": (0.1, 600.0),
     "supervision.max_e2e_errors_per_s": (0.0, 1e6),
+    # the capture writer needs at least four 128 KiB chunks per file; a week is the longest sensible file
+    "capture.max_size_mb": (1.0, 1e6),
+    "capture.rotate_seconds": (1.0, 7 * 24 * 3600.0),
 }
+# keys whose default is None: the type a given value must have
+_OPTIONAL = {"controller.bandwidth_hz": float, "controller.model": str, "capture.path": str,
+             "capture.max_size_mb": float, "capture.rotate_seconds": float}
 _CHOICES = {"controller.payload": PAYLOADS, "controller.friction": FRICTION_MODES}
 
 
 def _check_value(key: str, value: Any, default: Any, source: str | None) -> Any:
-    expected = type(default) if default is not None else None
-    if key == "controller.bandwidth_hz" or key == "controller.model":
-        expected = float if key.endswith("_hz") else str
+    expected = type(default) if default is not None else _OPTIONAL.get(key)
     if isinstance(default, tuple):
         if not isinstance(value, list) or len(value) != len(default):
             raise ConfigError(key, f"expected a list of {len(default)} numbers, got {_r(value)}", source)
@@ -161,20 +178,36 @@ def parse_config(data: Mapping[str, Any], source: str | None = None) -> GatewayC
             raise ConfigError(f"buses.{name}", f"unknown bus; the protocol has {list(LOGICAL_BUSES)}", source)
         parse_bus_spec(spec, key=f"buses.{name}", source=source)
         buses[name] = spec
-    capture = data.get("capture", {})
-    if not isinstance(capture, Mapping) or set(capture) - {"path"}:
-        raise ConfigError("capture", "expected a table with the single key 'path'", source)
-    path = capture.get("path")
-    if path is not None and not isinstance(path, str):
-        raise ConfigError("capture.path", f"expected a file path string, got {_r(path)}", source)
+    capture = _section(Capture, data.get("capture", {}), "capture", source)
+    if capture.path == "":  # as no path: no capture
+        capture = replace(capture, path=None)
     return GatewayConfig(
         buses=buses,
         controller=_section(Controller, data.get("controller", {}), "controller", source),
         limits=_section(Limits, data.get("limits", {}), "limits", source),
         supervision=_section(Supervision, data.get("supervision", {}), "supervision", source),
-        capture=path or None,
+        capture=capture,
         source=source,
     )
+
+
+CAPTURE_OPTIONS = {"path": "--capture", "max_size_mb": "--capture-max-size", "rotate_seconds": "--capture-rotate-seconds"}
+
+
+def override_capture(config: GatewayConfig, **options: Any) -> GatewayConfig:
+    """The command line's capture options over the file's [capture], validated as the file's keys are
+    (an error names the option); an option given as None keeps the file's value."""
+    given = {k: v for k, v in options.items() if v is not None}
+    for name, value in given.items():
+        try:
+            _check_value(f"capture.{name}", value, None, None)
+        except ConfigError as e:
+            raise ConfigError(CAPTURE_OPTIONS[name], str(e).split(": ", 1)[1]) from None
+    capture = replace(config.capture, **given)
+    if capture.path is None and set(given) - {"path"}:
+        raise ConfigError("--capture", "--capture-max-size and --capture-rotate-seconds need a capture file "
+                                       "(--capture FILE.mcap or [capture] path)")
+    return replace(config, capture=capture)
 
 
 def load_config(path: str | Path) -> GatewayConfig:

@@ -77,6 +77,11 @@ class GatewayCycle:
         self._estop_sent_at = 0
         self._collisions_seen = 0
         self._collision_cycle: int | None = None
+        # stream names per cycle input, spelled once (no f-strings in the 1 kHz path)
+        self._heartbeat_streams = tuple((n, f"HB_{n}") for n in self._nodes)
+        self._feedback_streams = tuple((d, f"FB_{d}") for d in DRIVES)
+        self._joystick_max_age = max(self._stale_cycles, round(0.05 * self.rate_hz))
+        assert tuple(f for _, f in self._feedback_streams) == JOINT_FEEDBACK  # J1..J6 = drive order
 
     # -- input -----------------------------------------------------------------
     def on_frame(self, bus: str, msg: can.Message) -> CycleResult | None:
@@ -100,16 +105,30 @@ class GatewayCycle:
     def run_cycle(self, number: int) -> CycleResult:
         now = number / self.rate_hz
         self.stats.cycles += 1
-        joystick = self._fresh("JOYSTICK", number, max(self._stale_cycles, round(0.05 * self.rate_hz)))
-        estop = self._estop_frame or bool(joystick and joystick["EStopButton"])
+        latest = self.store.latest
+        get = latest.get
+        stale = self._stale_cycles
+        joy = get("JOYSTICK")
+        joystick = joy.values if joy is not None and number - joy.cycle <= self._joystick_max_age else None
+        pressed = bool(joystick and joystick["EStopButton"])
+        hb = self._heartbeat_cycles
+        nodes_alive = {n: (x := get(k)) is not None and number - x.cycle <= hb for n, k in self._heartbeat_streams}
+        feedback = [get(k) for _, k in self._feedback_streams]
+        drive_states, feedback_fresh = {}, {}
+        for (d, _), x in zip(self._feedback_streams, feedback):
+            if x is None:
+                drive_states[d], feedback_fresh[d] = None, False
+            else:
+                drive_states[d], feedback_fresh[d] = x.values["DriveState"], number - x.cycle <= stale
+        imu = get("IMU_ACCEL")
         inputs = SupervisorInputs(
             now=now,
-            nodes_alive={n: self._alive(n, number) for n in self._nodes},
-            drive_states={d: self._drive_state(d) for d in DRIVES},
-            feedback_fresh={d: self._fresh(f"FB_{d}", number, self._stale_cycles) is not None for d in DRIVES},
-            estop=estop,
+            nodes_alive=nodes_alive,
+            drive_states=drive_states,
+            feedback_fresh=feedback_fresh,
+            estop=self._estop_frame or pressed,
             mode_request=joystick["ModeRequest"] if joystick else MODE_NONE,
-            sensors_fresh={"IMU_ACCEL": self._fresh("IMU_ACCEL", number, self._stale_cycles) is not None},
+            sensors_fresh={"IMU_ACCEL": imu is not None and number - imu.cycle <= stale},
             id_collision=self._collision_recent(number),
         )
         if self.stop_requested:
@@ -119,17 +138,21 @@ class GatewayCycle:
             self.stats.events.append((now, event))
             log.info("cycle %d: %s", number, event)
 
-        meas = self._measurements(number, sup, joystick)
+        meas = None if imu is None or None in feedback else self._build_measurements(number, sup, joystick, feedback,
+                                                                                      imu)
         commands = None
         if meas is not None:
             if sup.phase is not Phase.RUNNING:
                 self.controller.restart(meas.q)  # braked or re-enabling: bumpless when it runs again
             commands = self.controller.step(now, meas)
+            frames = self.frames.setpoint_frames(
+                commands.actuator_forces.tolist() + commands.motor_torques.tolist(), sup.state_request)
         else:
             self.stats.not_computed += 1
+            frames = self.frames.setpoint_frames(_ZERO_SETPOINTS, sup.state_request)
 
-        frames = self.frames.setpoints(self._setpoints(commands), sup.state_request)
-        frames += self._relay_estop(number, bool(joystick and joystick["EStopButton"]))
+        if pressed or self._estop_relayed:
+            frames += self._relay_estop(number, pressed)
         for drive, command in sup.drive_commands:
             frames.append(self.frames.drive_command(drive, command))
         if number % STATUS_EVERY == 0:
@@ -184,29 +207,49 @@ class GatewayCycle:
         imu = self.store.get("IMU_ACCEL")
         if any(f is None for f in fb) or imu is None:
             return None
-        ft = self._fresh("FT_WRENCH", number, self._stale_cycles)
-        handle = self._fresh("HANDLE_WRENCH", number, self._stale_cycles)
-        v = [f.values for f in fb]
-        axes = np.zeros(6)
+        return self._build_measurements(number, sup, joystick, fb, imu)
+
+    def _build_measurements(self, number: int, sup: SupervisorOutputs, joystick: dict | None, fb: list,
+                            imu) -> Measurements:
+        """fb: the latest FB_* of J1..J6 (all present), imu: the latest IMU_ACCEL."""
+        get = self.store.latest.get
+        stale = self._stale_cycles
+        ft = get("FT_WRENCH")
+        ft = ft.values if ft is not None and number - ft.cycle <= stale else None
+        handle = get("HANDLE_WRENCH")
+        handle = handle.values if handle is not None and number - handle.cycle <= stale else None
+        v0, v1, v2, v3, v4, v5 = (f.values for f in fb)
+        a = imu.values
+        # every vector in one array (one conversion), the fields are views of it
+        flat = [v0["Position"], v1["Position"], v2["Position"], v3["Position"], v4["Position"], v5["Position"],
+                v0["Velocity"], v1["Velocity"], v2["Velocity"], v3["Velocity"], v4["Velocity"], v5["Velocity"],
+                v0["LoadCellForce"], v1["LoadCellForce"], v2["LoadCellForce"],
+                v3["MotorTorque"], v4["MotorTorque"], v5["MotorTorque"],
+                a["AccelX"], a["AccelY"], a["AccelZ"]]
+        flat += _ZERO6 if ft is None else _wrench_list(ft)
+        flat += _ZERO6 if handle is None else _wrench_list(handle)
         space = JoystickMode.CARTESIAN
         deadman = False
         if joystick is not None:
-            axes = np.array([joystick["LinVelX"], joystick["LinVelY"], joystick["LinVelZ"],
-                             joystick["AngVelX"], joystick["AngVelY"], joystick["AngVelZ"]])
+            flat += (joystick["LinVelX"], joystick["LinVelY"], joystick["LinVelZ"],
+                     joystick["AngVelX"], joystick["AngVelY"], joystick["AngVelZ"])
             space = JoystickMode.JOINT if joystick["ControlSpace"] else JoystickMode.CARTESIAN
             deadman = bool(joystick["DeadMan"])
+        else:
+            flat += _ZERO6
+        x = np.array(flat, dtype=float)
         mode = _CONTROL_MODE[sup.mode]
         if mode is Mode.INSERTION and (ft is None or handle is None):
             mode = Mode.HOLD  # no insertion on stale contact or operator forces
         return Measurements(
-            q=np.array([x["Position"] for x in v]),
-            qd=np.array([x["Velocity"] for x in v]),
-            load_cells=np.array([v[0]["LoadCellForce"], v[1]["LoadCellForce"], v[2]["LoadCellForce"]]),
-            motor_torques=np.array([v[3]["MotorTorque"], v[4]["MotorTorque"], v[5]["MotorTorque"]]),
-            ft_wrench=_wrench(ft),
-            handle_wrench=_wrench(handle),
-            accel=np.array([imu.values["AccelX"], imu.values["AccelY"], imu.values["AccelZ"]]),
-            joystick=axes,
+            q=x[0:6],
+            qd=x[6:12],
+            load_cells=x[12:15],
+            motor_torques=x[15:18],
+            ft_wrench=x[21:27],
+            handle_wrench=x[27:33],
+            accel=x[18:21],
+            joystick=x[33:39],
             joystick_mode=space,
             deadman=deadman,
             mode=mode,
@@ -241,6 +284,15 @@ class GatewayCycle:
             "FrictionMode": FRICTION_CODE.get(str(source), 0),
             "TrackingError": tracking,
         }
+
+
+_ZERO_SETPOINTS = (0.0,) * len(DRIVES)
+_ZERO6 = (0.0,) * 6
+
+
+def _wrench_list(values: dict) -> tuple:
+    return (values["ForceX"], values["ForceY"], values["ForceZ"],
+            values["TorqueX"], values["TorqueY"], values["TorqueZ"])
 
 
 def _wrench(values: dict | None) -> np.ndarray:

@@ -8,15 +8,19 @@ Two ways to drive it:
   simulated bus;
 - `run(stop)`: one receive thread per bus feeding one queue, the cycle on the
   calling thread; on `stop` the arm is brought to a safe hold and the drives are
-  disabled before it returns.
+  disabled, the receive threads stopped and what they and the buses still hold
+  handled (and captured) before it returns. `rx_counters()` says per bus how many
+  frames were received and how many handed to the capture.
 """
 
 from __future__ import annotations
 
+import gc
 import logging
 import queue
 import threading
 import time
+from collections import Counter
 from collections.abc import Callable
 
 import can
@@ -30,49 +34,158 @@ log = logging.getLogger("heavylift.gateway")
 
 
 class ComputeTimes:
-    """Per-cycle compute time, for the benchmark and the operator's log (bounded memory)."""
+    """Per-cycle compute time over the whole run, in bounded memory (the benchmark and the operator's log).
 
-    def __init__(self, keep: int = 1 << 16):
-        self._samples = np.zeros(keep)
+    A fixed histogram of log-spaced bins from `LOW_S` (1 us) to `HIGH_S` (1 s),
+    `BINS_PER_DECADE` per decade, plus one bin below and one above, with the
+    exact count, sum, maximum and overruns: the same few kilobytes after a
+    minute or after a month. p50/p99 are the upper edge of the bin that holds
+    them (never above the exact maximum), so they read high by at most
+    `RESOLUTION` (the bins' relative width, 3.7 %); a percentile in the bin
+    above 1 s reads as the maximum, one below 1 us as 1 us.
+    """
+
+    LOW_S, HIGH_S, BINS_PER_DECADE = 1e-6, 1.0, 64
+    RESOLUTION = 10 ** (1 / BINS_PER_DECADE) - 1
+    _DECADES = 6  # log10(HIGH_S / LOW_S)
+
+    def __init__(self):
+        n = self._DECADES * self.BINS_PER_DECADE
+        self._counts = np.zeros(n + 2, dtype=np.int64)  # [0]: below LOW_S, [n + 1]: at or above HIGH_S
+        self._edges = self.LOW_S * 10.0 ** (np.arange(n + 1) / self.BINS_PER_DECADE)  # bin i: [edges[i-1], edges[i])
         self._n = 0
+        self._sum = 0.0
+        self._max = 0.0
         self.overruns = 0
 
     def add(self, seconds: float, budget: float) -> None:
-        self._samples[self._n % len(self._samples)] = seconds
+        self._counts[int(np.searchsorted(self._edges, seconds, side="right"))] += 1
         self._n += 1
+        self._sum += seconds
+        if seconds > self._max:
+            self._max = seconds
         if seconds > budget:
             self.overruns += 1
 
+    def percentile(self, q: float) -> float:
+        """Seconds: the upper edge of the bin holding the q-th percentile (0 < q <= 100), at most the maximum."""
+        rank = max(1, int(np.ceil(q / 100 * self._n)))
+        i = int(np.searchsorted(np.cumsum(self._counts), rank))
+        if i == 0:
+            return self.LOW_S if self._max >= self.LOW_S else self._max
+        return float(min(self._edges[i], self._max)) if i < len(self._edges) else self._max
+
     def summary(self) -> dict:
-        s = self._samples[: min(self._n, len(self._samples))]
-        if not len(s):
+        if not self._n:
             return {"cycles": 0}
-        return {"cycles": self._n, "p50_us": float(np.percentile(s, 50) * 1e6),
-                "p99_us": float(np.percentile(s, 99) * 1e6), "max_us": float(s.max() * 1e6),
-                "overruns": self.overruns}
+        return {"cycles": self._n, "p50_us": self.percentile(50) * 1e6, "p99_us": self.percentile(99) * 1e6,
+                "max_us": self._max * 1e6, "mean_us": self._sum / self._n * 1e6, "overruns": self.overruns,
+                "over_1s": int(self._counts[-1]),
+                "percentiles": f"whole run, log histogram {self.LOW_S * 1e6:g} us to {self.HIGH_S:g} s, "
+                               f"{self.BINS_PER_DECADE} bins a decade: p50/p99 read high by at most "
+                               f"{self.RESOLUTION:.1%}; max, mean, overruns exact"}
+
+
+class GcPolicy:
+    """Python's cyclic garbage collector on the cycle's terms, as real-time Python daemons run it.
+
+    Measured (`benchmarks/bench_gateway.py`, GC rows; a shared 2-core machine): the
+    gateway process tracks ~84,000 container objects after start-up (pinocchio, numpy,
+    the codecs, the capture), and a full (generation-2) collection walks all of them:
+    20-60 ms, four to twelve times the drives' 5-cycle watchdog; after `gc.freeze()`
+    0.2-0.8 ms. The automatic collector starts one whenever its thresholds are crossed,
+    wherever that happens: inside the cycle, or in the capture's writer thread, which
+    holds the GIL meanwhile. The cycle itself leaves 0.02 container objects a cycle
+    behind (an automatic young collection every ~35 s); with a capture, the queue of
+    its writer thread fills the young generation: about one young collection every
+    2 s, 0.1-0.4 ms each. (The 6-9 ms stalls of the soak did not reproduce as GC
+    pauses: in the benchmark's real-time replay no collection inside a cycle took
+    more than 0.4 ms, and the same stalls appear with the collector's work moved
+    out of the cycle.)
+
+    `start()` (once, when the loop starts): one full collection, then `gc.freeze()`
+    (everything allocated at start-up goes to the permanent generation and is never
+    walked again) and automatic collection off. `idle()` (after each cycle's
+    setpoints are sent, and when the loop waits for frames): at most one collection
+    per call, only when the young generation holds `young_threshold` objects; every
+    `older_every`-th is of the next older generation, as CPython's own thresholds
+    do. After the freeze an old collection walks only what survived since start-up.
+    `pauses` holds the time each collection took. `stop()` restores the collector.
+    """
+
+    def __init__(self, young_threshold: int = 700, older_every: int = 10, clock: Callable[[], float] = time.perf_counter):
+        if young_threshold < 1 or older_every < 1:
+            raise ValueError(f"GcPolicy thresholds must be >= 1, got {young_threshold}, {older_every}")
+        self.young_threshold = young_threshold
+        self.older_every = older_every
+        self.pauses = ComputeTimes()
+        self.collections = [0, 0, 0]  # per generation
+        self.active = False
+        self._clock = clock
+        self._was_enabled = True
+
+    def start(self) -> None:
+        if self.active:
+            return
+        self._was_enabled = gc.isenabled()
+        gc.collect()
+        gc.freeze()
+        gc.disable()
+        self.active = True
+
+    def idle(self) -> None:
+        if not self.active:
+            return
+        young, older, oldest = gc.get_count()  # allocations since gen 0's collection, gen 0 / gen 1 collections since
+        if young < self.young_threshold:
+            return
+        generation = (2 if oldest >= self.older_every else 1) if older >= self.older_every else 0
+        start = self._clock()
+        gc.collect(generation)
+        self.pauses.add(self._clock() - start, float("inf"))
+        self.collections[generation] += 1
+
+    def stop(self) -> None:
+        if not self.active:
+            return
+        self.active = False
+        gc.unfreeze()
+        if self._was_enabled:
+            gc.enable()
+
+    def summary(self) -> dict:
+        return {"collections_by_generation": list(self.collections), **{
+            k: v for k, v in self.pauses.summary().items() if k in ("p50_us", "p99_us", "max_us")}}
 
 
 class GatewayDaemon:
     def __init__(self, cycle: GatewayCycle, buses: dict[str, can.BusABC], *, capture=None,
                  on_cycle: Callable[[CycleResult], None] | None = None,
-                 clock: Callable[[], float] = time.perf_counter):
+                 clock: Callable[[], float] = time.perf_counter, gc_policy: GcPolicy | None = None):
+        """gc_policy: how run() handles the garbage collector (default GcPolicy(); see there).
+        poll() leaves the collector alone unless the caller has started the policy."""
         self.cycle = cycle
         self.buses = buses
         self.capture = capture
         self.on_cycle = on_cycle
         self.compute = ComputeTimes()
         self.send_errors = 0
+        self.frames_received: Counter[str] = Counter()  # per bus: frames handled, from the bus
+        self.frames_to_capture: Counter[str] = Counter()  # per bus: of them, handed to the capture
         self._clock = clock
         self._budget = 0.25 / cycle.rate_hz  # a quarter of the cycle, the benchmark's target
         self._last_rx_timestamp = 0.0  # sent frames are stamped with the SYNC that caused them
+        self.gc_policy = GcPolicy() if gc_policy is None else gc_policy
 
     def handle(self, bus_name: str, msg: can.Message) -> CycleResult | None:
         self._last_rx_timestamp = msg.timestamp
+        self.frames_received[bus_name] += 1
         if self.capture is not None:
             # received, whatever python-can says: SocketCAN flags frames from other local
             # sockets (vcan, a co-located plant) MSG_DONTROUTE, which python-can reports as is_rx=False
             msg.is_rx = True
             self.capture.write_frame(bus_name, msg)
+            self.frames_to_capture[bus_name] += 1
         start = self._clock()
         result = self.cycle.on_frame(bus_name, msg)
         if result is None:
@@ -85,6 +198,7 @@ class GatewayDaemon:
                                        SCHEMA)
         if self.on_cycle is not None:
             self.on_cycle(result)
+        self.gc_policy.idle()  # the cycle's idle time: setpoints sent (a no-op unless the policy is started)
         return result
 
     def _send(self, bus_name: str, msg: can.Message) -> None:
@@ -101,6 +215,11 @@ class GatewayDaemon:
             msg.is_rx = False
             msg.timestamp = self._last_rx_timestamp
             self.capture.write_frame(bus_name, msg)
+
+    def rx_counters(self) -> dict[str, dict[str, int]]:
+        """Per bus: frames received (handled by the daemon) and handed to the capture; equal with a capture."""
+        return {name: {"received": self.frames_received[name], "to_capture": self.frames_to_capture[name]}
+                for name in self.buses}
 
     def poll(self) -> int:
         """Handle every frame already received; never blocks."""
@@ -133,6 +252,7 @@ class GatewayDaemon:
             t.start()
         log.info("gateway running on %s", ", ".join(f"{n}={b.channel_info}" for n, b in self.buses.items()))
         deadline = None
+        self.gc_policy.start()  # start-up is over: freeze what it allocated, collect only in idle time
         try:
             while True:
                 if stop.is_set() and deadline is None:
@@ -145,13 +265,34 @@ class GatewayDaemon:
                 try:
                     name, msg = inbox.get(timeout=0.05)
                 except queue.Empty:
+                    self.gc_policy.idle()
                     continue
                 self.handle(name, msg)
         finally:
+            # stop the receive threads (each returns within one recv timeout), then handle what they
+            # queued and what is already in the buses' receive queues: every frame that reached the
+            # gateway is handled, counted and captured before run() returns
+            gc_summary = self.gc_policy.summary()
+            self.gc_policy.stop()  # shutdown is not real-time work: the collector as it was, whatever follows
             alive.clear()
             for t in threads:
-                t.join(timeout=0.5)
-            log.info("gateway stopped: %s", self.compute.summary())
+                t.join(timeout=shutdown_timeout_s)
+                if t.is_alive():
+                    log.error("receive thread %s did not stop: frames it still receives are not captured", t.name)
+            drained = 0
+            while True:
+                try:
+                    name, msg = inbox.get_nowait()
+                except queue.Empty:
+                    break
+                self.handle(name, msg)
+                drained += 1
+            try:
+                drained += self.poll()
+            except can.CanError as e:
+                log.error("receive after the loop failed: %s", e)
+            log.info("gateway stopped (%d frames handled after the loop): %s; received %s; garbage collections %s",
+                     drained, self.compute.summary(), self.rx_counters(), gc_summary)
 
     def _all_drives_disabled(self) -> bool:
         states = self.cycle.drive_states().values()

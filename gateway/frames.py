@@ -35,6 +35,14 @@ class FrameBuilder:
         self._setpoint_codecs = {drive: (protocol.by_name(f"SP_{drive}"), signal)
                                  for drive, signal in SETPOINT_SIGNAL.items()}
         self._codecs: dict[str, object] = {}
+        # the 1 kHz path, per drive in SETPOINT_SIGNAL order: what setpoint_frames needs,
+        # with a straight-line encoder and the same alive counter as _message uses
+        self._setpoint_plan = []
+        for drive, (codec, signal) in self._setpoint_codecs.items():
+            bus = codec.buses[0]
+            counter = self._counters.setdefault((codec.name, bus), AliveCounter())
+            self._setpoint_plan.append((drive, self._limits[drive], codec.encoder((signal, "StateRequest")), counter,
+                                        codec.frame_id, codec.is_extended, codec.is_fd, codec.brs, bus))
 
     def _message(self, name: str, values: dict, bus: str) -> tuple[str, can.Message]:
         codec = self._codecs.get(name)
@@ -60,6 +68,18 @@ class FrameBuilder:
                 value = 0.0 if value != value else max(-limit, min(limit, value))
             codec, signal = self._setpoint_codecs[drive]
             frames.append(self._message(codec.name, {signal: value, "StateRequest": state_request}, codec.buses[0]))
+        return frames
+
+    def setpoint_frames(self, values, state_request: int) -> list[tuple[str, can.Message]]:
+        """setpoints() for every drive, values (floats) in SETPOINT_SIGNAL order: the same
+        frames, clamps and counters, without the mappings."""
+        frames = []
+        append = frames.append
+        for (drive, limit, encode, counter, frame_id, extended, fd, brs, bus), value in zip(self._setpoint_plan, values):
+            if not -limit <= value <= limit:  # also catches NaN
+                self.clamped[drive] += 1
+                value = 0.0 if value != value else max(-limit, min(limit, value))
+            append((bus, _message(frame_id, encode(counter.next(), value, state_request), extended, fd, brs)))
         return frames
 
     def drive_command(self, drive: str, command: int) -> tuple[str, can.Message]:

@@ -83,16 +83,17 @@ class Supervisor:
     _last_command: dict[str, float] = field(default_factory=dict)
     _operator_asked: bool = False
     shutting_down: bool = False
+    _pending_events: list[str] = field(default_factory=list)  # from force_safe_hold, for the next step's outputs
 
     def force_safe_hold(self, now: float) -> None:
-        """Shutdown: hold, then disable, and never recover."""
+        """Shutdown: hold, then disable, and never recover. Its transition is reported by the next `step`."""
         if not self.shutting_down:
             self.shutting_down = True
             if self.phase in (Phase.ENABLING, Phase.RUNNING, Phase.WAIT_NODES):
-                self._enter(Phase.SAFE_HOLD, now, [], {"shutdown"})
+                self._enter(Phase.SAFE_HOLD, now, self._pending_events, {"shutdown"})
 
     def step(self, inp: SupervisorInputs) -> SupervisorOutputs:
-        events: list[str] = []
+        events, self._pending_events = self._pending_events, []
         faults = self._faults(inp)
         if inp.estop and not self.estop_latched:
             self.estop_latched = True

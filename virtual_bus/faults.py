@@ -138,6 +138,13 @@ class FaultRule:
     def __post_init__(self) -> None:
         if self.kind not in FAULT_KINDS:
             raise ValueError(f"unknown fault kind {self.kind!r}; valid kinds: {', '.join(FAULT_KINDS)}")
+        # these three checks used to sit after the return of `babble_id`, where they never ran
+        if not 0.0 <= self.probability <= 1.0:
+            raise ValueError(f"fault probability must be in [0, 1], got {self.probability!r}")
+        if self.kind == DELAY and self.seconds <= 0:
+            raise ValueError(f"a delay fault needs seconds > 0, got {self.seconds!r}")
+        if self.kind == CORRUPT and self.bits < 1:
+            raise ValueError(f"a corrupt fault flips at least 1 bit, got bits={self.bits!r}")
         if not self.start < self.end:
             raise ValueError(f"a fault window needs start < end, got start={self.start!r}, end={self.end!r}")
         if self.kind in WINDOW_KINDS:
@@ -156,12 +163,6 @@ class FaultRule:
     @property
     def babble_id(self) -> int:
         return next(iter(self.ids.ids)) if self.ids.ids else DEFAULT_BABBLE_ID
-        if not 0.0 <= self.probability <= 1.0:
-            raise ValueError(f"fault probability must be in [0, 1], got {self.probability!r}")
-        if self.kind == DELAY and self.seconds <= 0:
-            raise ValueError(f"a delay fault needs seconds > 0, got {self.seconds!r}")
-        if self.kind == CORRUPT and self.bits < 1:
-            raise ValueError(f"a corrupt fault flips at least 1 bit, got bits={self.bits!r}")
 
 
 def parse_fault(spec: str) -> FaultRule:

@@ -40,7 +40,12 @@ class ObserverGains:
     sign_smoothing [rad/s]: below this speed the applied compensation uses
     qd/sign_smoothing instead of sgn(qd) to avoid chattering at rest (must be
     <= v_cutoff so the observer never adapts while its assumption is violated),
-    a_max [N*m]: a_hat is projected onto [0, a_max]."""
+    a_max [N*m]: a_hat is projected onto [0, a_max],
+    settle_time [s] (LevelObserver): adapt only once the joint has slid above
+    v_cutoff in one direction for this long (0: at once). Dynamic (bristle)
+    friction does not reverse with sgn(qd): after a start or a reversal it passes
+    through its pre-sliding range first, and an observer that adapts there reads
+    the bristle transient as a level change."""
 
     k: float
     mu: float = 1.0
@@ -48,6 +53,7 @@ class ObserverGains:
     max_rate: float = 500.0
     sign_smoothing: float = 0.0
     a_max: float = math.inf
+    settle_time: float = 0.0
 
     def __post_init__(self):
         if not (self.k > 0 and math.isfinite(self.k)):
@@ -64,6 +70,8 @@ class ObserverGains:
             )
         if not self.a_max > 0:
             raise ValueError(f"a_max must be > 0, got {self.a_max}")
+        if not self.settle_time >= 0:
+            raise ValueError(f"settle_time must be >= 0 s, got {self.settle_time}")
 
     def rate(self, speed: float) -> float:
         """Bounded adaptation rate gamma(|qd|) [1/s]."""
@@ -200,6 +208,8 @@ class LevelObserver:
         self._last_time: float | None = None
         self._last_qd = 0.0
         self._last_u = 0.0
+        self._slide_start: float | None = None  # start of the current one-direction slide
+        self._slide_sign = 0
         self.skipped_updates = 0
 
     @property
@@ -229,7 +239,15 @@ class LevelObserver:
                 raise ValueError(f"observer time must increase: now={now}, previous={self._last_time}")
             g = self.gains
             prev_speed = abs(self._last_qd)
-            if adapt and prev_speed >= g.v_cutoff:
+            settled = True
+            if g.settle_time > 0.0:
+                sg = (self._last_qd > 0.0) - (self._last_qd < 0.0)
+                if prev_speed < g.v_cutoff:
+                    self._slide_start = None
+                elif self._slide_start is None or sg != self._slide_sign:
+                    self._slide_start, self._slide_sign = self._last_time, sg
+                settled = self._slide_start is not None and self._last_time - self._slide_start >= g.settle_time
+            if adapt and settled and prev_speed >= g.v_cutoff:
                 rate = min(g.k, g.max_rate)
                 w = self.factor(prev_speed)
                 if rate * w * dt > 1.0:

@@ -13,7 +13,8 @@ below ``contact_off`` (hysteresis).
 
 Prior model (the paper's architecture has a model-based term): ``prior`` holds a
 nominal eq. (2) model per joint (for J5/J6 the paper's *identified* Table I row,
-i.e. the last fit; J4 the same motor family scaled to its torque rating). The
+i.e. the last fit; J4 the same motor family scaled to its torque rating, or with
+the heavy payload its own fit at that load: control.controller.HEAVY_J4_PRIOR). The
 compensation magnitude is then
 
     (1 + a1|qd|) (a2 + a3|tau_m| + a4 tau_m^2 + delta_hat)
@@ -29,11 +30,24 @@ sticks for ~0.1 rad; learning the level from 0 is worse still, because the
 observer cannot learn at rest. Without a prior (None) the observer starts at 0
 with a1 = 0: the paper's observer.
 
-Sign: the friction torque to cancel is applied in the direction the joint is
+Sign: the friction torque to cancel (its Coulomb part; the viscous part a1 L qd
+follows the actual motion, see ``_compensation``) is applied in the direction the joint is
 *meant* to move, s(v_ref) with v_ref = qd_des + lambda (q_des - q) (smoothed
 linearly inside ``reference_smoothing``), not sgn(qd): at rest sgn(qd) = 0 gives
 no breakaway torque at all, so a joint sticks until the PID alone overcomes
 stiction. The observer itself uses sgn(qd) (friction opposes actual motion).
+In insertion / contact a joint sliding faster than ``stuck_speed`` gets sgn(qd)
+(the friction of its actual motion, as the paper's feed-forward): contact
+reverses the reference at every wall, and s(v_ref) then braked a sliding joint
+with twice its friction (see ``step``).
+
+Breakaway adaptation (``_breakaway``): below the observer's cut-off it learns
+nothing, and a joint whose model is a few % low (or whose friction at rest has a
+Stribeck breakaway above the sliding level) sticks there until the PID makes up
+the deficit: J4 with the heavy payload, 150 N m against ~20 kN m/rad, 12 mm at
+the payload. A joint stuck while its reference moves says the friction at rest
+is above the compensation; a correction b >= 0, applied near rest only, climbs
+with the lag until the joint breaks away.
 
 Position-mode data are recorded for each joint; every ``refit_period`` seconds a
 new fit is attempted from the recent data and replaces the feed-forward only if
@@ -42,6 +56,7 @@ usable. ``step`` itself never fits (the caller decides where: ``refit_due`` /
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -68,6 +83,16 @@ class SchedulerConfig:
     fit_options: FitOptions = field(default_factory=FitOptions)
     feedforward_smoothing: float = 0.005  # rad/s
     reference_smoothing: float = 0.002  # rad/s, linear zone of s(v_ref)
+    # Breakaway adaptation (see FrictionScheduler._breakaway): a low-speed correction
+    # b >= 0 per joint, learned from a joint that sticks while its reference moves and
+    # applied with the weight exp(-(qd/static_speed)^2), i.e. where the observer (cut-off
+    # 0.02 rad/s) cannot learn. breakaway_gain [1/rad] sets how fast b follows the lag;
+    # b <= breakaway_limit x the prior level. 0 disables it.
+    breakaway_gain: float = 1000.0
+    stuck_speed: float = 0.003  # rad/s
+    static_speed: float = 0.01  # rad/s
+    ref_moving_speed: float = 0.001  # rad/s
+    breakaway_limit: float = 0.6
 
     def __post_init__(self):
         if not 0 <= self.contact_off <= self.contact_on:
@@ -106,6 +131,8 @@ class FrictionScheduler:
         self.contact = ContactDetector(config.contact_on, config.contact_off)
         self.sources = [SOURCE_OBSERVER] * n
         self._last_refit: float | None = None
+        self._last_step: float | None = None
+        self.static = [0.0] * n  # breakaway corrections b, N m
         self._a_hat = np.zeros(n)
         self.n = n
 
@@ -120,53 +147,87 @@ class FrictionScheduler:
             return 0.0
         return p.a2 + p.a3 * abs(tau_m) + p.a4 * tau_m * tau_m
 
-    def _magnitude(self, i: int, qd: float, tau_other: float | None, tau_motor: float, sign: float,
-                   fitted: FrictionFeedforward | None) -> float:
-        """Compensation magnitude of joint i at the motor torque it implies."""
+    def _compensation(self, i: int, qd: float, tau_other: float | None, tau_motor: float, sign: float,
+                      fitted: FrictionFeedforward | None) -> float:
+        """Signed compensation torque of joint i at the motor torque it implies.
+
+        Eq. (2) is (1 + a1|qd|) L(tau_m) sgn(qd) = L sgn(qd) + a1 L qd: a Coulomb part and
+        a viscous part. Only the Coulomb part takes the reference's direction s(v_ref)
+        (breakaway from rest); the viscous part cancels the viscous friction of the
+        *actual* motion, a1 L qd. Both in s(v_ref), as before, a joint running against
+        its reference (an overshoot) got L (1 + a1|qd|) pushing it back *on top of* the
+        friction braking it: twice the braking at 0.1 rad/s, reversal, and a stick-slip
+        that grew with each swing (light J4 in insertion, +-0.17 rad/s, 6 kN m)."""
         obs = self.observers[i]
         if fitted is not None:
-            level_of = lambda t: float(fitted.magnitude(qd, t))  # noqa: E731 (eq. 2 with the fit, incl. velocity)
+            fp = fitted.params
+            a1, a2, a3, a4, delta = fp.a1, fp.a2, fp.a3, fp.a4, 0.0
         else:
-            # w (prior(t) + delta), written out: the fixed point below calls it 4x per joint
-            # per cycle; same operations in the same order as factor() and _prior_level()
-            w = 1.0 + obs.a1 * abs(qd)
-            p, delta = self.prior[i], obs.level
-            if p is None:
-                level_of = lambda t: w * (0.0 + delta)  # noqa: E731
-            else:
-                a2, a3, a4 = p.a2, p.a3, p.a4
-                level_of = lambda t: w * (a2 + a3 * abs(t) + a4 * t * t + delta)  # noqa: E731
-        if tau_other is None:
-            return max(level_of(tau_motor), 0.0)
-        c = max(level_of(tau_motor), 0.0)
-        for _ in range(3):
-            c = max(level_of(tau_other + sign * c), 0.0)
-        return c
+            p, a1, delta = self.prior[i], obs.a1, obs.level
+            a2, a3, a4 = (0.0, 0.0, 0.0) if p is None else (p.a2, p.a3, p.a4)
+        # b only in position mode: learned from free-space stiction, it is as stale as the
+        # frozen observer in insertion, where the joints sit near rest and contact holds them
+        static = self.static[i] if fitted is None and self.sources[i] == SOURCE_OBSERVER else 0.0
+        if static > 0.0:
+            x = qd / self.config.static_speed
+            static *= math.exp(-x * x)
+        factor = sign + a1 * qd  # per unit of the level L(tau_m)
+        # L at the motor torque this very command implies (fixed point; see the module docstring)
+        t = tau_motor
+        for _ in range(4 if tau_other is not None else 1):
+            level = max(a2 + a3 * abs(t) + a4 * t * t + delta, 0.0)
+            torque = level * factor + static * sign
+            if tau_other is None:
+                break
+            t = tau_other + torque
+        return torque
 
     def step(self, now, insertion_mode: bool, contact_force: float, qd, tau_applied, inertia, tau_motor,
-             v_ref=None, tau_other=None) -> np.ndarray:
+             v_ref=None, tau_other=None, qd_des=None) -> np.ndarray:
         """Compensation torques for the n joints this cycle.
 
         qd: measured velocities; tau_applied: torque actually applied to each joint
         apart from friction (measured motor torque minus gravity and inertial
         coupling); inertia: M_ii; tau_motor: measured motor torque; v_ref: the
         velocity the joint should have (its sign gives the compensation's
-        direction; default qd)."""
+        direction; default qd); qd_des: the reference velocity (enables the
+        breakaway adaptation, with v_ref)."""
         if self._last_refit is None:
             self._last_refit = now
+        dt = 0.0 if self._last_step is None else now - self._last_step
+        self._last_step = now
         contact = self.contact.step(float(contact_force))
         adapt = not (insertion_mode or contact)
         sign = smooth_sign(qd if v_ref is None else v_ref, self.config.reference_smoothing).tolist()
+        if v_ref is not None and not adapt:
+            # Insertion / contact (the paper's feed-forward follows sgn(qd) there): sliding,
+            # the friction is exactly L sgn(qd), so cancel that; only stuck is it anywhere in
+            # [-L, L] and the reference's direction the one to break away in. Sliding against
+            # its reference (an admittance reversal at a wall), s(v_ref) added L of braking to
+            # the friction's own L: light J4 reversed between the 2 mm slot's floor and
+            # ceiling at 3-4 Hz, +-0.15 rad/s, 2-6 kN of contact, stuck 0.03 m deep. Not in
+            # position mode: there J4 with the heavy payload creeps at 3-10 mrad/s, and
+            # following sgn(qd) through its velocity noise there took the compensated peak
+            # from 3.2 to 11.5 mm.
+            moving = self.config.stuck_speed
+            sign = [(1.0 if q > 0.0 else -1.0) if abs(q) >= moving else sg
+                    for q, sg in zip(np.asarray(qd, dtype=float).tolist(), sign)]
         # plain floats for the per-joint scalar maths (numpy scalars cost ~10x per operation)
         qd_l, tm_l = np.asarray(qd, dtype=float).tolist(), np.asarray(tau_motor, dtype=float).tolist()
         ta_l, in_l = np.asarray(tau_applied, dtype=float).tolist(), np.asarray(inertia, dtype=float).tolist()
         other_l = None if tau_other is None else np.asarray(tau_other, dtype=float).tolist()
+        breakaway = (adapt and dt > 0.0 and qd_des is not None and v_ref is not None
+                     and self.config.breakaway_gain > 0.0)
+        if breakaway:
+            qdes_l, vr_l = np.asarray(qd_des, dtype=float).tolist(), np.asarray(v_ref, dtype=float).tolist()
         out = [0.0] * self.n
         for i, obs in enumerate(self.observers):
             q_i, tm = qd_l[i], tm_l[i]
             # the observer sees the applied torque minus the prior's friction: it estimates the correction
             known = obs.factor(q_i) * self._prior_level(self.prior[i], tm) * ((q_i > 0.0) - (q_i < 0.0))
             obs.step(now, q_i, ta_l[i] - known, in_l[i], adapt)
+            if breakaway:
+                self._breakaway(i, dt, q_i, qdes_l[i], vr_l[i], tm)
             other = None if other_l is None else other_l[i]
             if adapt:
                 self.recorders[i].record(now, self.estimate(i, q_i, tm), tm, q_i)
@@ -175,9 +236,57 @@ class FrictionScheduler:
                 fitted, self.sources[i] = self.feedforward[i], SOURCE_FEEDFORWARD
             else:
                 fitted, self.sources[i] = None, SOURCE_FROZEN
-            out[i] = self._magnitude(i, q_i, other, tm, sign[i], fitted) * sign[i]
+            out[i] = self._compensation(i, q_i, other, tm, sign[i], fitted)
         self._a_hat = np.array([self.estimate(i, qd_l[i], tm_l[i]) for i in range(self.n)])
         return np.array(out)
+
+    def _breakaway(self, i: int, dt: float, qd: float, qd_des: float, v_ref: float, tau_motor: float) -> None:
+        """Learn the low-speed level from a stuck joint that should move; the observer
+        cannot (no information below its cut-off). Stuck, the friction holds the whole
+        applied torque, so a joint that stays stuck while its reference runs away shows
+        that the friction at rest is above the compensation: raise b at a rate
+        proportional to the lag along the motion, v_ref - qd_des = (Kp/Kd)(q_des - q).
+        Stuck ramps the lag at |qd_des|, so a deficit of a fraction r of the level is
+        made up after sqrt(2 r / (gain (Kp/Kd) |qd_des|)) s (3 %, J4 heavy: ~60 ms,
+        0.6 mrad), and b stops growing at breakaway: it is the static level's excess
+        over the model, a Stribeck breakaway as well as a prior that is too low.
+        It acts with the weight exp(-(qd/static_speed)^2): full at rest, gone where
+        the observer takes over, so a breakaway level above the sliding level does
+        not drive a sliding joint ahead. A joint sliding slowly *ahead* of its
+        reference lowers b (over-estimate); a joint stuck ahead does not: it is
+        waiting for its reference after an overshoot (lowering there made the level
+        hunt between its bounds on the joint of tests/control/test_friction_scheduler.py).
+        A joint that *creeps* behind its reference (stuck_speed <= |qd| < cut-off, slower
+        than qd_des, the lag growing) raises b like a stuck one: dynamic (LuGre) friction
+        has no true stiction, its bristles let a joint slide at a few mrad/s against a
+        Stribeck level g(v) above the sliding one, so the stuck test never fired and
+        the light J4 crept at 5 mrad/s while its lag grew to 90 mrad (470 N m of PID
+        against a 390 N m breakaway deficit; then a slip to 0.34 rad/s, 75 mm).
+        Not the sliding error v_ref - qd: stuck, that is qd_des + (Kp/Kd) e and
+        raises b for a joint that is waiting ahead of its reference. Holds
+        (qd_des ~ 0) are left alone: adapting there would hunt around q_des.
+        """
+        c = self.config
+        speed = abs(qd)
+        if abs(qd_des) <= c.ref_moving_speed or speed >= self.observers[i].gains.v_cutoff:
+            return
+        direction = 1.0 if qd_des > 0.0 else -1.0
+        lag = (v_ref - qd_des) * direction
+        stuck = speed < c.stuck_speed
+        if stuck:
+            if lag <= 0.0:
+                return
+        elif lag < 0.0:
+            pass  # sliding slowly ahead of its reference: over-estimate, lower b
+        elif lag > 0.0 and qd * direction < abs(qd_des):
+            pass  # creeping behind a reference that runs away (see below): raise b
+        else:
+            return
+        prior = self._prior_level(self.prior[i], tau_motor)
+        level = max(prior + self.observers[i].level, 0.0)
+        bound = c.breakaway_limit * prior if prior > 0.0 else c.breakaway_limit * level
+        b = self.static[i] + dt * c.breakaway_gain * level * lag
+        self.static[i] = min(max(b, 0.0), bound)
 
     def estimate(self, i: int, qd: float, tau_motor: float) -> float:
         """Observer estimate of joint i's friction magnitude (prior + correction)."""

@@ -4,7 +4,8 @@
 telemetry without blocking its caller; `CaptureReader` reads them back;
 `recover_file` finalises a file whose writer was killed; `candump_convert`
 translates to and from can-utils logs. The `.mcap` python-can plugin lives in
-`can_plugin`.
+`can_plugin`; `mcap_file.McapFileWriter` writes the files (mcap's record classes
+and a lean chunk builder for the messages).
 """
 
 from gateway.capture.reader import CaptureReader, NotFinalisedError, RawRecord, read_frames

@@ -15,7 +15,9 @@ One line per frame (can-utils candump.c + lib.c `snprintf_canframe`):
   - remote: `R`, then the DLC digit if it is not zero (and `_X` as above);
   - CAN FD: `#`, one hex digit of canfd_frame.flags (BRS 0x1, ESI 0x2, and FDF
     0x4 which can-utils since 2023 sets on every FD frame; older versions print
-    without it: `##1` then, `##5` now, for a BRS frame), then the data.
+    without it: `##1` then, `##5` now, for a BRS frame), then the data: 0..64
+    bytes, usually an FD length, but candump prints whatever `len` the kernel
+    delivered (vcan passes a 10-byte frame through) and parse_canframe reads it.
 
 Round trip: everything a line holds is kept per frame except the layout choices
 that are per file (padding of the seconds and device name, FDF in the flags
@@ -37,7 +39,7 @@ CANFD_ESI = 0x02
 CANFD_FDF = 0x04
 
 FD_LENGTHS = (0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64)
-_LEN_TO_DLC = {n: i for i, n in enumerate(FD_LENGTHS)}
+_FD_DLC_OF_LEN = tuple(next(i for i, length in enumerate(FD_LENGTHS) if length >= n) for n in range(65))
 
 METADATA_RECORD = "candump"
 
@@ -162,10 +164,12 @@ def parse_frame(text: str, where: str = "frame") -> dict:
             raise CandumpFormatError(f"{where}: CAN FD frame without its flags digit: {text!r}")
         flags = _hex_digit(rest[1], "the CAN FD flags", where, text)
         data = _hex_bytes(rest[2:], where)
-        if len(data) not in _LEN_TO_DLC:
-            raise CandumpFormatError(f"{where}: a CAN FD frame carries one of {FD_LENGTHS} bytes, not {len(data)}")
+        if len(data) > 64:
+            raise CandumpFormatError(f"{where}: a CAN FD frame carries at most 64 bytes, not {len(data)}")
+        # a length that is no FD length (10 bytes, say) is kept as it is, as parse_canframe keeps it
+        # (candump prints such a frame from vcan as it came); its DLC is the next FD length up's
         out.update(fd=True, brs=bool(flags & CANFD_BRS), esi=bool(flags & CANFD_ESI), data=data,
-                   dlc=_LEN_TO_DLC[len(data)], _flags=flags)
+                   dlc=_FD_DLC_OF_LEN[len(data)], _flags=flags)
         return out
     data_text, sep, raw = rest.partition("_")
     data = _hex_bytes(data_text, where)

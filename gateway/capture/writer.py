@@ -3,20 +3,51 @@ blocking the caller.
 
 The public calls (`write_frame`, `write_frames`, `add_telemetry`) only append a
 tuple to a bounded deque (about 0.2 us; a per-cycle batch costs the same as one
-frame). A writer thread owns the mcap Writer and does everything else: JSON
+frame). A writer thread owns the MCAP file and does everything else: JSON
 encoding, decoding against the DBC, chunk compression, rotation, flushing. When
 the deque is full the record is refused and counted (`stats.dropped_*`), never
 silently lost and never waited for.
+
+Throughput: the file is written by `mcap_file.McapFileWriter`, not mcap's Writer
+(whose per-message `add_message` alone capped the raw path below 200 000 frames/s).
+A batch of raw frames (a `write_frames` call, or consecutive `write_frame`s of one
+bus, coalesced) goes into the open chunk in one tight loop: one cached `struct`
+pack per frame for the record header and its JSON payload
+(`benchmarks/bench_capture.py` measures it against a bare mcap Writer). With
+`decode=True` the batch's decoded messages follow its raw frames in the chunk.
+
+Malformed frames (the project rule: counted and dropped, never crash the
+daemon) never stop the writer thread: a frame the raw encoding cannot represent
+(an ID out of range for its format, a classic frame of more than 8 bytes, a DLC
+outside 0..15, a timestamp that is no time, ...) is left out and counted by
+reason in `stats.unwritable_by_reason`, and its sequence number is skipped so the
+file itself shows the gap; an FD frame whose length is no FD length is written as
+it came (nothing lost) and counted in `stats.irregular_by_reason`. A telemetry
+record that cannot be encoded is counted in `stats.unwritable_telemetry`. See
+`raw_frame` for the reasons. Only a failure of the file itself (a full disk)
+stops the thread.
 
 Crash safety: chunks are small (128 KiB by default) and the writer thread
 finishes the chunk in progress and fsyncs every `flush_interval` seconds (0.5 s),
 so a SIGKILL or power cut loses at most that much; `recover_file` rewrites such a
 truncated file into a finalised one.
+
+No data lost to a restart either: the writer never replaces a file (`segment`'s
+naming). A rotating capture continues the numbering of the files already there,
+so a gateway restarted after a crash writes NAME-0008.mcap after the previous
+run's NAME-0001..0007.mcap (the last one, torn by the crash, is left for
+`recover_file`); a single-file capture moves an earlier NAME.mcap aside to
+NAME.1.mcap (NAME.2.mcap, ...) and writes NAME.mcap afresh. Either way the start
+goes on recording: a daemon that refused to start would leave the vessel with
+no capture, and a controller that will not come up.
 """
 
 from __future__ import annotations
 
+import errno
 import logging
+import os
+import struct
 import threading
 import time
 from collections import deque
@@ -27,7 +58,8 @@ import can
 
 from gateway.capture import raw_frame, topics
 from gateway.capture.metadata import CONFIG_RECORD, PRODUCT_RECORD, RUN_RECORD, as_record, heavylift_version, product_record
-from gateway.capture.segment import Attachment, ChannelSpec, Segment
+from gateway.capture.segment import (Attachment, ChannelSpec, Segment, next_rotated_index, rotated_path,
+                                     set_aside)
 from gateway.capture.signal_schema import DecodedEncoder, message_schema, schema_bytes
 from gateway.capture.telemetry_schema import TelemetryEncoder, infer_schema
 
@@ -35,7 +67,10 @@ log = logging.getLogger(__name__)
 
 _FRAME, _FRAMES, _TELEMETRY = 0, 1, 2
 _CHECK_EVERY = 512  # items between clock reads on the writer thread
+_COALESCE = 256  # single frames of one bus taken off the queue as one batch at most
 _IDLE_SLEEP = 0.001
+_CREATE_ATTEMPTS = 100  # names tried for a new file when others keep appearing under the writer's hands
+BAD_BUS = "bad_bus"  # unwritable: frames handed over with a bus name that is not a non-empty string
 
 
 class CaptureError(RuntimeError):
@@ -58,9 +93,17 @@ class CaptureStats:
     telemetry: int = 0
     dropped_frames: int = 0  # refused because the queue was full (or the writer had failed)
     dropped_telemetry: int = 0
+    # malformed frames the raw encoding cannot represent: not written (their sequence numbers are skipped)
+    unwritable_frames: int = 0
+    unwritable_by_reason: dict[str, int] = field(default_factory=dict)  # raw_frame reasons, "id_out_of_range", ...
+    # malformed frames written losslessly anyway (counted in `frames` too): an FD frame of no FD length
+    irregular_frames: int = 0
+    irregular_by_reason: dict[str, int] = field(default_factory=dict)
+    unwritable_telemetry: int = 0  # telemetry records that could not be encoded (not written)
     queue_capacity: int = 0
     queue_high_water: int = 0
     files: list[str] = field(default_factory=list)
+    set_aside: list[str] = field(default_factory=list)  # where earlier files of the single-file name were moved
     bytes: int = 0  # bytes in finished files plus the open one
     flushes: int = 0
     error: str | None = None
@@ -78,8 +121,15 @@ class CaptureStats:
             f"telemetry        {self.telemetry}",
             f"dropped          {self.dropped} (frames {self.dropped_frames}, telemetry {self.dropped_telemetry};"
             f" queue peak {self.queue_high_water} of {self.queue_capacity})",
+            f"malformed        {self.unwritable_frames} frames not written"
+            + (f" {dict(sorted(self.unwritable_by_reason.items()))}" if self.unwritable_frames else "")
+            + f", {self.irregular_frames} written as received"
+            + (f" {dict(sorted(self.irregular_by_reason.items()))}" if self.irregular_frames else "")
+            + (f"; {self.unwritable_telemetry} telemetry records not written" if self.unwritable_telemetry else ""),
             f"files            {len(self.files)}, {self.bytes / 1e6:.1f} MB: " + ", ".join(self.files),
         ]
+        if self.set_aside:
+            lines.append("earlier file     kept as " + ", ".join(self.set_aside))
         if self.error:
             lines.append(f"ERROR            {self.error}")
         return "\n".join(lines)
@@ -89,7 +139,10 @@ class CaptureWriter:
     """Records raw frames per bus, decoded DBC messages and telemetry to MCAP.
 
     `path`: the output file; with rotation (`max_bytes` or `rotate_seconds`)
-    the files are `<stem>-0001.mcap`, `<stem>-0002.mcap`, ...
+    the files are `<stem>-0001.mcap`, `<stem>-0002.mcap`, ..., numbered on after
+    the highest such file already there. No file is ever replaced: an existing
+    `path` of a single-file capture is moved aside to `<stem>.1.mcap` first
+    (`stats.files` and `stats.set_aside` say where everything went).
     `buses`: bus names to create channels for up front; frames of other bus
     names are accepted too and get their channel on first sight.
     `protocol`: a `dbc.Protocol` (default: `dbc.load_protocol()`); its DBC file is
@@ -174,7 +227,8 @@ class CaptureWriter:
         self._stats_lock = threading.Lock()
         self._finished_bytes = 0
 
-        self._segment_index = 0
+        self._segment_index = 0  # files of this capture so far: the product record's `segment`
+        self._file_index = 0  # the last rotated file's number in its name (the series may predate this capture)
         self._segment = self._open_segment()  # here, so a bad path fails in the caller
         self._thread = threading.Thread(target=self._run, name=f"capture {self.path.name}", daemon=True)
         self._thread.start()
@@ -234,7 +288,10 @@ class CaptureWriter:
     def stats(self) -> CaptureStats:
         with self._stats_lock:
             snap = replace(self._stats, frames_by_bus=dict(self._stats.frames_by_bus),
-                           undecoded_by_status=dict(self._stats.undecoded_by_status), files=list(self._stats.files))
+                           undecoded_by_status=dict(self._stats.undecoded_by_status), files=list(self._stats.files),
+                           set_aside=list(self._stats.set_aside),
+                           unwritable_by_reason=dict(self._stats.unwritable_by_reason),
+                           irregular_by_reason=dict(self._stats.irregular_by_reason))
         snap.dropped_frames, snap.dropped_telemetry = self._dropped_frames, self._dropped_telemetry
         return snap
 
@@ -260,6 +317,10 @@ class CaptureWriter:
         if stats.dropped:
             log.warning("capture %s: %d records were dropped because the queue (%d) was full",
                         self.path, stats.dropped, self._capacity)
+        if stats.unwritable_frames or stats.unwritable_telemetry:
+            log.warning("capture %s: %d malformed frames %s and %d telemetry records could not be written",
+                        self.path, stats.unwritable_frames, dict(sorted(stats.unwritable_by_reason.items())),
+                        stats.unwritable_telemetry)
         if self._failure is not None:
             raise CaptureError(f"capture writer failed: {self._failure!r}", stats) from self._failure
         return stats
@@ -271,10 +332,31 @@ class CaptureWriter:
         self.close()
 
     # ---- writer thread ---------------------------------------------------------
-    def _segment_path(self) -> Path:
-        if not self._rotating:
-            return self.path
-        return self.path.with_name(f"{self.path.stem}-{self._segment_index:04d}{self.path.suffix or '.mcap'}")
+    def _new_file(self, metadata: dict[str, dict[str, str]]) -> Segment:
+        """The next segment's file, created and never replacing one (see the module's note)."""
+        for _ in range(_CREATE_ATTEMPTS):
+            if self._rotating:  # the directory again each time: files may have appeared since
+                self._file_index = max(self._file_index + 1, next_rotated_index(self.path))
+                path = rotated_path(self.path, self._file_index)
+                if self._segment_index == 1 and self._file_index > 1:
+                    log.info("capture: %s exists already: continuing that series at %s",
+                             rotated_path(self.path, self._file_index - 1), path.name)
+            else:
+                path = self.path
+                aside = set_aside(path)
+                if aside is not None:
+                    log.warning("capture: %s existed: kept as %s; recording to a new %s", path, aside.name, path.name)
+                    with self._stats_lock:
+                        self._stats.set_aside.append(str(aside))
+            try:
+                return Segment(path, chunk_size=self._chunk_size, compression=self._compression,
+                               library=f"heavylift {heavylift_version()} capture", metadata=metadata,
+                               attachments=self._attachments)
+            except FileExistsError:
+                if not os.path.lexists(path):  # not the file itself: a file where its directory should be, ...
+                    raise
+                log.warning("capture: %s appeared before the writer could create it; trying the next name", path)
+        raise FileExistsError(errno.EEXIST, f"capture: no new file name after {_CREATE_ATTEMPTS} attempts", str(path))
 
     def _open_segment(self) -> Segment:
         self._segment_index += 1
@@ -282,9 +364,7 @@ class CaptureWriter:
                                                    dbc_bytes=self._dbc_bytes, decode=self._decode,
                                                    segment=self._segment_index)}
         metadata.update(self._fixed_metadata)
-        segment = Segment(self._segment_path(), chunk_size=self._chunk_size, compression=self._compression,
-                          library=f"heavylift {heavylift_version()} capture", metadata=metadata,
-                          attachments=self._attachments)
+        segment = self._new_file(metadata)
         with self._stats_lock:
             self._stats.files.append(str(segment.path))
         for bus in self._declared_buses:  # channels first, so every file lists every bus
@@ -362,6 +442,7 @@ class CaptureWriter:
         pop = q.popleft
         last_flush = time.monotonic()
         warned_drops = 0
+        warned_unwritable = 0
         countdown = _CHECK_EVERY
         while True:
             try:
@@ -371,7 +452,16 @@ class CaptureWriter:
             if item is not None:
                 kind = item[0]
                 if kind == _FRAME:
-                    self._write_frames(item[1], (item[2],), None)
+                    # consecutive single frames of one bus go in as one batch
+                    bus = item[1]
+                    batch = [item[2]]
+                    while q and len(batch) < _COALESCE:
+                        nxt = q[0]
+                        if nxt[0] != _FRAME or nxt[1] != bus:
+                            break
+                        batch.append(pop()[2])
+                    self._write_frames(bus, batch, None)
+                    countdown -= len(batch) - 1
                 elif kind == _FRAMES:
                     self._write_frames(item[1], item[2], item[3])
                 else:
@@ -390,6 +480,10 @@ class CaptureWriter:
                 warned_drops = self._dropped_frames + self._dropped_telemetry
                 log.warning("capture %s: %d records dropped so far (queue full at %d)", self.path, warned_drops,
                             self._capacity)
+            if self._stats.unwritable_frames > warned_unwritable:
+                warned_unwritable = self._stats.unwritable_frames
+                log.warning("capture %s: %d malformed frames not written so far %s", self.path, warned_unwritable,
+                            dict(sorted(self._stats.unwritable_by_reason.items())))
             if self._should_rotate(now):
                 self._rotate()
                 last_flush = now
@@ -426,32 +520,41 @@ class CaptureWriter:
         seg = self._segment
         try:
             cid = seg.channel_ids[(topics.RAW_KIND, bus)]
-        except KeyError:
+        except (KeyError, TypeError):  # TypeError: a bus "name" that is not even hashable
+            if not isinstance(bus, str) or not bus:  # no channel to put them on
+                with self._stats_lock:
+                    counts = self._stats.unwritable_by_reason
+                    counts[BAD_BUS] = counts.get(BAD_BUS, 0) + len(msgs)
+                    self._stats.unwritable_frames += len(msgs)
+                return
             cid = self._raw_channel(seg, bus)
-        add = seg.add_message
-        encode = raw_frame.encode_frame
-        seq = self._sequence[bus]
-        decode = self._decode
-        decode_frame = self.protocol.decode_frame
+        first = self._sequence[bus]
+        notes = seg.frame_notes  # malformed frames of the batch, filled by add_frames
         n_decoded = 0
         failures: dict[str, int] | None = None
-        for i, msg in enumerate(msgs):
+        if not self._decode:
+            self._sequence[bus] = seg.add_frames(cid, msgs, stamps, first)
+        else:
             if stamps is None:
-                t = msg.timestamp
-                whole = int(t)
-                ns = whole * 1_000_000_000 + round((t - whole) * 1e9)  # raw_frame.timestamp_ns, inlined
-            else:
-                ns = stamps[i]
-            seq += 1
-            add(cid, ns, encode(msg), ns, seq)
-            if decode and not (msg.is_error_frame or msg.is_remote_frame):
+                stamps = raw_frame.timestamps_ns(msgs)
+            self._sequence[bus] = seg.add_frames(cid, msgs, stamps, first)
+            # the decoded messages of the batch follow its raw frames, each with its raw frame's
+            # log time and sequence number (modulo 2**32: add_message wraps it)
+            skip = {i for i, _reason, written in notes if not written} if notes else ()
+            add = seg.add_message
+            decode_frame = self.protocol.decode_frame
+            encoders = self._encoders
+            decoded_ids = seg.channel_ids
+            for i, (msg, ns) in enumerate(zip(msgs, stamps)):
+                if i in skip or msg.is_error_frame or msg.is_remote_frame:
+                    continue
                 d = decode_frame(msg.arbitration_id, msg.data, extended=msg.is_extended_id, is_fd=msg.is_fd)
                 if d.values is not None:
                     codec = d.codec
-                    dcid = seg.channel_ids.get((topics.DECODED_KIND, bus, codec.name))
+                    dcid = decoded_ids.get((topics.DECODED_KIND, bus, codec.name))
                     if dcid is None:
                         dcid = self._decoded_channel(seg, bus, codec)
-                    add(dcid, ns, self._encoders[codec.name].encode(d.values), ns, seq)
+                    add(dcid, ns, encoders[codec.name].encode(d.values), ns, first + 1 + i)
                     n_decoded += 1
                 else:
                     if failures is None:
@@ -459,7 +562,14 @@ class CaptureWriter:
                     key = getattr(d.status, "value", str(d.status))
                     failures[key] = failures.get(key, 0) + 1
         n = len(msgs)
-        self._sequence[bus] = seq
+        unwritable: dict[str, int] | None = None
+        irregular: dict[str, int] | None = None
+        if notes:
+            unwritable, irregular = {}, {}
+            for _i, reason, written in notes:
+                counts = irregular if written else unwritable
+                counts[reason] = counts.get(reason, 0) + 1
+            n -= sum(unwritable.values())
         seg.messages += n
         with self._stats_lock:
             st = self._stats
@@ -470,14 +580,30 @@ class CaptureWriter:
                 for key, count in failures.items():
                     st.undecoded += count
                     st.undecoded_by_status[key] = st.undecoded_by_status.get(key, 0) + count
+            if unwritable:
+                for key, count in unwritable.items():
+                    st.unwritable_frames += count
+                    st.unwritable_by_reason[key] = st.unwritable_by_reason.get(key, 0) + count
+            if irregular:
+                for key, count in irregular.items():
+                    st.irregular_frames += count
+                    st.irregular_by_reason[key] = st.irregular_by_reason.get(key, 0) + count
 
     def _write_telemetry(self, topic: str, timestamp_ns: int, values: dict, schema: dict | None) -> None:
         seg = self._segment
-        cid = seg.channel_ids.get((topics.TELEMETRY_KIND, topic))
-        if cid is None:
-            cid = self._telemetry_channel(seg, topic, values, schema)
-        data = self._telemetry_encoders[topic].encode(values)
-        seg.add_message(cid, int(timestamp_ns), data, int(timestamp_ns), 0)
+        try:  # a record that cannot be encoded (a value JSON has no form for, a time that is no time) is counted
+            cid = seg.channel_ids.get((topics.TELEMETRY_KIND, topic))
+            if cid is None:
+                cid = self._telemetry_channel(seg, topic, values, schema)
+            data = self._telemetry_encoders[topic].encode(values)
+            seg.add_message(cid, int(timestamp_ns), data, int(timestamp_ns), 0)
+        except (TypeError, ValueError, OverflowError, AttributeError, struct.error) as exc:
+            with self._stats_lock:
+                self._stats.unwritable_telemetry += 1
+            if self._stats.unwritable_telemetry == 1:
+                log.warning("capture %s: telemetry on %s could not be written (%r); counting such records",
+                            self.path, topic, exc)
+            return
         seg.messages += 1
         with self._stats_lock:
             self._stats.telemetry += 1

@@ -21,11 +21,16 @@ def register(subparsers) -> None:
                     "With --recover, rewrite a capture whose writer was killed into a finalised file.")
     p.add_argument("--bus", action="append", type=parse_bus_arg, default=[], metavar="[NAME=]INTERFACE:CHANNEL",
                    help="a bus to record, e.g. base=socketcan:vcan0 (NAME defaults to CHANNEL); repeatable")
-    p.add_argument("-o", "--output", type=Path, help="output file (.mcap); with --recover, the recovered copy")
+    p.add_argument("-o", "--output", type=Path,
+                   help="output file (.mcap; an existing one is kept, moved aside to FILE.1.mcap, FILE.2.mcap, ...); "
+                        "with --recover, the recovered copy")
     p.add_argument("--duration", type=float, help="stop after this many seconds")
     rotate = p.add_mutually_exclusive_group()
-    rotate.add_argument("--max-size", type=float, metavar="MB", help="start a new file FILE-0002.mcap ... at this size")
-    rotate.add_argument("--rotate-seconds", type=float, metavar="S", help="start a new file every S seconds")
+    rotate.add_argument("--max-size", type=float, metavar="MB",
+                        help="files FILE-0001.mcap, FILE-0002.mcap, ..., a new one at this size; numbered on after "
+                             "any FILE-NNNN.mcap already there")
+    rotate.add_argument("--rotate-seconds", type=float, metavar="S",
+                        help="files FILE-0001.mcap, ... as with --max-size, a new one every S seconds")
     p.add_argument("--no-decode", action="store_true", help="raw frames only, no decoded DBC channels")
     p.add_argument("--recover", type=Path, metavar="FILE", help="recover a truncated capture (no bus is opened)")
     p.set_defaults(handler=run)
@@ -85,19 +90,23 @@ def _capture(args: argparse.Namespace, names: list[str]) -> int:
             except (can.CanError, ValueError, OSError, ImportError) as exc:
                 print(f"heavylift capture: cannot open bus {name} ({spec.source}): {exc}", file=sys.stderr)
                 return 1
-        writer = CaptureWriter(
-            args.output, names, decode=not args.no_decode,
-            config={"command": "capture", "buses": {n: s.source for n, s in zip(names, args.bus)},
-                    "duration": args.duration, "max_size_mb": args.max_size, "rotate_seconds": args.rotate_seconds},
-            sources={n: s.source for n, s in zip(names, args.bus)},
-            max_bytes=int(args.max_size * 1e6) if args.max_size else None, rotate_seconds=args.rotate_seconds)
+        try:
+            writer = CaptureWriter(
+                args.output, names, decode=not args.no_decode,
+                config={"command": "capture", "buses": {n: s.source for n, s in zip(names, args.bus)},
+                        "duration": args.duration, "max_size_mb": args.max_size, "rotate_seconds": args.rotate_seconds},
+                sources={n: s.source for n, s in zip(names, args.bus)},
+                max_bytes=int(args.max_size * 1e6) if args.max_size else None, rotate_seconds=args.rotate_seconds)
+        except OSError as exc:  # a directory in the way, no permission, ...: nothing was replaced
+            print(f"heavylift capture: cannot write {args.output}: {exc}", file=sys.stderr)
+            return 1
         errors: list[str] = []
         threads = [threading.Thread(target=_receive, args=(n, b, writer, stop, errors), name=f"recv {n}", daemon=True)
                    for n, b in zip(names, buses)]
         for t in threads:
             t.start()
         log.info("capturing %s to %s; Ctrl-C to stop", ", ".join(f"{n}={s.source}" for n, s in zip(names, args.bus)),
-                 args.output)
+                 writer.stats.files[0])
         stop.wait(args.duration)
         stop.set()
         for t in threads:

@@ -11,7 +11,7 @@ import threading
 
 from typing import TYPE_CHECKING
 
-from gateway.config import ConfigError, GatewayConfig, load_config, parse_bus_arguments
+from gateway.config import ConfigError, GatewayConfig, load_config, override_capture, parse_bus_arguments
 
 if TYPE_CHECKING:  # imported inside run(): `heavylift --help` must not load the control stack
     from gateway.cycle import GatewayCycle
@@ -26,7 +26,14 @@ def register(subparsers) -> None:
                    help="overrides [buses] of the config: socketcan:can0 for every bus, or base=..., end=..., tool=...")
     p.add_argument("--config", metavar="FILE", help="TOML configuration (example: gateway/deploy/heavylift.toml)")
     p.add_argument("--check-config", metavar="FILE", help="validate a configuration file and exit")
-    p.add_argument("--capture", metavar="FILE.mcap", help="record this gateway's buses and telemetry to MCAP")
+    p.add_argument("--capture", metavar="FILE.mcap",
+                   help="record this gateway's buses and telemetry to MCAP (an existing FILE is kept: moved aside to "
+                        "FILE.1.mcap, ...; rotated files are numbered on after those already there)")
+    # as `heavylift capture --max-size / --rotate-seconds`; here both may be given: whichever comes first
+    p.add_argument("--capture-max-size", type=float, metavar="MB",
+                   help="capture files FILE-0001.mcap, ..., a new one at this size (overrides [capture] max_size_mb)")
+    p.add_argument("--capture-rotate-seconds", type=float, metavar="S",
+                   help="a new capture file every S seconds (overrides [capture] rotate_seconds)")
     p.add_argument("--stats", metavar="FILE.json",
                    help="on exit, write cycles, received/dropped frame counters and compute times as JSON")
     p.set_defaults(handler=run)
@@ -37,9 +44,8 @@ def build_config(args) -> GatewayConfig:
     buses = parse_bus_arguments(args.bus)
     if buses:
         config = dataclasses.replace(config, buses={**config.buses, **buses})
-    if args.capture:
-        config = dataclasses.replace(config, capture=args.capture)
-    return config
+    return override_capture(config, path=args.capture or None, max_size_mb=args.capture_max_size,
+                            rotate_seconds=args.capture_rotate_seconds)
 
 
 def config_dict(config: GatewayConfig) -> dict:
@@ -63,12 +69,15 @@ def run(args) -> int:
         except ConfigError as e:
             print(f"invalid: {e}")
             return 2
+        c = config.capture
+        rotation = " or ".join(x for x in (c.rotate_seconds and f"every {c.rotate_seconds:g} s",
+                                           c.max_size_mb and f"at {c.max_size_mb:g} MB") if x)
+        capture = f"; capture {c.path}" + (f", a new file {rotation}" if rotation else "") if c.path else ""
         print(f"{args.check_config}: ok (payload {config.controller.payload}, buses "
-              + ", ".join(f"{k}={v}" for k, v in config.buses.items()) + ")")
+              + ", ".join(f"{k}={v}" for k, v in config.buses.items()) + f"{capture})")
         return 0
     from dbc import load_protocol
     from gateway.buses import close_buses, open_buses
-    from gateway.capture import CaptureWriter
     from gateway.cycle import GatewayCycle
     from gateway.daemon import GatewayDaemon
 
@@ -80,10 +89,7 @@ def run(args) -> int:
         raise SystemExit(f"heavylift gateway: {e}")
     protocol = load_protocol()
     cycle = GatewayCycle(protocol, config, controller)
-    capture = None
-    if config.capture:
-        capture = CaptureWriter(config.capture, tuple(config.buses), protocol=protocol,
-                                config=config_dict(config), sources={k: v for k, v in config.buses.items()})
+    capture = open_capture(config, protocol)
     daemon = GatewayDaemon(cycle, buses, capture=capture)
     stop = threading.Event()
     for sig in (signal.SIGINT, signal.SIGTERM):
@@ -94,15 +100,27 @@ def run(args) -> int:
         close_buses(buses)
         if capture is not None:
             stats = capture.close()
-            log.info("capture %s: %s", config.capture, stats.report())
+            log.info("capture %s: %s", config.capture.path, stats.report())
     log.info("gateway exited: %d cycles, dropped %s", cycle.stats.cycles, dict(cycle.store.dropped))
     if args.stats:
         write_stats(args.stats, cycle, daemon)
     return 0
 
 
+def open_capture(config: GatewayConfig, protocol):
+    """The capture of [capture] / --capture, rotating as configured; None without a path. It never replaces
+    a file (so a restarted gateway keeps the run before it): see `gateway.capture.writer`."""
+    from gateway.capture import CaptureWriter
+
+    c = config.capture
+    if not c.path:
+        return None
+    return CaptureWriter(c.path, tuple(config.buses), protocol=protocol, config=config_dict(config),
+                         sources=dict(config.buses), max_bytes=c.max_bytes, rotate_seconds=c.rotate_seconds)
+
+
 def write_stats(path: str, cycle: GatewayCycle, daemon: GatewayDaemon) -> None:
-    """The exit statistics as JSON, written atomically (a reader never sees half a file)."""
+    """The exit statistics as JSON."""
     stats = {
         "cycles": cycle.stats.cycles,
         "last_sync_cycle": cycle.cycle,
@@ -112,10 +130,16 @@ def write_stats(path: str, cycle: GatewayCycle, daemon: GatewayDaemon) -> None:
         "phase": cycle.supervisor.phase.name.lower(),
         "events": [[t, e] for t, e in cycle.stats.events],
         "compute": daemon.compute.summary(),
+        "rx_by_bus": daemon.rx_counters(),  # per bus: frames received, handed to the capture
         **cycle.store.counters(),
     }
+    write_json(path, stats)
+
+
+def write_json(path: str, data: dict) -> None:
+    """JSON written atomically (a reader never sees half a file): the --stats of the gateway and the plant."""
     tmp = f"{path}.tmp"
     with open(tmp, "w") as f:
-        json.dump(stats, f, indent=1, sort_keys=True)
+        json.dump(data, f, indent=1, sort_keys=True)
         f.write("\n")
     os.replace(tmp, path)

@@ -10,7 +10,9 @@ from pathlib import Path
 def register(subparsers) -> None:
     p = subparsers.add_parser("inspect", help="summarise a capture: frames per ID, rates, gaps, E2E failures, bus load",
                               description="Summarise FILE.mcap: buses, frames per ID with DBC names, rates, largest "
-                                          "gaps, CRC and alive-counter failures, bus load over time.")
+                                          "gaps, CRC and alive-counter failures, bus load over time, and frames "
+                                          "missing from the recording (from the raw frames' sequence numbers, "
+                                          "which wrap modulo 2**32).")
     p.add_argument("file", type=Path, help="capture file (.mcap)")
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.add_argument("--window", type=float, default=1.0, metavar="S", help="bus load window in seconds (default 1)")

@@ -6,10 +6,12 @@ import logging
 import signal
 import threading
 
+from gateway.commands.gateway import write_json
 from gateway.config import ConfigError, parse_bus_arguments
 from gateway.sim.cases import TASK_NAMES
 
 log = logging.getLogger("heavylift.plant")
+PATROL = "patrol"  # virtual_bus.plant.tasks.Patrol: the payload's task waypoints there and back, for ever
 
 
 def register(subparsers) -> None:
@@ -18,13 +20,31 @@ def register(subparsers) -> None:
                    help="socketcan:vcan0 for every bus, or base=..., end=..., tool=... (repeat)")
     p.add_argument("--payload", choices=("heavy", "light", "none"), default="heavy")
     p.add_argument("--friction", choices=("paper", "none", "stribeck", "lugre"), default="paper")
-    p.add_argument("--task", choices=TASK_NAMES, default=None, help="an operator performs this task")
+    p.add_argument("--task", choices=(*TASK_NAMES, PATROL), default=None,
+                   help="an operator performs this task; patrol: the payload's task waypoints there and back, "
+                        "in position mode, for as long as the plant runs")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--realtime", action="store_true", help="pace to the wall clock and report overruns")
+    p.add_argument("--realtime", action="store_true",
+                   help="pace to the wall clock as a SYNC master (a late cycle slips the schedule) and count overruns")
     p.add_argument("--duration", type=float, default=None, metavar="S", help="stop after S simulated seconds")
     p.add_argument("--wait", type=float, default=0.2, metavar="S",
                    help="simulated clock: longest wall time to wait for a cycle's setpoints (default 0.2)")
+    p.add_argument("--stats", metavar="FILE.json",
+                   help="on exit, write cycles, overruns, slipped seconds, longest cycle (and patrol laps) as JSON")
     p.set_defaults(handler=run)
+
+
+def build_operator(task: str | None, payload: str, plant):
+    """The operator of --task (None: nobody at the controls)."""
+    from virtual_bus.plant.tasks import TASKS, Patrol, RepresentativeTask
+
+    if task is None:
+        return None
+    if task == PATROL:
+        if payload not in TASKS:
+            raise SystemExit(f"heavylift plant: --task patrol follows the payload's task; payload {payload} has none")
+        return Patrol(TASKS[payload](), plant)
+    return RepresentativeTask(TASKS[task](), plant)
 
 
 def run(args) -> int:
@@ -33,7 +53,6 @@ def run(args) -> int:
     from virtual_bus.plant.host import PlantHost
     from virtual_bus.plant.physics import Plant
     from virtual_bus.plant.process import PlantProcess
-    from virtual_bus.plant.tasks import TASKS, RepresentativeTask
 
     protocol = load_protocol()
     try:
@@ -42,8 +61,9 @@ def run(args) -> int:
         raise SystemExit(f"heavylift plant: {e}")
     plant = Plant(args.payload, friction=args.friction, seed=args.seed)
     host = PlantHost(protocol, plant)
-    if args.task:
-        host.operator = RepresentativeTask(TASKS[args.task](), plant)
+    operator = build_operator(args.task, args.payload, plant)
+    if operator is not None:
+        host.operator = operator
         host.sample = plant.read_sensors(plant.time)
     # the plant only consumes what is addressed to its drives: let the kernel drop the rest
     consumed = {fid for d in host.drives.values() for fid in d.frame_ids}
@@ -57,12 +77,17 @@ def run(args) -> int:
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
     process = PlantProcess(host, buses, realtime=args.realtime, wait_s=args.wait)
-    log.info("plant running: payload %s, friction %s, %s clock", args.payload, args.friction,
-             "real-time" if args.realtime else "simulated")
+    log.info("plant running: payload %s, friction %s, %s clock, task %s", args.payload, args.friction,
+             "real-time" if args.realtime else "simulated", args.task or "none")
     try:
         stats = process.run(stop, args.duration)
     finally:
         close_buses(buses)
-    log.info("plant stopped after %d cycles (%d waits timed out, %d overruns)", stats.cycles,
-             stats.waits_timed_out, stats.overruns)
+    log.info("plant stopped after %d cycles (%d waits timed out, %d overruns, %.1f s slipped, longest cycle %.1f ms)",
+             stats.cycles, stats.waits_timed_out, stats.overruns, stats.slip_s, stats.longest_cycle_s * 1e3)
+    if args.stats:
+        data = stats.as_dict(host.period) | {"task": args.task, "realtime": args.realtime}
+        if hasattr(operator, "laps"):
+            data |= {"legs": operator.legs, "laps": operator.laps}
+        write_json(args.stats, data)
     return 0

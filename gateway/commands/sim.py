@@ -96,7 +96,11 @@ def run(args) -> int:
     if capture_stats is not None:
         summary["capture"] = {"path": str(out / "capture.mcap"), "frames": capture_stats.frames,
                               "dropped_frames": capture_stats.dropped_frames,
-                              "dropped_telemetry": capture_stats.dropped_telemetry}
+                              "dropped_telemetry": capture_stats.dropped_telemetry,
+                              # malformed frames: not written (by reason), and written as received (by reason)
+                              "unwritable_frames": dict(capture_stats.unwritable_by_reason),
+                              "irregular_frames": dict(capture_stats.irregular_by_reason),
+                              "unwritable_telemetry": capture_stats.unwritable_telemetry}
     write_summary(out, summary)
     if not args.no_plot:
         plot_tracking(out, sim.trace, f"{task_name} task, {args.payload} payload, friction {args.friction}")

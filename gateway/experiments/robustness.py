@@ -2,7 +2,9 @@
 friction is not eq. (2), or drifts during the run.
 
 Cases: 'stribeck' (eq. 2 with a breakaway 1.5x the sliding level below
-~0.01 rad/s), 'lugre' (dynamic bristle friction with the eq. 2 levels) and
+~0.01 rad/s), 'lugre' (dynamic bristle friction with the eq. 2 levels,
+breakaway 1.3x, sigma0 1e6 N m/rad, sigma1 1e4 N m s/rad: see
+virtual_bus.plant.friction.LuGreParams) and
 'drift' (eq. 2 whose Coulomb level ramps +1 %/s with a random walk, viscous
 +0.5 %/s). For each: the light task compensated (tracking against the
 frictionless and the nominal compensated runs) and the J6 identification

@@ -28,6 +28,7 @@ from gateway.config import Controller as ControllerSection
 from gateway.config import GatewayConfig
 from gateway.cycle import CycleResult, GatewayCycle
 from gateway.daemon import GatewayDaemon
+from gateway.frames import _message
 from gateway.sim.cases import FRICTION_CASES
 from gateway.supervision import ControlMode
 from virtual_bus.network import Network
@@ -119,9 +120,11 @@ class Simulation:
             self._on_cycle(result)
 
     def _send(self, frames) -> None:
+        buses = self.plant_buses
         for bus, frame in frames:
             try:
-                self.plant_buses[bus].send(frame.to_message())
+                # = frame.to_message(): a standard-ID CAN FD frame with BRS, built slot by slot
+                buses[bus].send(_message(frame.frame_id, frame.data, False, True, True))
             except can.CanError:  # bus-off or a full queue: the frame is lost, as on the wire
                 self.plant_send_errors += 1
 

@@ -1,4 +1,9 @@
-"""Frames covering every flag combination the raw channel must keep."""
+"""Frames covering every flag combination the raw channel must keep, a pipe-like stream, and a sender
+that waits for a capture command to open its bus."""
+
+import io
+import threading
+import time
 
 import can
 
@@ -32,3 +37,36 @@ def edge_case_frames() -> list[can.Message]:
 def frame_key(m: can.Message) -> tuple:
     return (m.timestamp, m.arbitration_id, m.is_extended_id, m.is_fd, m.bitrate_switch, m.error_state_indicator,
             m.is_error_frame, m.is_remote_frame, m.is_rx, m.dlc, bytes(m.data))
+
+
+class NonSeekable(io.RawIOBase):
+    """A pipe-like stream: mcap's make_reader picks its NonSeekingReader for it."""
+
+    def __init__(self, data: bytes):
+        self._inner = io.BytesIO(data)
+
+    def readable(self) -> bool:
+        return True
+
+    def seekable(self) -> bool:
+        return False
+
+    def readinto(self, b) -> int:
+        chunk = self._inner.read(len(b))
+        b[: len(chunk)] = chunk
+        return len(chunk)
+
+
+def send_when_exists(path, channel: str, frames) -> threading.Thread:
+    """Send `frames` on python-can's virtual `channel` once `path` exists (the capture command creates its
+    file after it opened the bus, so the frames reach it); returns the started thread."""
+    def run():
+        deadline = time.monotonic() + 10
+        while not path.exists() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        with can.Bus(interface="virtual", channel=channel) as tx:
+            for m in frames:
+                tx.send(m)
+    t = threading.Thread(target=run)
+    t.start()
+    return t

@@ -40,9 +40,29 @@ def test_golden_log_round_trips_bit_exact(tmp_path):
     assert _round_trip(tmp_path, text, bus_map={"vcan0": "base"}) == text
 
 
-@pytest.mark.parametrize("text", [LEGACY_MULTI_DEVICE, PADDED_RELATIVE], ids=["legacy-multi", "padded"])
+# CAN FD frames of no FD length, as candump prints them from vcan (and parse_canframe reads them)
+ODD_FD_LENGTHS = """\
+(1700000000.000100) vcan0 191##5000102030405060708
+(1700000000.000200) vcan0 191##500010203040506070809
+(1700000000.000300) vcan0 12345678##4""" + "AB" * 63 + """
+"""
+
+
+@pytest.mark.parametrize("text", [LEGACY_MULTI_DEVICE, PADDED_RELATIVE, ODD_FD_LENGTHS],
+                         ids=["legacy-multi", "padded", "odd-fd-lengths"])
 def test_other_layouts_round_trip(tmp_path, text):
     assert _round_trip(tmp_path, text) == text
+
+
+def test_fd_frames_of_no_fd_length_import_with_their_real_length(tmp_path):
+    src = tmp_path / "in.log"
+    src.write_text(ODD_FD_LENGTHS)
+    stats = import_candump(src, tmp_path / "x.mcap")
+    assert stats.frames == 3 and stats.irregular_by_reason == {"fd_length": 3} and stats.unwritable_frames == 0
+    with CaptureReader(tmp_path / "x.mcap") as reader:
+        frames = [m for _b, m in reader.iter_frames(log_time_order=False)]
+    assert [(m.is_fd, m.dlc, bytes(m.data)) for m in frames] == [
+        (True, 9, bytes(range(9))), (True, 10, bytes(range(10))), (True, 63, b"\xab" * 63)]
 
 
 def test_import_names_buses_and_keeps_flags(tmp_path):
@@ -71,7 +91,7 @@ def test_frame_syntax_matches_can_utils():
     ("(1.0) vcan0 12#00", "3 or 8 hex digits"),
     ("(1.0) vcan0 123#0", "odd number"),
     ("(1.0) vcan0 123#000102030405060708", "at most 8 bytes"),
-    ("(1.0) vcan0 123##1" + "00" * 9, "CAN FD frame carries one of"),
+    ("(1.0) vcan0 123##1" + "00" * 65, "CAN FD frame carries at most 64 bytes, not 65"),
     ("vcan0 123#00", "expected '(seconds.fraction) device frame'"),
 ])
 def test_bad_lines_are_named(tmp_path, line, expected):

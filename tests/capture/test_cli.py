@@ -2,7 +2,6 @@
 python-can's in-process virtual bus."""
 
 import json
-import threading
 import time
 
 import can
@@ -10,26 +9,13 @@ import can
 from gateway.capture import CaptureReader, CaptureWriter
 from gateway.cli import main
 
-from capture_frames import edge_case_frames, frame_key
-
-
-def _send_when_exists(path, channel: str, frames):
-    def run():
-        deadline = time.monotonic() + 10
-        while not path.exists() and time.monotonic() < deadline:  # the writer opens it after the bus
-            time.sleep(0.01)
-        with can.Bus(interface="virtual", channel=channel) as tx:
-            for m in frames:
-                tx.send(m)
-    t = threading.Thread(target=run)
-    t.start()
-    return t
+from capture_frames import edge_case_frames, frame_key, send_when_exists
 
 
 def test_capture_command_records_a_virtual_bus(tmp_path, capsys):
     frames = [can.Message(arbitration_id=0x123, is_extended_id=False, data=bytes([i])) for i in range(50)]
     out = tmp_path / "cap.mcap"
-    sender = _send_when_exists(out, "cli-cap", frames)
+    sender = send_when_exists(out, "cli-cap", frames)
     assert main(["capture", "--bus", "base=virtual:cli-cap", "-o", str(out), "--duration", "1.0"]) == 0
     sender.join()
     with CaptureReader(out) as reader:

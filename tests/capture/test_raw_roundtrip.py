@@ -8,7 +8,8 @@ from mcap.reader import make_reader
 from gateway.capture import CaptureReader, CaptureWriter
 from gateway.capture.raw_frame import RAW_FRAME_SCHEMA, SCHEMA_NAME, seconds_from_ns, timestamp_ns
 
-from capture_frames import edge_case_frames, frame_key
+from capture_frames import NonSeekable, edge_case_frames, frame_key
+
 
 
 def test_frames_round_trip_bit_exact(tmp_path, protocol):
@@ -51,6 +52,11 @@ def test_mcap_library_reads_every_message_and_schemas_validate(tmp_path, protoco
         messages = list(reader.iter_messages())
         summary = reader.get_summary()
     assert len(messages) == summary.statistics.message_count == len(frames) + 1
+    # and read as a stream (a pipe: mcap's NonSeekingReader), the same messages
+    with open(path, "rb") as f:
+        streamed = list(make_reader(NonSeekable(f.read())).iter_messages())
+    assert [(c.topic, m.sequence, m.log_time, m.data) for _s, c, m in streamed] == \
+        [(c.topic, m.sequence, m.log_time, m.data) for _s, c, m in messages]
     for schema, channel, message in messages:
         assert schema.encoding == "jsonschema" and channel.message_encoding == "json"
         jsonschema.validate(json.loads(message.data), json.loads(schema.data))

@@ -103,3 +103,27 @@ def test_bad_inputs_rejected():
         obs.step(1.0, 0.1, 0.0, 1.0)
     with pytest.raises(ValueError, match="inertia"):
         obs.step(2.0, 0.1, 0.0, 0.0)
+
+
+def test_level_observer_settle_time_waits_out_each_start_and_reversal():
+    from control.friction.observer import LevelObserver
+
+    def run(settle, speeds, u=100.0):
+        obs = LevelObserver(ObserverGains(k=50.0, v_cutoff=0.02, settle_time=settle))
+        levels = []
+        for k, v in enumerate(speeds):
+            obs.step(k * 1e-3, v, u * (1 if v >= 0 else -1), 10.0)
+            levels.append(obs.level)
+        return np.array(levels)
+
+    speeds = [0.05] * 300 + [-0.05] * 300
+    plain, settled = run(0.0, speeds), run(0.1, speeds)
+    assert plain[5] > 0.0  # adapts from the second cycle on
+    assert np.all(settled[:100] == 0.0) and settled[105] > 0.0  # only after 100 ms of sliding
+    after_reversal = settled[300:400]
+    assert np.all(after_reversal == after_reversal[0])  # held for 100 ms after the reversal
+    assert settled[-1] > after_reversal[0]
+    # both converge to the same level (u = L at constant speed)
+    assert settled[-1] == pytest.approx(plain[-1], rel=0.05)
+    with pytest.raises(ValueError):
+        ObserverGains(k=1.0, settle_time=-1.0)

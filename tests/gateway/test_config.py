@@ -31,7 +31,8 @@ path = "/var/log/heavylift/run.mcap"
     assert cfg.controller.payload == "light" and cfg.controller.friction == "none"
     assert cfg.limits.joint_speed == (0.1, 0.1, 0.1, 0.2, 0.2, 0.2)
     assert cfg.supervision.feedback_stale_cycles == 3
-    assert cfg.capture == "/var/log/heavylift/run.mcap"
+    assert cfg.capture.path == "/var/log/heavylift/run.mcap"
+    assert cfg.capture.max_size_mb is None and cfg.capture.rotate_seconds is None and cfg.capture.max_bytes is None
 
 
 @pytest.mark.parametrize("doc, key, words", [
@@ -45,12 +46,56 @@ path = "/var/log/heavylift/run.mcap"
     ({"buses": {"middle": "socketcan:can0"}}, "buses.middle", "unknown bus"),
     ({"buses": {"base": "can0"}}, "buses.base", "INTERFACE:CHANNEL"),
     ({"gains": {}}, "gains", "unknown section"),
+    ({"capture": {"path": 3}}, "capture.path", "expected a string"),
+    ({"capture": {"max_size": 100}}, "capture.max_size", "unknown key; [capture] takes ['max_size_mb', 'path', "
+                                                         "'rotate_seconds']"),
+    ({"capture": {"max_size_mb": "1G"}}, "capture.max_size_mb", "expected a number"),
+    ({"capture": {"max_size_mb": 0.1}}, "capture.max_size_mb", "outside"),
+    ({"capture": {"rotate_seconds": 0}}, "capture.rotate_seconds", "outside"),
+    ({"capture": {"rotate_seconds": float("nan")}}, "capture.rotate_seconds", "outside"),
+    ({"capture": "/tmp/x.mcap"}, "capture", "expected a table"),
 ])
 def test_errors_name_the_key(doc, key, words):
     with pytest.raises(ConfigError) as err:
         parse_config(doc, source="gw.toml")
     assert err.value.key == key
     assert words in str(err.value) and str(err.value).startswith("gw.toml: ")
+
+
+def test_capture_rotation_keys():
+    cfg = parse_config({"capture": {"path": "/var/log/g.mcap", "max_size_mb": 1000, "rotate_seconds": 600}})
+    assert cfg.capture.max_size_mb == 1000.0 and cfg.capture.max_bytes == 1_000_000_000
+    assert cfg.capture.rotate_seconds == 600.0
+    assert parse_config({"capture": {"path": ""}}).capture.path is None  # as before: no capture
+
+
+def _gateway_args(*argv):
+    import argparse
+
+    from gateway.commands import gateway
+
+    parser = argparse.ArgumentParser()
+    gateway.register(parser.add_subparsers())
+    return gateway, parser.parse_args(["gateway", *argv])
+
+
+def test_capture_options_override_the_file_and_are_validated(tmp_path):
+    path = tmp_path / "gw.toml"
+    path.write_text('[capture]\npath = "/var/log/g.mcap"\nmax_size_mb = 1000.0\nrotate_seconds = 600.0\n')
+    gateway, args = _gateway_args("--config", str(path), "--capture-rotate-seconds", "60")
+    cfg = gateway.build_config(args)
+    assert (cfg.capture.path, cfg.capture.max_size_mb, cfg.capture.rotate_seconds) == ("/var/log/g.mcap", 1000.0, 60.0)
+    _, args = _gateway_args("--capture", "x.mcap", "--capture-max-size", "50")
+    cfg = gateway.build_config(args)
+    assert (cfg.capture.path, cfg.capture.max_bytes, cfg.capture.rotate_seconds) == ("x.mcap", 50_000_000, None)
+    assert gateway.config_dict(cfg)["capture"] == {"path": "x.mcap", "max_size_mb": 50.0, "rotate_seconds": None}
+    for argv, key in ((["--capture", "x.mcap", "--capture-max-size", "0.5"], "--capture-max-size"),
+                      (["--capture", "x.mcap", "--capture-rotate-seconds", "-1"], "--capture-rotate-seconds"),
+                      (["--capture-max-size", "100"], "--capture")):
+        _, args = _gateway_args(*argv)
+        with pytest.raises(ConfigError) as err:
+            gateway.build_config(args)
+        assert err.value.key == key and str(err.value).startswith(f"{key}: ")
 
 
 def test_bad_toml_and_missing_file(tmp_path):
@@ -77,3 +122,5 @@ def test_the_shipped_vessel_configuration_is_valid():
 
     cfg = load_config(Path(__file__).parents[2] / "gateway" / "deploy" / "heavylift.toml")
     assert cfg.buses == {"base": "socketcan:can0", "end": "socketcan:can1", "tool": "socketcan:can2"}
+    # a gateway capturing for days rotates: each file finalised, the writer's index bounded
+    assert cfg.capture.path and cfg.capture.rotate_seconds == 600.0 and cfg.capture.max_size_mb == 1000.0

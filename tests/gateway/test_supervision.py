@@ -93,6 +93,17 @@ def test_shutdown_never_recovers():
     assert sup.step(inputs(t + 5.0, state=DRIVE_DISABLED, mode=MODE_POSITION)).phase is Phase.DISABLED
 
 
+def test_the_shutdown_hold_is_reported_once_by_the_next_step():
+    sup = Supervisor(hold_before_disable_s=0.1)
+    t = run_to_running(sup)
+    sup.force_safe_hold(t)
+    sup.force_safe_hold(t + 0.001)  # asked again on every cycle of the stop: one transition
+    out = sup.step(inputs(t + 0.001))
+    assert out.phase is Phase.SAFE_HOLD and out.events == ("running -> safe_hold (shutdown)",)
+    assert sup.step(inputs(t + 0.002)).events == ()
+    assert sup.step(inputs(t + 0.2)).events == ("safe_hold -> disabled",)
+
+
 def test_a_fault_that_keeps_returning_waits_longer_each_time():
     sup = Supervisor(hold_before_disable_s=5.0, recovery_s=0.1)
     t = run_to_running(sup)

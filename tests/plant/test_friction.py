@@ -159,3 +159,20 @@ def test_lugre_variant_sticks_and_slides():
     # steady sliding: LuGre -> Coulomb level + viscous of eq. (2)
     np.testing.assert_allclose(fr[moving][-20:], eq2_friction(v[moving][-20:], tau[moving][-20:],
                                                                default_eq2()["j6"]), rtol=0.05)
+
+
+def test_lugre_bristles_are_damped_and_explicitly_stable():
+    """The LuGre force is explicit in the 1 ms step: sigma1 dt / J well below 2 on the
+    lightest direct drive, and the pre-sliding mode sqrt(sigma0 / J) of J4 damped by
+    sigma1 alone (the controller cancels the viscous part) far from the 0.03-0.08 of
+    sigma1 = 2e3, which rang at every hold."""
+    import mujoco
+
+    p = Plant("light", friction="lugre", noise=False)
+    lug = p.friction.config.lugre
+    mujoco.mj_forward(p.model, p.data)
+    full = np.zeros((p.model.nv, p.model.nv))
+    mujoco.mj_fullM(p.model, p.data, full)
+    inertia = full[p._dd_dofs, p._dd_dofs]
+    assert lug.sigma1 * p.timestep / inertia.min() < 1.0
+    assert lug.sigma1 / (2.0 * np.sqrt(lug.sigma0 * inertia[0])) > 0.3

@@ -80,11 +80,18 @@ class LuGreParams:
     Bristle state z: dz/dt = v - sigma0*|v|*z/g(v), g(v) = C + (Cs - C) exp(-(v/vs)^2),
     friction = -(sigma0*z + sigma1*dz/dt) - (viscous a1*C*v of eq. (2)), with C the
     eq. (2) load-dependent level. sigma0 sets the pre-sliding stiffness (N m/rad);
-    sigma1 is kept low enough for explicit 1 ms integration with ~10 kg m^2 inertia.
+    sigma1 the bristle damping (N m s/rad). The force is explicit in the 1 ms step,
+    so sigma1 dt / J < 2 bounds sigma1 by the smallest joint inertia J (light J6
+    11.8 kg m^2: 0.85 here). sigma1 was 2e3: the pre-sliding mode sqrt(sigma0 / J)
+    of the light J4 (166 kg m^2 at the start pose, ~1000 extended: 12-5 Hz) then
+    had a damping ratio sigma1 / (2 sqrt(sigma0 J)) of 0.08-0.03 once the controller
+    cancels the viscous sigma2 = a1 C, where the literature damps the bristles near
+    critically (Canudas de Wit et al. 1995: sigma1 ~ sqrt(sigma0 m)); it rang at
+    4-5 Hz on J4 and J5 at every hold (0.05 rad/s RMS). 1e4: 0.39-0.16.
     """
 
     sigma0: float = 1.0e6
-    sigma1: float = 2.0e3
+    sigma1: float = 1.0e4
     static_ratio: float = 1.3
     v_stribeck: float = 0.01
 

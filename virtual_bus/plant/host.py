@@ -11,6 +11,7 @@ frames given to it: `heavylift sim` runs it in lockstep with the simulated bus,
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,6 +25,7 @@ from virtual_bus.plant.sensor_nodes import AccelerometerNode, JoystickNode, Sync
 
 DRIVE_NAMES = ("LA_A", "LA_B", "LA_J3", "DD_J4", "DD_J5", "DD_J6")
 JOYSTICK_PERIOD_S = 0.01
+STUCK_LOAD_CELL_SAMPLES = 10  # 10 ms of bit-identical readings: about 1e-17 likely with 20 N of noise on 1 N counts
 
 
 @dataclass(frozen=True)
@@ -52,10 +54,19 @@ class PlantHost:
         self.operator = operator if operator is not None else IdleOperator()
         self.period = 1.0 / rate_hz
         m = plant.model
+        # the simulated load cells carry noise of many counts, so a stuck one is recognisable
+        # (drives/stuck_signal.py); a noise-free plant's would look stuck whenever the load is steady
+        sensing = plant.sensors.config
+        stuck = STUCK_LOAD_CELL_SAMPLES if sensing.noise and sensing.load_cell_noise > 0 else None
+
+        def actuator(name):
+            config = LinearActuatorConfig.from_mujoco(m, name)
+            return LinearActuatorDrive(name, protocol, dataclasses.replace(config, stuck_load_cell_samples=stuck))
+
         self.drives = {
-            "LA_A": LinearActuatorDrive("LA_A", protocol, LinearActuatorConfig.from_mujoco(m, "LA_A")),
-            "LA_B": LinearActuatorDrive("LA_B", protocol, LinearActuatorConfig.from_mujoco(m, "LA_B")),
-            "LA_J3": LinearActuatorDrive("LA_J3", protocol, LinearActuatorConfig.from_mujoco(m, "LA_J3")),
+            "LA_A": actuator("LA_A"),
+            "LA_B": actuator("LA_B"),
+            "LA_J3": actuator("LA_J3"),
             "DD_J4": DirectDriveDrive("DD_J4", protocol, DirectDriveConfig.from_mujoco(m, "DD_J4")),
             "DD_J5": DirectDriveDrive("DD_J5", protocol, DirectDriveConfig.from_mujoco(m, "DD_J5")),
             "DD_J6": DirectDriveDrive("DD_J6", protocol, DirectDriveConfig.from_mujoco(m, "DD_J6")),
@@ -75,11 +86,15 @@ class PlantHost:
         self._sync_id = self.sync.codec.frame_id
         self._handle_site = m.site("handle_site").id
         self._tendons = [m.tendon(n).id for n in ("la_a", "la_b")]
+        self._dofs = [int(i) for i in plant.active_dof]
         self._next_joystick = 0.0
         self._operator_input = OperatorInput(axes=np.zeros(6))
         self.sample = plant.read_sensors(plant.time)
         self.cycle = 0
         self.unrouted = 0
+        # the drives' sensor records of one (sample, physics time): SYNC and the control step share them
+        self._sensors_key: tuple | None = None
+        self._sensors: dict = {}
 
     # -- bus side ---------------------------------------------------------------
     def start(self, now: float) -> list[tuple[str, Frame]]:
@@ -143,6 +158,17 @@ class PlantHost:
 
     def _drive_sensors(self, name: str):
         s = self.sample
+        key = (s, s.t, self.plant.time)
+        cached = self._sensors_key
+        if cached is None or cached[0] is not s or cached[1] != key[1] or cached[2] != key[2]:
+            self._sensors_key, self._sensors = key, {}
+        sensors = self._sensors.get(name)
+        if sensors is None:
+            sensors = self._sensors[name] = self._read_drive_sensors(name)
+        return sensors
+
+    def _read_drive_sensors(self, name: str):
+        s = self.sample
         if name.startswith("LA"):
             i = DRIVE_NAMES.index(name)
             if i < 2:  # the base pair: joint encoder J1/J2, own stroke from the motor encoder
@@ -152,4 +178,5 @@ class PlantHost:
                                              float(d.ten_length[t]), float(d.ten_velocity[t]))
             return LinearActuatorSensors(float(s.q[2]), float(s.qd[2]), float(s.load_cell[2]))
         j = DRIVE_NAMES.index(name)
-        return DirectDriveSensors(float(s.q[j]), float(s.qd[j]))
+        # the drive's back-EMF speed estimate sees the rotor itself, not the encoder
+        return DirectDriveSensors(float(s.q[j]), float(s.qd[j]), float(self.plant.data.qvel[self._dofs[j]]))

@@ -87,6 +87,7 @@ class Plant:
         self.max_force = np.array([t.max_force for t in lin] + [x.max_torque for x in dd])
         self.reflected_mass = np.array([t.reflected_mass for t in lin])
         self.brake_level = BRAKE_FACTOR * self.max_force
+        self._neg_max_force = -self.max_force  # for the per-step clip
 
         self.active_qpos = np.array([m.joint(n).qposadr[0] for n in ACTIVE_JOINTS])
         self.active_dof = np.array([m.joint(n).dofadr[0] for n in ACTIVE_JOINTS])
@@ -222,7 +223,9 @@ class Plant:
         m, d = self.model, self.data
         ctrl = self._ctrl
         np.multiply(motor_torque, self.force_per_torque, out=ctrl)
-        np.clip(ctrl, -self.max_force, self.max_force, out=ctrl)
+        # = np.clip(ctrl, -max_force, max_force, out=ctrl), without clip's Python wrapper
+        np.maximum(ctrl, self._neg_max_force, out=ctrl)
+        np.minimum(ctrl, self.max_force, out=ctrl)
         self._d_ctrl[:] = ctrl
         self._tau_dd[:] = ctrl[3:]
         if brake is None:

@@ -182,6 +182,61 @@ class RepresentativeTask:
                 "tilt_rad": float(np.linalg.norm(_rotation_vector(rotation)))}
 
 
+class Patrol:
+    """The operator of an endless run (`heavylift plant --task patrol`): a task's waypoints there and back, for ever.
+
+    No representative task lasts long (heavy 41.5 s, light 33.5 s; both end with
+    the payload in the slot, after which the arm stands still), and restarting one
+    would teleport the plant to its start pose. The patrol goes from the task's
+    start pose through its waypoints and back again (start -> 1 -> 2 -> 3 -> 2 ->
+    1 -> start, each leg with the task's duration and minimum-jerk profile, a
+    short pause at each waypoint), in position mode with the deadman held, for as
+    long as the plant runs. Insertion is left out: the operator only ever pushes
+    into the slot, never pulls the payload out again. Each leg starts from where
+    the payload really is (the operator watches it), so one leg's tracking error
+    is corrected by the next instead of accumulating over the laps.
+    """
+
+    def __init__(self, spec: TaskSpec, plant: Plant, *, start_delay_s: float = 2.0, pause_s: float = 0.5):
+        self.spec = spec
+        plant.set_state(np.array(spec.start_q))
+        p0, r0 = plant.payload_pose()
+        self.poses = [(p0.copy(), r0.copy())] + [(np.array(s.position), _rotation_matrix(s.rotation))
+                                                 for s in spec.segments]
+        n = len(spec.segments)
+        durations = [s.duration for s in spec.segments]
+        self.tour = [(i + 1, durations[i]) for i in range(n)] + [(i, durations[i]) for i in reversed(range(n))]
+        self.start_delay_s = start_delay_s
+        self.pause_s = pause_s
+        self.legs = 0  # legs begun
+        self._t0 = self._t1 = start_delay_s - pause_s
+        self._dp = self._dr = np.zeros(3)
+
+    @property
+    def laps(self) -> float:
+        return self.legs / len(self.tour)
+
+    def _next_leg(self, now: float, plant: Plant) -> None:
+        target, duration = self.tour[self.legs % len(self.tour)]
+        p_goal, r_goal = self.poses[target]
+        p, r = plant.payload_pose()
+        self._dp, self._dr = p_goal - p, _rotation_vector(r_goal @ r.T)
+        self._t0, self._t1 = now, now + duration
+        self.legs += 1
+
+    def __call__(self, now: float, plant: Plant) -> OperatorInput:
+        if now < self.start_delay_s:
+            return OperatorInput(axes=np.zeros(6), mode_request=MODE_HOLD)
+        if now >= self._t1 + self.pause_s:
+            self._next_leg(now, plant)
+        if now < self._t1:
+            rate = _min_jerk_rate((now - self._t0) / (self._t1 - self._t0)) / (self._t1 - self._t0)
+            axes = np.concatenate([self._dp * rate, self._dr * rate])
+        else:
+            axes = np.zeros(6)
+        return OperatorInput(axes=axes, mode_request=MODE_POSITION, deadman=True)
+
+
 # Speeds: a minimum-jerk segment of length d and duration T peaks at 1.875 d / T.
 # A heavy-lift deck manipulator moves a 1350 kg payload at 0.05-0.15 m/s (screw
 # actuators, people nearby, a moving deck); the heavy segments peak at 0.14-0.15

@@ -1,0 +1,1 @@
+"""One module per campaign family; `gateway.faults.catalog` gathers them."""

@@ -1,0 +1,15 @@
+"""The gateway killed, restarted and re-synchronised."""
+
+from __future__ import annotations
+
+from gateway.faults.families.common import STALE_S
+from gateway.faults.rules import WATCHDOG, Fault, Rule
+
+
+def gateway_faults(short: bool) -> list[Fault]:
+    from gateway.faults.hooks import kill_gateway, restart_gateway
+
+    return [Fault("gateway-restart", "gateway", lambda ctx: kill_gateway(ctx.sim),
+                  clear=lambda ctx: restart_gateway(ctx.sim), duration_s=0.2, recovery_s=1.6,
+                  description="the gateway process is killed; 0.2 s later a new one starts and re-synchronises",
+                  rule=Rule(STALE_S, (WATCHDOG,), reaction="drives time out, brake"))]

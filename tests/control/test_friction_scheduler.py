@@ -1,0 +1,126 @@
+"""The scheduler's breakaway adaptation on one stick-slip joint.
+
+The joint: J qdd = u + tau_fc - friction, with true stiction (held while the
+net torque is within the level, sliding friction at the level otherwise), a PD
+loop with velocity feed-forward at a 0.5 Hz design (the heavy payload's), a
+slow reference ramp below the observer's cut-off (so the Friedland-Park
+observer has nothing to learn from), and a prior 3 % below the true level,
+the Table I identified-vs-actual gap on a loaded joint.
+"""
+import math
+
+import numpy as np
+
+from control.friction.models import DirectDriveFrictionParams
+from control.friction.observer import ObserverGains
+from control.friction.scheduler import FrictionScheduler, SchedulerConfig
+
+DT = 1e-3
+J = 100.0  # kg m^2
+LEVEL = 350.0  # true Coulomb level, N m
+WN = 2 * math.pi * 0.5 / 1.01
+KP, KD = J * WN ** 2, 2 * 0.7 * WN * J
+GAINS = ObserverGains(k=50.0, mu=1.0, v_cutoff=0.02, max_rate=500.0, sign_smoothing=0.002)
+
+
+def run(breakaway_gain, prior_level=0.97 * LEVEL, speed=0.005, insertion=False, profile=None, offset=0.0):
+    """Returns (times, tracking errors, largest breakaway correction b, observer correction)."""
+    prior = DirectDriveFrictionParams(a1=0.0, a2=prior_level, a3=0.0, a4=0.0)
+    sched = FrictionScheduler(SchedulerConfig((GAINS,), prior=(prior,), breakaway_gain=breakaway_gain))
+    profile = profile or (lambda t: speed if 0.5 <= t < 2.5 else (-speed if 2.5 <= t < 4.5 else 0.0))
+    q = qd = 0.0
+    q_des = offset
+    comp = 0.0
+    ts, errs, b_max = [], [], 0.0
+    for k in range(int(5.0 / DT)):
+        t = k * DT
+        qd_des = profile(t)
+        q_des += qd_des * DT
+        e = q_des - q
+        u = KP * e + KD * (qd_des - qd)
+        v_ref = qd_des + KP / KD * e
+        applied = u + comp  # what last cycle's command applied (the drive's measured torque)
+        comp = float(sched.step(t, insertion, 0.0, [qd], [applied], [J], [applied], [v_ref], [u], [qd_des])[0])
+        b_max = max(b_max, sched.static[0])
+        net = u + comp
+        if qd == 0.0 and abs(net) <= LEVEL:
+            pass  # stiction holds the whole applied torque
+        else:
+            direction = math.copysign(1.0, qd if qd != 0.0 else net)
+            new = qd + DT / J * (net - LEVEL * direction)
+            qd = 0.0 if new * direction < 0.0 else new  # friction stops the joint, it cannot reverse it
+        q += qd * DT
+        ts.append(t)
+        errs.append(q_des - q)
+    return np.array(ts), np.array(errs), b_max, sched.observers[0].level
+
+
+def test_breakaway_adaptation_removes_the_stick_error_at_starts_and_reversals():
+    _, err_off, b_off, observed_off = run(0.0)
+    ts, err_on, b_on, observed_on = run(1000.0)
+    assert observed_off == observed_on == 0.0  # below its cut-off the observer learns nothing
+    moving = ts >= 0.5
+    worst_off = np.max(np.abs(err_off[moving]))
+    # without it the joint sticks until the PD makes up the 3 % deficit (10.5 N m / Kp ~ 11 mrad)
+    assert worst_off > 0.8 * 0.03 * LEVEL / KP
+    assert b_off == 0.0
+    # with it: a small stick-slip around the reference instead (measured 0.52 vs 9.9 mrad)
+    assert np.max(np.abs(err_on[moving])) < 0.1 * worst_off
+    rms = lambda x: float(np.sqrt(np.mean(x ** 2)))  # noqa: E731
+    assert rms(err_on[moving]) < 0.1 * rms(err_off[moving])
+    after_reversal = (ts >= 2.5) & (ts < 4.5)
+    assert np.max(np.abs(err_on[after_reversal])) < 0.1 * np.max(np.abs(err_off[after_reversal]))
+    # the correction it learns is the deficit's order, not the bound (0.6 x the level)
+    assert 0.03 * LEVEL < b_on < 0.2 * LEVEL
+
+
+def test_holds_and_insertion_leave_it_at_zero():
+    # a hold with a standing error (the reference does not move, the PD is below the
+    # level): adapting there would hunt around q_des
+    _, err, b, _ = run(1000.0, profile=lambda t: 0.0, offset=0.005)
+    assert b == 0.0 and np.all(err == 0.005)
+    # insertion mode: contact forces hold joints too, so nothing adapts there
+    assert run(1000.0, insertion=True)[2] == 0.0
+
+
+def _one_step(insertion, qd, v_ref, a1=10.0):
+    prior = DirectDriveFrictionParams(a1=a1, a2=LEVEL, a3=0.0, a4=0.0)
+    sched = FrictionScheduler(SchedulerConfig((GAINS,), prior=(prior,)))
+    return float(sched.step(0.0, insertion, 0.0, [qd], [0.0], [J], [0.0], [v_ref], [0.0], [v_ref])[0])
+
+
+def test_coulomb_part_breaks_away_toward_the_reference_viscous_part_follows_the_motion():
+    # at rest: the full level toward where the joint should go
+    assert _one_step(False, 0.0, 0.01) == LEVEL
+    assert _one_step(True, 0.0, -0.01) == -LEVEL
+    # moving with its reference: eq. (2) exactly, (1 + a1 |qd|) L sgn(qd)
+    assert math.isclose(_one_step(False, 0.05, 0.04), LEVEL * 1.5)
+    # sliding against its reference in position mode: Coulomb toward the reference,
+    # viscous against the actual motion's friction (not 1.5 L of extra braking)
+    assert math.isclose(_one_step(False, -0.05, 0.01), LEVEL * (1.0 - 0.5))
+    # ... and in insertion (contact reverses the reference at every wall): cancel the
+    # friction of the actual motion, -1.5 L, so the joint has the PID's dynamics
+    assert math.isclose(_one_step(True, -0.05, 0.01), -LEVEL * 1.5)
+
+
+def _creep(qd, qd_des, lag, steps=200, b0=0.0):
+    """b after `steps` cycles of a joint sliding at qd below the cut-off, its reference at
+    qd_des, v_ref = qd_des + lag."""
+    prior = DirectDriveFrictionParams(a1=0.0, a2=LEVEL, a3=0.0, a4=0.0)
+    sched = FrictionScheduler(SchedulerConfig((GAINS,), prior=(prior,)))
+    sched.static[0] = b0
+    for k in range(steps):
+        sched.step(k * DT, False, 0.0, [qd], [0.0], [J], [0.0], [qd_des + lag], [0.0], [qd_des])
+    return sched.static[0]
+
+
+def test_a_joint_creeping_behind_its_reference_raises_the_breakaway_correction():
+    # dynamic (LuGre) friction has no true stiction: below its Stribeck level the joint
+    # creeps at a few mrad/s (above stuck_speed) while the reference runs away
+    b = _creep(qd=0.005, qd_des=0.05, lag=0.02)
+    assert 0.0 < b <= 0.6 * LEVEL
+    assert _creep(qd=-0.005, qd_des=-0.05, lag=-0.02) == b  # symmetric
+    # faster than its reference (catching up a lag): nothing to learn
+    assert _creep(qd=0.01, qd_des=0.004, lag=0.02) == 0.0
+    # creeping ahead of its reference still lowers it
+    assert _creep(qd=0.005, qd_des=0.05, lag=-0.02, b0=100.0) < 100.0

@@ -1,0 +1,168 @@
+"""The daemon's I/O loop around a stand-in cycle: whole-run compute statistics, every received frame
+handled and captured by the time run() returns, the configured capture rotation."""
+
+import queue
+import threading
+from types import SimpleNamespace
+
+import can
+import numpy as np
+import pytest
+
+from gateway.daemon import ComputeTimes, GatewayDaemon
+from gateway.supervision import Phase
+
+
+def test_compute_times_cover_the_whole_run_in_bounded_memory():
+    rng = np.random.default_rng(0)
+    # a long run's first part slow, its last 65536 cycles fast: a ring of the last cycles would see only the latter
+    samples = np.concatenate([rng.uniform(150e-6, 400e-6, 150_000), rng.uniform(20e-6, 30e-6, 70_000)])
+    samples[1234] = 0.0042  # one slow cycle early on
+    times = ComputeTimes()
+    size = times._counts.nbytes
+    for s in samples:
+        times.add(float(s), 250e-6)
+    assert times._counts.nbytes == size  # bounded: the histogram, not the samples
+    summary = times.summary()
+    assert summary["cycles"] == len(samples) and summary["overruns"] == int((samples > 250e-6).sum())
+    assert summary["max_us"] == pytest.approx(4200.0) and summary["mean_us"] == pytest.approx(samples.mean() * 1e6)
+    for q in (50, 99):
+        exact = np.percentile(samples, q, method="inverted_cdf") * 1e6
+        # the upper edge of the bin holding the percentile: never below it, high by at most the bin width
+        assert exact <= summary[f"p{q}_us"] <= exact * (1 + ComputeTimes.RESOLUTION), q
+    assert summary["p50_us"] > 150  # the whole run's median, from its slow part
+    assert "3.7%" in summary["percentiles"]
+
+
+def test_compute_times_outside_the_histogram():
+    times = ComputeTimes()
+    assert times.summary() == {"cycles": 0}
+    times.add(0.2e-6, 1.0)
+    assert times.summary()["p50_us"] == pytest.approx(0.2)  # below 1 us: at most the maximum
+    for _ in range(3):
+        times.add(2.5, 1.0)
+    s = times.summary()
+    assert s["p50_us"] == pytest.approx(2.5e6) and s["max_us"] == pytest.approx(2.5e6) and s["over_1s"] == 3
+
+
+class FakeBus:
+    """A bus that hands out its frames then blocks in recv like a quiet socket."""
+
+    def __init__(self, name, n):
+        self.channel_info = name
+        self.frames = queue.Queue()
+        for i in range(n):
+            self.frames.put(can.Message(timestamp=i * 1e-3, arbitration_id=0x100 + i % 7, data=bytes([i % 256])))
+        self.sent = []
+
+    def recv(self, timeout=None):
+        try:
+            return self.frames.get(timeout=timeout) if timeout else self.frames.get_nowait()
+        except queue.Empty:
+            return None
+
+    def send(self, msg):
+        self.sent.append(msg)
+
+
+class FakeCycle:
+    """What GatewayDaemon reads of a GatewayCycle; already disabled, so run() stops at once when asked."""
+
+    rate_hz = 1000.0
+    cycle = None
+
+    def __init__(self):
+        self.supervisor = SimpleNamespace(phase=Phase.DISABLED)
+        self.stop_requested = False
+        self.frames = 0
+
+    def on_frame(self, bus, msg):
+        self.frames += 1
+        return None
+
+    def drive_states(self):
+        return {"LA_A": 0}
+
+
+class FakeCapture:
+    def __init__(self):
+        self.frames = []
+
+    def write_frame(self, bus, msg):
+        self.frames.append((bus, msg.arbitration_id, bytes(msg.data)))
+
+
+def test_run_hands_every_received_frame_to_the_capture_before_it_returns():
+    # the stop is already set: the loop ends on its first pass, while the receive threads are still
+    # reading; what they queued and what is still in the buses must be handled all the same
+    buses = {"base": FakeBus("base", 3000), "end": FakeBus("end", 2000), "tool": FakeBus("tool", 1)}
+    cycle, capture = FakeCycle(), FakeCapture()
+    daemon = GatewayDaemon(cycle, buses, capture=capture)
+    stop = threading.Event()
+    stop.set()
+    daemon.run(stop)
+    assert cycle.frames == 5001 and len(capture.frames) == 5001
+    assert all(b.frames.empty() for b in buses.values())
+    assert daemon.rx_counters() == {"base": {"received": 3000, "to_capture": 3000},
+                                    "end": {"received": 2000, "to_capture": 2000},
+                                    "tool": {"received": 1, "to_capture": 1}}
+    assert [f for f in capture.frames if f[0] == "end"] == [("end", 0x100 + i % 7, bytes([i % 256]))
+                                                            for i in range(2000)]  # in order, per bus
+
+
+def test_the_gateway_capture_rotates_as_configured(tmp_path):
+    from dbc import load_protocol
+    from gateway.capture.reader import CaptureReader
+    from gateway.commands.gateway import open_capture
+    from gateway.config import parse_config
+
+    config = parse_config({"capture": {"path": str(tmp_path / "g.mcap"), "max_size_mb": 1.0}})
+    capture = open_capture(config, load_protocol())
+    bus = FakeBus("base", 0)
+    daemon = GatewayDaemon(FakeCycle(), {"base": bus}, capture=capture)
+    rng = np.random.default_rng(0)
+    n = 60_000
+    for i in range(n):
+        daemon.handle("base", can.Message(timestamp=i * 1e-4, arbitration_id=0x7F0, is_extended_id=False,
+                                          data=rng.integers(0, 256, 8, dtype=np.uint8).tobytes()))
+    stats = capture.close()
+    assert len(stats.files) >= 2 and stats.files[0] == str(tmp_path / "g-0001.mcap")
+    total = 0
+    for path in stats.files:
+        with CaptureReader(path) as reader:
+            total += sum(1 for _ in reader.iter_frames())
+    assert total == n == daemon.rx_counters()["base"]["to_capture"]
+    assert open_capture(parse_config({}), None) is None
+
+
+def test_a_restarted_gateway_keeps_the_capture_of_the_run_before(tmp_path):
+    """systemd's Restart=on-failure: the new run's capture never replaces the old run's files."""
+    from dbc import load_protocol
+    from gateway.capture.reader import CaptureReader
+    from gateway.commands.gateway import open_capture
+    from gateway.config import parse_config
+
+    protocol = load_protocol()
+
+    def run(config, n):
+        capture = open_capture(config, protocol)
+        daemon = GatewayDaemon(FakeCycle(), {"base": FakeBus("base", 0)}, capture=capture)
+        for i in range(n):
+            daemon.handle("base", can.Message(timestamp=i * 1e-3, arbitration_id=0x7F0, is_extended_id=False,
+                                              data=i.to_bytes(8, "little")))
+        return capture.close()
+
+    def frames(path):
+        with CaptureReader(path) as reader:
+            return [int.from_bytes(m.data, "little") for _b, m in reader.iter_frames(log_time_order=False)]
+
+    rotating = parse_config({"capture": {"path": str(tmp_path / "g.mcap"), "rotate_seconds": 600.0}})
+    assert run(rotating, 10).files == [str(tmp_path / "g-0001.mcap")]
+    assert run(rotating, 20).files == [str(tmp_path / "g-0002.mcap")]  # the numbering goes on
+    assert frames(tmp_path / "g-0001.mcap") == list(range(10)) and frames(tmp_path / "g-0002.mcap") == list(range(20))
+
+    single = parse_config({"capture": {"path": str(tmp_path / "one.mcap")}})
+    run(single, 5)
+    stats = run(single, 7)
+    assert stats.files == [str(tmp_path / "one.mcap")] and stats.set_aside == [str(tmp_path / "one.1.mcap")]
+    assert frames(tmp_path / "one.1.mcap") == list(range(5)) and frames(tmp_path / "one.mcap") == list(range(7))
