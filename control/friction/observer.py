@@ -104,6 +104,19 @@ class ObserverGains:
         return clipped + (self.k * (speed**self.mu - start**self.mu) if speed > start else 0.0)
 
 
+
+def _elapsed(now: float, last_time: float | None, inertia: float) -> float | None:
+    """The step's dt (None on the first call), after the checks both observers need."""
+    if not inertia > 0:
+        raise ValueError(f"effective inertia must be > 0, got {inertia}")
+    if last_time is None:
+        return None
+    dt = now - last_time
+    if not dt > 0:
+        raise ValueError(f"observer time must increase: now={now}, previous={last_time}")
+    return dt
+
+
 class FrictionObserver:
     """``step(now, qd, tau_pid, inertia, adapt) -> tau_fc`` for one joint."""
 
@@ -143,12 +156,8 @@ class FrictionObserver:
         cycle (applied torque minus friction compensation, i.e. tau_app - tau_fc)
         and the current effective inertia J. Returns this cycle's tau_fc."""
         qd, tau_pid, inertia = float(qd), float(tau_pid), float(inertia)
-        if not inertia > 0:
-            raise ValueError(f"effective inertia must be > 0, got {inertia}")
-        if self._last_time is not None:
-            dt = now - self._last_time
-            if not dt > 0:
-                raise ValueError(f"observer time must increase: now={now}, previous={self._last_time}")
+        dt = _elapsed(now, self._last_time, inertia)
+        if dt is not None:
             if adapt:
                 g = self.gains
                 prev_speed = abs(self._last_qd)
@@ -231,12 +240,8 @@ class LevelObserver:
         """Advance to ``now``; u: torque applied to the joint (excluding friction),
         measured this cycle. Returns the level estimate."""
         qd, u, inertia = float(qd), float(u), float(inertia)
-        if not inertia > 0:
-            raise ValueError(f"effective inertia must be > 0, got {inertia}")
-        if self._last_time is not None:
-            dt = now - self._last_time
-            if not dt > 0:
-                raise ValueError(f"observer time must increase: now={now}, previous={self._last_time}")
+        dt = _elapsed(now, self._last_time, inertia)
+        if dt is not None:
             g = self.gains
             prev_speed = abs(self._last_qd)
             settled = True

@@ -64,6 +64,12 @@ def biterrors(node=None, ids=None, **kw):
     return FaultInjector([FaultRule(BIT_ERROR, IdSelector.of(ids), node=node, **kw)], seed=0)
 
 
+def run_until_bus_off(bus, port):
+    """Step the medium event by event until `port`'s controller is bus-off."""
+    while not port.controller.bus_off:
+        bus.run_until(bus.next_event_time())
+
+
 # -- counters ------------------------------------------------------------------------------
 
 
@@ -169,8 +175,7 @@ def test_recovery_takes_exactly_128x11_bit_times_of_idle():
     a, b = bus.attach("a"), bus.attach("b")
     bus.faults = biterrors("a")
     bus.submit(a, std(0x10), 0.0)
-    while not a.controller.bus_off:
-        bus.run_until(bus.next_event_time())
+    run_until_bus_off(bus, a)
     t_off = bus.now
     bus.faults = None
     assert bus.next_event_time() == pytest.approx(t_off + BUS_OFF_RECOVERY_BITS * BIT)
@@ -186,8 +191,7 @@ def test_each_frame_on_the_bus_counts_one_occurrence_of_11_recessive_bits():
     a, b = bus.attach("a"), bus.attach("b")
     bus.faults = biterrors("a")
     bus.submit(a, std(0x10), 0.0)
-    while not a.controller.bus_off:
-        bus.run_until(bus.next_event_time())
+    run_until_bus_off(bus, a)
     bus.faults = None
     t_off = bus.now
     for i in range(200):  # back to back: no idle at all, one occurrence per frame
@@ -243,8 +247,7 @@ def test_error_frames_carry_socketcan_classes_and_each_nodes_counters():
     assert passive.arbitration_id & CAN_ERR_CRTL and passive.data[1] == CAN_ERR_CRTL_TX_PASSIVE
     info = describe_error_frame(passive)
     assert info.error_passive and info.tec == 128 and info.bus_error
-    while not a.controller.bus_off:
-        bus.run_until(bus.next_event_time())
+    run_until_bus_off(bus, a)
     off = errors(a)[-1]
     assert off.arbitration_id & CAN_ERR_BUSOFF and describe_error_frame(off).bus_off
     assert not any(m.arbitration_id & CAN_ERR_BUSOFF for m in errors(b))  # b's own state is its own business
@@ -256,8 +259,7 @@ def test_bus_error_reporting_off_sends_state_changes_only():
     bus.attach("b")
     bus.faults = biterrors("a")
     bus.submit(a, std(0x10), 0.0)
-    while not a.controller.bus_off:
-        bus.run_until(bus.next_event_time())
+    run_until_bus_off(bus, a)
     classes = [m.arbitration_id & ~CAN_ERR_CNT for m in errors(a)]
     assert classes == [CAN_ERR_CRTL, CAN_ERR_CRTL, CAN_ERR_BUSOFF]  # warning, passive, bus-off
 

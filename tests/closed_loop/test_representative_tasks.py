@@ -34,20 +34,10 @@ def reduced_heavy(duration_s: float = 3.0) -> TaskSpec:
                     push_force_n=base.push_force_n, human=base.human)
 
 
-def test_light_maneuver_within_spec_and_inserts(closed_loop):
-    spec = reduced_light()
-    result = closed_loop(spec, "light", "none")
-    print(f"light reduced: max {result.max_error * 1e3:.1f} mm, rms {result.rms_error * 1e3:.1f} mm, "
-          f"{result.insertion}, wall {result.wall_s:.1f} s")
-    assert result.max_error < TRACKING_SPEC_M
-    ins = result.insertion
-    assert ins["inserted"], ins
-    assert ins["lateral_m"] <= ins["clearance_m"] / 2, ins
-
-
-def test_heavy_maneuver_within_spec_and_inserts(closed_loop):
-    result = closed_loop(reduced_heavy(), "heavy", "none")
-    print(f"heavy reduced: max {result.max_error * 1e3:.1f} mm, rms {result.rms_error * 1e3:.1f} mm, "
+@pytest.mark.parametrize("payload, reduced", [("light", reduced_light), ("heavy", reduced_heavy)])
+def test_maneuver_within_spec_and_inserts(closed_loop, payload, reduced):
+    result = closed_loop(reduced(), payload, "none")
+    print(f"{payload} reduced: max {result.max_error * 1e3:.1f} mm, rms {result.rms_error * 1e3:.1f} mm, "
           f"{result.insertion}, wall {result.wall_s:.1f} s")
     assert result.max_error < TRACKING_SPEC_M
     ins = result.insertion
