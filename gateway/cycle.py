@@ -21,6 +21,7 @@ from dbc import Protocol
 from gateway.config import GatewayConfig
 from gateway.frames import FrameBuilder
 from gateway.inputs import InputStore
+from gateway.joystick_interlock import ZeroPositionInterlock
 from gateway.supervision import (DRIVES, MODE_NONE, ControlMode, Phase, Supervisor, SupervisorInputs,
                                  SupervisorOutputs)
 
@@ -72,11 +73,10 @@ class GatewayCycle:
         self._nodes = tuple(n for n in protocol.nodes if n not in ("GATEWAY",))
         self._estop_frame = False
         self._estop_relayed = False
-        self._collisions_seen = 0
-        self._collision_cycle: int | None = None
         self._estop_sent_at = 0
         self._collisions_seen = 0
         self._collision_cycle: int | None = None
+        self.interlock = ZeroPositionInterlock()
         # stream names per cycle input, spelled once (no f-strings in the 1 kHz path)
         self._heartbeat_streams = tuple((n, f"HB_{n}") for n in self._nodes)
         self._feedback_streams = tuple((d, f"FB_{d}") for d in DRIVES)
@@ -230,17 +230,20 @@ class GatewayCycle:
         flat += _ZERO6 if handle is None else _wrench_list(handle)
         space = JoystickMode.CARTESIAN
         deadman = False
-        if joystick is not None:
-            flat += (joystick["LinVelX"], joystick["LinVelY"], joystick["LinVelZ"],
-                     joystick["AngVelX"], joystick["AngVelY"], joystick["AngVelZ"])
-            space = JoystickMode.JOINT if joystick["ControlSpace"] else JoystickMode.CARTESIAN
-            deadman = bool(joystick["DeadMan"])
-        else:
-            flat += _ZERO6
-        x = np.array(flat, dtype=float)
         mode = _CONTROL_MODE[sup.mode]
         if mode is Mode.INSERTION and (ft is None or handle is None):
             mode = Mode.HOLD  # no insertion on stale contact or operator forces
+        if joystick is not None:
+            axes = (joystick["LinVelX"], joystick["LinVelY"], joystick["LinVelZ"],
+                    joystick["AngVelX"], joystick["AngVelY"], joystick["AngVelZ"])
+            flat += axes
+            space = JoystickMode.JOINT if joystick["ControlSpace"] else JoystickMode.CARTESIAN
+            deadman = self._lever_released(number, sup.phase is Phase.RUNNING and mode is Mode.POSITION
+                                           and bool(joystick["DeadMan"]), axes)
+        else:
+            flat += _ZERO6
+            self._lever_released(number, False, None)
+        x = np.array(flat, dtype=float)
         return Measurements(
             q=x[0:6],
             qd=x[6:12],
@@ -254,6 +257,20 @@ class GatewayCycle:
             deadman=deadman,
             mode=mode,
         )
+
+    def _lever_released(self, number: int, permitted: bool, axes) -> bool:
+        """The zero-position interlock's verdict; its transitions go to the event log."""
+        interlock = self.interlock
+        was_waiting = interlock.waiting
+        released = interlock.step(permitted, axes)
+        if interlock.waiting != was_waiting:
+            now = number / self.rate_hz
+            event = ("joystick interlock: lever off neutral, holding" if interlock.waiting
+                     else "joystick interlock: lever at neutral, released" if released
+                     else "joystick interlock: motion no longer permitted")
+            self.stats.events.append((now, event))
+            log.info("cycle %d: %s", number, event)
+        return released
 
     def _setpoints(self, commands: Commands | None) -> dict[str, float]:
         if commands is None:

@@ -33,6 +33,9 @@ from gateway.faults.verdict import FaultResult, judge
 WARMUP_S = 0.8  # position mode from 0.5 s: the arm is moving when faults strike
 FAULT_TOPIC = "/faults"
 SETTLED_S = 0.15  # running/position this long counts as recovered
+# ... and the run goes on this long after it, judged by the same tracking rule: a heavy
+# payload resumed at the operator's speed from rest lags most 0.3-0.5 s after re-enabling
+RESUMED_S = 1.0
 
 
 class ForwardSink:
@@ -137,6 +140,8 @@ class Campaign:
                 mark("clear")
             if fault.rule.recover:
                 recovered_at = self._recover(mon, run_to, t_clear + fault.recovery_s)
+                if recovered_at is not None:  # normal operation is judged on what follows the recovery too
+                    run_to(sim.k / RATE_HZ + RESUMED_S)
             else:
                 run_to(t_clear + 0.1)
         except Exception as e:  # a fault that breaks the simulation is a finding, not a crash

@@ -18,8 +18,9 @@ that trips it); a drive fault or a frame rejected by E2E is seen in the next
 cycle (3 ms allowed, from the first bad frame); the e-stop button comes with the
 10 ms joystick frame (20 ms allowed); a stuck load cell after 10 identical
 readings (50 ms allowed); a frozen encoder within 150 ms of its first misleading
-reading; contact within 30 ms. Where a rule was corrected, the reason is written
-beside it.
+reading; contact within 30 ms. The last two follow the arm's dynamics and are
+stretched for the heavy payload (rules.dynamics_scale: 0.27 s and 54 ms). Where a
+rule was corrected, the reason is written beside it.
 """
 
 from __future__ import annotations
@@ -40,11 +41,12 @@ FAMILIES = {
 }
 
 
-def campaign(name: str, *, short: bool = False) -> list[Fault]:
-    """The faults of one family, or of all ('all')."""
+def campaign(name: str, *, short: bool = False, payload: str = "light") -> list[Fault]:
+    """The faults of one family, or of all ('all'), with the stated times for `payload`."""
     if name == "all":
-        return [f for family in FAMILIES.values() for f in family(short)]
+        return [f for family in FAMILIES.values() for f in family(short, payload)]
     try:
-        return FAMILIES[name](short)
+        family = FAMILIES[name]
     except KeyError:
         raise ValueError(f"unknown campaign {name!r}; campaigns: all, {', '.join(FAMILIES)}") from None
+    return family(short, payload)

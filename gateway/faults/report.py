@@ -24,12 +24,12 @@ def row(r) -> list[str]:
     if r.also_reacted:
         detected += f" (also: {', '.join(r.also_reacted)})"
     verdict = ("PASS (tolerated)" if r.tolerated else "PASS") if r.passed else "FAIL: " + "; ".join(r.failures)
-    return [r.name, f"{r.injected_at_s:.3f} s", detected, _ms(r.detection_time_s) + f" (≤ {r.deadline_s * 1e3:g})",
+    return [r.name, f"{r.injected_at_s:.3f} s", detected, _ms(r.detection_time_s) + f" (≤ {r.deadline_s * 1e3:.4g})",
             r.reaction, r.final_state, _mm(r.max_tracking_error_m), f"{r.frames_lost} / {r.frames_rejected}", verdict]
 
 
-def markdown(results, *, campaign: str, seed: int, wall_s: float) -> str:
-    lines = [f"# Fault campaign `{campaign}`, seed {seed}", "",
+def markdown(results, *, campaign: str, seed: int, wall_s: float, payload: str = "light") -> str:
+    lines = [f"# Fault campaign `{campaign}`, {payload} payload, seed {seed}", "",
              f"{sum(r.passed for r in results)} of {len(results)} faults pass; {wall_s:.0f} s wall.", "",
              "Detected by: the rule's detectors that reacted, earliest first (also: other detectors that reacted); "
              "detection: the first of them, timed from the moment the fault first acted (≤ stated time). "
@@ -46,11 +46,11 @@ def markdown(results, *, campaign: str, seed: int, wall_s: float) -> str:
     return "\n".join(lines)
 
 
-def write(out: Path, results, *, campaign: str, seed: int, wall_s: float) -> tuple[Path, Path]:
+def write(out: Path, results, *, campaign: str, seed: int, wall_s: float, payload: str = "light") -> tuple[Path, Path]:
     out.mkdir(parents=True, exist_ok=True)
     js, md = out / "results.json", out / "results.md"
-    data = {"campaign": campaign, "seed": seed, "wall_s": wall_s, "passed": sum(r.passed for r in results),
+    data = {"campaign": campaign, "payload": payload, "seed": seed, "wall_s": wall_s, "passed": sum(r.passed for r in results),
             "total": len(results), "results": [dataclasses.asdict(r) for r in results]}
     js.write_text(json.dumps(data, indent=2, default=float) + "\n")
-    md.write_text(markdown(results, campaign=campaign, seed=seed, wall_s=wall_s))
+    md.write_text(markdown(results, campaign=campaign, seed=seed, wall_s=wall_s, payload=payload))
     return js, md

@@ -64,3 +64,16 @@ def test_command_registers_without_the_simulation_stack():
             "print('mujoco' in sys.modules, 'gateway.sim.runner' in sys.modules, 'virtual_bus.medium' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.stdout.split() == ["False", "False", "False"], out.stderr
+
+
+def test_stated_times_bound_by_the_arms_dynamics_stretch_for_the_heavy_payload():
+    """The frozen-encoder and contact times follow the position loop and the flex mode; the
+    others (cycles, frames, watchdogs) are the same for both payloads."""
+    light = {f.name: f.rule.deadline_s for f in campaign("all", payload="light")}
+    heavy = {f.name: f.rule.deadline_s for f in campaign("all", payload="heavy")}
+    assert light.keys() == heavy.keys()
+    assert heavy["encoder-freezes"] == pytest.approx(0.15 * 0.9 / 0.5)  # position-loop bandwidth 0.9 / 0.5 Hz
+    assert heavy["contact-while-adapting"] == pytest.approx(0.03 * 8.974 / 5.003)  # flex mode 8.974 / 5.003 Hz
+    assert {n for n in light if light[n] != heavy[n]} == {"encoder-freezes", "contact-while-adapting"}
+    with pytest.raises(ValueError, match="unknown payload 'medium'; expected one of light, heavy"):
+        campaign("contact", payload="medium")

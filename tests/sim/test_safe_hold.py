@@ -102,3 +102,33 @@ def test_after_a_drive_fault_the_system_recovers_without_a_jerk():
     # the operator's maneuver goes on; the arm takes it up from standstill within the spec
     assert trace["tracking_error"][after].max() < 0.025
     assert {int(d.state) for d in sim.host.drives.values()} == {1}  # all ENABLED again
+
+
+def test_after_a_safe_hold_mid_maneuver_the_heavy_arm_waits_for_the_lever_at_neutral():
+    """Re-enabled while the operator still holds the lever over (0.14 m/s on the heavy task's
+    first leg), the arm holds until the lever has been at neutral: resumed at full demand from
+    rest, the 1350 kg payload lagged its desired pose by 33 mm (the zero-position interlock)."""
+    sim = Simulation(SimSetup(payload="heavy", friction="compensated", seed=0), None)
+    task = RepresentativeTask(TASKS["heavy"](), sim.plant)
+    sim.attach_operator(task)
+    sim.run(4.0)  # mid-leg: the first leg runs 0.5-8.5 s and peaks at 4.5 s
+    sim.network.medium("end").faults = FaultInjector([parse_fault("drop:ids=0x194-0x196:p=1")])
+    run_until_phase(sim, Phase.SAFE_HOLD, 0.05)
+    sim.run(0.3)
+    sim.network.medium("end").faults = None
+    t_back = run_until_phase(sim, Phase.RUNNING, 2.0)
+    assert np.abs(task.twist(t_back)[:3]).max() > 0.1  # the lever is well over when motion is permitted again
+    sim.run(9.0 - t_back)
+    events = [(t, e) for t, e in sim.cycle.stats.events if e.startswith("joystick interlock")]
+    assert [e for _, e in events] == ["joystick interlock: lever off neutral, holding",
+                                      "joystick interlock: lever at neutral, released"], events
+    t_released = events[1][0]
+    assert 7.5 < t_released < 8.5  # where the leg's profile comes back inside the neutral band
+    trace = sim.trace.arrays()
+    # (a trace row is stamped with the plant step the command was computed in, a cycle before the event)
+    waiting = (trace["t"] > t_back + 0.002) & (trace["t"] < t_released - 0.002)
+    assert np.ptp(trace["q_des"][waiting], axis=0).max() == 0.0  # held: the desired pose did not move
+    after = trace["t"] >= t_back
+    assert trace["tracking_error"][after].max() < 0.010
+    resumed = trace["t"] > t_released + 0.002
+    assert np.ptp(trace["q_des"][resumed], axis=0).max() > 0.0  # released: the operator's lever is obeyed again

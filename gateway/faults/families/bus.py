@@ -6,7 +6,7 @@ from gateway.faults.families.common import GATEWAY_TX, STALE_S, bus_fault
 from gateway.faults.rules import GATEWAY, WATCHDOG, Fault, Rule
 
 
-def bus_faults(short: bool) -> list[Fault]:
+def bus_faults(short: bool, payload: str = "light") -> list[Fault]:
     """Bus-off: every transmission of one node fails (CAN error frames). With CAN error
     confinement in the medium the node goes error-passive, then bus-off; recovery follows
     (128 x 11 recessive bits, automatic). The check holds the medium to it: the node was
@@ -14,6 +14,7 @@ def bus_faults(short: bool) -> list[Fault]:
 
     In the simulation every plant-side node shares one port per bus, so "LA_J3 bus-off"
     takes the whole plant side of the base bus off: harsher than one drive, same rule."""
+    del payload  # these stated times do not depend on the arm's dynamics
     out = []
     specs = {"end": [f"error:ids={GATEWAY_TX['end']}:p=1"]}
     inject, clear = bus_fault(specs)

@@ -6,7 +6,8 @@ from gateway.faults.families.common import FB, SP, STALE_S, both, bus_fault
 from gateway.faults.rules import DRIVE_E2E, GATEWAY, GATEWAY_E2E, WATCHDOG, Fault, Rule
 
 
-def comms_faults(short: bool) -> list[Fault]:
+def comms_faults(short: bool, payload: str = "light") -> list[Fault]:
+    del payload  # these stated times do not depend on the arm's dynamics
     out = []
     drop_rates = (0.01, 0.05, 0.2, 0.5, 1.0)
     delays = (0.0005, 0.002, 0.01)

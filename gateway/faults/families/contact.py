@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-from gateway.faults.rules import CONTACT, Fault, Rule
+from gateway.faults.rules import CONTACT, Fault, Rule, dynamics_scale
 
 
-def contact_faults(short: bool) -> list[Fault]:
+def contact_faults(short: bool, payload: str = "light") -> list[Fault]:
     from gateway.faults.hooks import ContactForce
 
     def inject(ctx):
@@ -21,7 +21,9 @@ def contact_faults(short: bool) -> list[Fault]:
 
     return [Fault("contact-while-adapting", "contact", inject, clear=clear, duration_s=0.3,
                   description="a 300 N contact force on the payload in position mode (observer adapting)",
-                  rule=Rule(0.03, (CONTACT,), reaction="observer frozen"), check=_contact_check)]
+                  # 30 ms for the light payload: the force reaches the F/T sensor through the flex mode
+                  rule=Rule(0.03 * dynamics_scale(payload, "flex"), (CONTACT,), reaction="observer frozen"),
+                  check=_contact_check)]
 
 
 class _Recorder:

@@ -6,7 +6,8 @@ from gateway.faults.families.common import NEXT_CYCLE_S, STALE_S
 from gateway.faults.rules import DRIVE, GATEWAY, WATCHDOG, Fault, Rule
 
 
-def drive_faults(short: bool) -> list[Fault]:
+def drive_faults(short: bool, payload: str = "light") -> list[Fault]:
+    del payload  # these stated times do not depend on the arm's dynamics
     from gateway.faults.hooks import SensorTamper, mute_drive, trip_drive, unmute_drive
 
     def tamper(drive_index, mode, **kw):

@@ -5,7 +5,8 @@ from __future__ import annotations
 from gateway.faults.rules import DRIVE, GATEWAY, Fault, Rule
 
 
-def estop_faults(short: bool) -> list[Fault]:
+def estop_faults(short: bool, payload: str = "light") -> list[Fault]:
+    del payload  # these stated times do not depend on the arm's dynamics
     def inject(ctx):
         ctx.sim.host.operator.estop = True
 

@@ -6,7 +6,8 @@ from gateway.faults.families.common import NEXT_CYCLE_S, bus_fault
 from gateway.faults.rules import COLLISION, DRIVE_E2E, GATEWAY_E2E, Fault, Rule
 
 
-def integrity_faults(short: bool) -> list[Fault]:
+def integrity_faults(short: bool, payload: str = "light") -> list[Fault]:
+    del payload  # these stated times do not depend on the arm's dynamics
     from gateway.faults.hooks import RogueNode
 
     def rogue(bus, message, **kw):

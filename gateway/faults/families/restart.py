@@ -6,7 +6,8 @@ from gateway.faults.families.common import STALE_S
 from gateway.faults.rules import WATCHDOG, Fault, Rule
 
 
-def gateway_faults(short: bool) -> list[Fault]:
+def gateway_faults(short: bool, payload: str = "light") -> list[Fault]:
+    del payload  # these stated times do not depend on the arm's dynamics
     from gateway.faults.hooks import kill_gateway, restart_gateway
 
     return [Fault("gateway-restart", "gateway", lambda ctx: kill_gateway(ctx.sim),

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 from gateway.faults.families.common import NEXT_CYCLE_S, STALE_S
-from gateway.faults.rules import DRIVE, GATEWAY, GATEWAY_E2E, Fault, Rule
+from gateway.faults.rules import DRIVE, GATEWAY, GATEWAY_E2E, Fault, Rule, dynamics_scale
 
 FROZEN_TRAVEL_RAD = 0.003  # the encoder check's 2 mrad tolerance plus what its leak forgets
 
 
-def sensor_faults(short: bool) -> list[Fault]:
+def sensor_faults(short: bool, payload: str = "light") -> list[Fault]:
     from gateway.faults.hooks import FrozenFrames, SensorTamper
 
     def tamper(channel, index, mode, **kw):
@@ -48,7 +48,9 @@ def sensor_faults(short: bool) -> list[Fault]:
     inject, clear = tamper("q", 4, "freeze")
     out.append(Fault("encoder-freezes", "sensors", inject, clear=clear, duration_s=0.6,
                      description="J5's encoder value (and velocity) freeze while the joint moves",
-                     rule=Rule(0.15, (GATEWAY, DRIVE)), check=_frozen_encoder_travel))
+                     # 0.15 s for the light payload; the heavy payload's slower loop winds up later
+                     rule=Rule(0.15 * dynamics_scale(payload, "loop"), (GATEWAY, DRIVE)),
+                     check=_frozen_encoder_travel))
     inject, clear = tamper("q", 4, "noise", sigma=0.002)
     out.append(Fault("encoder-noisy", "sensors", inject, clear=clear, duration_s=0.3,
                      description="J5's encoder gains 2 mrad of white noise",
