@@ -9,7 +9,12 @@
 
 Contact forces look like friction to the observer (it would try to cancel
 them), hence the freeze. Contact is |F_contact| above ``contact_on`` and ends
-below ``contact_off`` (hysteresis).
+below ``contact_off`` (hysteresis). In position mode a contact freezes the
+learning (observer, breakaway correction) and nothing else: the direction rules
+stay position mode's. With insertion's sgn(qd) there, a false contact (the heavy
+payload's inertial reaction is hundreds of N) fed a barely moving joint's own
+velocity back as +-L; J4 chattered at 12 Hz, the F/T sensor read the vibration as
+contact, and the contact kept it going (a patrol 16 % of the time in contact, 39 mm).
 
 Prior model (the paper's architecture has a model-based term): ``prior`` holds a
 nominal eq. (2) model per joint (for J5/J6 the paper's *identified* Table I row,
@@ -36,7 +41,7 @@ follows the actual motion, see ``_compensation``) is applied in the direction th
 linearly inside ``reference_smoothing``), not sgn(qd): at rest sgn(qd) = 0 gives
 no breakaway torque at all, so a joint sticks until the PID alone overcomes
 stiction. The observer itself uses sgn(qd) (friction opposes actual motion).
-In insertion / contact a joint sliding faster than ``stuck_speed`` gets sgn(qd)
+In insertion a joint sliding faster than ``stuck_speed`` gets sgn(qd)
 (the friction of its actual motion, as the paper's feed-forward): contact
 reverses the reference at every wall, and s(v_ref) then braked a sliding joint
 with twice its friction (see ``step``).
@@ -148,7 +153,7 @@ class FrictionScheduler:
         return p.a2 + p.a3 * abs(tau_m) + p.a4 * tau_m * tau_m
 
     def _compensation(self, i: int, qd: float, tau_other: float | None, tau_motor: float, sign: float,
-                      fitted: FrictionFeedforward | None) -> float:
+                      fitted: FrictionFeedforward | None, insertion_mode: bool) -> float:
         """Signed compensation torque of joint i at the motor torque it implies.
 
         Eq. (2) is (1 + a1|qd|) L(tau_m) sgn(qd) = L sgn(qd) + a1 L qd: a Coulomb part and
@@ -165,9 +170,9 @@ class FrictionScheduler:
         else:
             p, a1, delta = self.prior[i], obs.a1, obs.level
             a2, a3, a4 = (0.0, 0.0, 0.0) if p is None else (p.a2, p.a3, p.a4)
-        # b only in position mode: learned from free-space stiction, it is as stale as the
-        # frozen observer in insertion, where the joints sit near rest and contact holds them
-        static = self.static[i] if fitted is None and self.sources[i] == SOURCE_OBSERVER else 0.0
+        # b only in position mode (frozen there in contact, like the observer): learned from
+        # free-space stiction, it is stale in insertion, where contact holds the joints
+        static = self.static[i] if fitted is None and not insertion_mode else 0.0
         if static > 0.0:
             x = qd / self.config.static_speed
             static *= math.exp(-x * x)
@@ -199,8 +204,8 @@ class FrictionScheduler:
         contact = self.contact.step(float(contact_force))
         adapt = not (insertion_mode or contact)
         sign = smooth_sign(qd if v_ref is None else v_ref, self.config.reference_smoothing).tolist()
-        if v_ref is not None and not adapt:
-            # Insertion / contact (the paper's feed-forward follows sgn(qd) there): sliding,
+        if v_ref is not None and insertion_mode:
+            # Insertion (the paper's feed-forward follows sgn(qd) there): sliding,
             # the friction is exactly L sgn(qd), so cancel that; only stuck is it anywhere in
             # [-L, L] and the reference's direction the one to break away in. Sliding against
             # its reference (an admittance reversal at a wall), s(v_ref) added L of braking to
@@ -236,7 +241,7 @@ class FrictionScheduler:
                 fitted, self.sources[i] = self.feedforward[i], SOURCE_FEEDFORWARD
             else:
                 fitted, self.sources[i] = None, SOURCE_FROZEN
-            out[i] = self._compensation(i, q_i, other, tm, sign[i], fitted)
+            out[i] = self._compensation(i, q_i, other, tm, sign[i], fitted, insertion_mode)
         self._a_hat = np.array([self.estimate(i, qd_l[i], tm_l[i]) for i in range(self.n)])
         return np.array(out)
 

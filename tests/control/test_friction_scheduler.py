@@ -83,10 +83,11 @@ def test_holds_and_insertion_leave_it_at_zero():
     assert run(1000.0, insertion=True)[2] == 0.0
 
 
-def _one_step(insertion, qd, v_ref, a1=10.0):
+def _one_step(insertion, qd, v_ref, a1=10.0, contact_force=0.0, static=0.0):
     prior = DirectDriveFrictionParams(a1=a1, a2=LEVEL, a3=0.0, a4=0.0)
     sched = FrictionScheduler(SchedulerConfig((GAINS,), prior=(prior,)))
-    return float(sched.step(0.0, insertion, 0.0, [qd], [0.0], [J], [0.0], [v_ref], [0.0], [v_ref])[0])
+    sched.static[0] = static
+    return float(sched.step(0.0, insertion, contact_force, [qd], [0.0], [J], [0.0], [v_ref], [0.0], [v_ref])[0])
 
 
 def test_coulomb_part_breaks_away_toward_the_reference_viscous_part_follows_the_motion():
@@ -124,3 +125,25 @@ def test_a_joint_creeping_behind_its_reference_raises_the_breakaway_correction()
     assert _creep(qd=0.01, qd_des=0.004, lag=0.02) == 0.0
     # creeping ahead of its reference still lowers it
     assert _creep(qd=0.005, qd_des=0.05, lag=-0.02, b0=100.0) < 100.0
+
+
+def test_contact_in_position_mode_freezes_adaptation_and_nothing_else():
+    """A contact read in position mode stops the learning; the compensation keeps the
+    position-mode rules. Switching to insertion's sgn(qd) there fed a joint's own
+    velocity back as +-L: the heavy payload's J4 (L ~ 3 kN m), barely moving, chattered
+    at 12 Hz, the F/T sensor read the vibration as contact, and the contact kept it
+    going (a patrol 16 % of the time in contact, 39 mm)."""
+    contact = 500.0  # N, above contact_on
+    # sliding against its reference: Coulomb toward the reference, as without contact
+    assert math.isclose(_one_step(False, -0.05, 0.01, contact_force=contact), LEVEL * (1.0 - 0.5))
+    # at rest, the breakaway correction learned in free space still applies
+    assert _one_step(False, 0.0, 0.01, contact_force=contact, static=40.0) == LEVEL + 40.0
+    # insertion: sgn(qd) while sliding, and no breakaway correction
+    assert math.isclose(_one_step(True, -0.05, 0.01, contact_force=contact), -LEVEL * 1.5)
+    assert _one_step(True, 0.0, 0.01, static=40.0) == LEVEL
+    # the observer does not adapt in contact
+    prior = DirectDriveFrictionParams(a1=0.0, a2=LEVEL, a3=0.0, a4=0.0)
+    sched = FrictionScheduler(SchedulerConfig((GAINS,), prior=(prior,)))
+    for k in range(100):
+        sched.step(k * DT, False, contact, [0.05], [LEVEL + 200.0], [J], [LEVEL + 200.0], [0.05], [0.0], [0.05])
+    assert sched.observers[0].level == 0.0 and sched.sources == ["frozen_observer"]
