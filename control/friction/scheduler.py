@@ -93,11 +93,15 @@ class SchedulerConfig:
     # applied with the weight exp(-(qd/static_speed)^2), i.e. where the observer (cut-off
     # 0.02 rad/s) cannot learn. breakaway_gain [1/rad] sets how fast b follows the lag;
     # b <= breakaway_limit x the prior level. 0 disables it.
+    # static_speed and breakaway_limit: a LuGre joint creeps at 0.01-0.02 rad/s, between
+    # the two, where exp(-(qd/0.01)^2) had left a quarter of b; with b capped at 0.6 x
+    # the level the light J4 crept 35 mrad behind and slipped (27.9 mm). 0.015 rad/s and
+    # 1.2 x: 5.7 mm (paper friction, light: 3.5 -> 4.3 mm; heavy unchanged).
     breakaway_gain: float = 1000.0
     stuck_speed: float = 0.003  # rad/s
-    static_speed: float = 0.01  # rad/s
+    static_speed: float = 0.015  # rad/s
     ref_moving_speed: float = 0.001  # rad/s
-    breakaway_limit: float = 0.6
+    breakaway_limit: float = 1.2
 
     def __post_init__(self):
         if not 0 <= self.contact_off <= self.contact_on:

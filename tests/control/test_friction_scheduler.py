@@ -119,7 +119,7 @@ def test_a_joint_creeping_behind_its_reference_raises_the_breakaway_correction()
     # dynamic (LuGre) friction has no true stiction: below its Stribeck level the joint
     # creeps at a few mrad/s (above stuck_speed) while the reference runs away
     b = _creep(qd=0.005, qd_des=0.05, lag=0.02)
-    assert 0.0 < b <= 0.6 * LEVEL
+    assert 0.0 < b <= SchedulerConfig((GAINS,)).breakaway_limit * LEVEL
     assert _creep(qd=-0.005, qd_des=-0.05, lag=-0.02) == b  # symmetric
     # faster than its reference (catching up a lag): nothing to learn
     assert _creep(qd=0.01, qd_des=0.004, lag=0.02) == 0.0
