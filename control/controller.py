@@ -191,7 +191,9 @@ def default_observer_gains() -> tuple[ObserverGains, ...]:
     # observer off dynamic (LuGre) friction's pre-sliding transients after each start
     # and reversal (light LuGre task: 0 -> 75 mm, 0.05 -> 50 mm, 0.075 -> 17 mm,
     # 0.1 -> 14 mm), but from 0.05 on the drift case degrades (18 -> 26 mm) and from
-    # 0.075 on the light paper-friction task no longer inserts: off by default.
+    # 0.075 on the light paper-friction task no longer inserts: off by default. (Measured
+    # before contact in position mode kept the position-mode rules and the breakaway
+    # correction reached the creeping band: with it off LuGre is now 5.7 mm.)
     return tuple(ObserverGains(k=50.0, mu=1.0, v_cutoff=0.02, max_rate=500.0, sign_smoothing=0.002,
                                settle_time=0.0) for _ in range(3))
 
