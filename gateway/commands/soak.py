@@ -34,6 +34,9 @@ def register(subparsers) -> None:
                    help="the gateway's scheduling (default fifo:50, as gateway/deploy/heavylift-gateway.service)")
     g.add_argument("--bus-sched", default=None, metavar="fifo:N|rr:N|none",
                    help="the bus servers' scheduling (default fifo:50: they stand for CAN hardware)")
+    g.add_argument("--gateway-cpus", default="auto", metavar="auto|none|LIST",
+                   help="the gateway's CPUs, the buses and the plant on the others (default auto: the last CPU, "
+                        "as the systemd unit's CPUAffinity; none: no pinning)")
     g.set_defaults(handler=run_gateway)
 
 
@@ -86,7 +89,8 @@ def table(report, wall: float) -> str:
 
 
 def run_gateway(args) -> int:
-    from gateway.faults.gateway_soak import BUS_SCHED, GATEWAY_SCHED, MIN_ROTATE_S, sched_prefix, soak_gateway
+    from gateway.faults.gateway_soak import (BUS_SCHED, GATEWAY_SCHED, MIN_ROTATE_S, cpu_split, sched_prefix,
+                                             soak_gateway)
     from gateway.faults.gateway_soak_verdict import table
 
     if not args.wall_seconds > 0:
@@ -96,14 +100,14 @@ def run_gateway(args) -> int:
                          f"got {args.capture_rotate_seconds}")
     gateway_sched, bus_sched = args.gateway_sched or GATEWAY_SCHED, args.bus_sched or BUS_SCHED
     try:
-        sched_prefix(gateway_sched), sched_prefix(bus_sched)
+        sched_prefix(gateway_sched), sched_prefix(bus_sched), cpu_split(args.gateway_cpus)
     except ValueError as e:
         raise SystemExit(f"heavylift soak gateway: {e}")
     out = args.out or Path("runs") / "soak-gateway"
     start = time.perf_counter()
     results = soak_gateway(out, payload=args.payload, wall_seconds=args.wall_seconds, bench_seconds=args.bench_seconds,
                            gateway_sched=gateway_sched, bus_sched=bus_sched, rotate_seconds=args.capture_rotate_seconds,
-                           progress=lambda line: print(line, flush=True))
+                           gateway_cpus=args.gateway_cpus, progress=lambda line: print(line, flush=True))
     print(table(results))
     print(f"results in {out}/ ({time.perf_counter() - start:.0f} s wall in all)")
     return 0 if results["passed"] else 1

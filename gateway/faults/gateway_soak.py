@@ -16,6 +16,11 @@ Separate processes, as README's "Across processes on the virtual bus":
   warm-up if that is shorter, so the first file (the index's climb to its steady
   state) is finished before the memory fit starts.
 
+The gateway runs SCHED_FIFO on a CPU of its own, as its systemd unit does
+(`GATEWAY_CPUS`, `taskset`); the buses and the plant share the others. Unpinned,
+on two cores, the plant's physics and the buses took the gateway's core in turn
+and its median cycle ran 1.7-1.8x the benchmark's.
+
 The gateway starts first (so it sees every frame the plant ever sends), then the
 plant. Every `sample_s` the harness reads each process's VmRSS from
 /proc/PID/status and asks each bus server for its statistics (the frames it has
@@ -48,6 +53,9 @@ BUSES = ("base", "end", "tool")
 GATEWAY_SCHED = "fifo:50"  # gateway/deploy/heavylift-gateway.service: CPUSchedulingPolicy=fifo, priority 50
 # the bus servers stand for the CAN controllers and the wire, which never wait for a CPU: as urgent as the gateway
 BUS_SCHED = "fifo:50"
+# the gateway on a core of its own (gateway/deploy/heavylift-gateway.service, CPUAffinity), everything
+# else on the others: "auto" = the last CPU, when there are at least two
+GATEWAY_CPUS = "auto"
 CAPTURE = "capture.mcap"  # the base name of the gateway's capture files in DIR
 READY_TIMEOUT_S = 60.0  # a loaded 2-core machine takes a while to import MuJoCo and Pinocchio
 STOP_TIMEOUT_S = 30.0
@@ -96,6 +104,8 @@ class SoakRun:
     capture_rotate_seconds: float = ROTATE_S
     gateway_sched: str = GATEWAY_SCHED
     bus_sched: str = BUS_SCHED
+    gateway_cpus: str = "none"  # the CPUs the gateway ran on ("none": wherever the kernel put it)
+    other_cpus: str = "none"  # the CPUs the buses and the plant ran on
     processes: dict[str, dict] = field(default_factory=dict)
     rss: list[dict] = field(default_factory=list)  # {"t_s": harness time, name: MiB, ...}
     bus_snapshots: list[dict] = field(default_factory=list)  # during the run
@@ -136,6 +146,42 @@ def sched_prefix(sched: str) -> list[str]:
     return [chrt, flag, priority]
 
 
+def cpu_split(gateway_cpus: str) -> tuple[str, str]:
+    """(gateway's CPUs, the others' CPUs) as taskset lists, or ("none", "none").
+
+    "auto": the last CPU the process may use for the gateway, the rest for the others, when
+    there are at least two; "none": no pinning; else an explicit list for the gateway ("3" or
+    "2-3"), the others on the remaining CPUs."""
+    allowed = sorted(os.sched_getaffinity(0))
+    if gateway_cpus == "none" or (gateway_cpus == "auto" and len(allowed) < 2):
+        return "none", "none"
+    if gateway_cpus == "auto":
+        mine = [allowed[-1]]
+    else:
+        mine = []
+        try:
+            for part in gateway_cpus.split(","):
+                lo, _, hi = part.partition("-")
+                mine += range(int(lo), int(hi or lo) + 1)
+        except ValueError:
+            raise ValueError(f"gateway CPUs {gateway_cpus!r}: use auto, none or a list like 3 or 2-3") from None
+    rest = [c for c in allowed if c not in mine]
+    if not set(mine) <= set(allowed) or not rest:
+        raise ValueError(f"gateway CPUs {gateway_cpus!r}: need CPUs among {allowed} and at least one left for "
+                         f"the buses and the plant")
+    return ",".join(map(str, mine)), ",".join(map(str, rest))
+
+
+def affinity_prefix(cpus: str) -> list[str]:
+    """`taskset -c CPUS` in front of a command ("none": nothing)."""
+    if cpus == "none":
+        return []
+    taskset = shutil.which("taskset")
+    if taskset is None:
+        raise ValueError(f"pinning to CPUs {cpus} needs taskset (util-linux)")
+    return [taskset, "-c", cpus]
+
+
 def benchmark_reference(payload: str, seconds: float) -> dict:
     """benchmarks/bench_gateway.py's measurement for one case: the gateway's own compute time per
     cycle (decode, supervise, control, encode) in the lockstep simulation, after 0.6 s of start-up."""
@@ -169,9 +215,10 @@ def _benchmark(payload, seconds, Simulation, SimSetup, TASKS, RepresentativeTask
 class Harness:
     def __init__(self, out: Path, *, payload: str = "heavy", wall_seconds: float = 600.0, sample_s: float = 5.0,
                  bench_seconds: float = 5.0, gateway_sched: str = GATEWAY_SCHED, bus_sched: str = BUS_SCHED,
-                 rotate_seconds: float = ROTATE_S, progress=print):
+                 rotate_seconds: float = ROTATE_S, gateway_cpus: str = GATEWAY_CPUS, progress=print):
         self.gateway_sched = gateway_sched
         self.bus_sched = bus_sched
+        self.gateway_cpus, self.other_cpus = cpu_split(gateway_cpus)
         self.out = Path(out)
         self.logs = self.out / "logs"
         self.payload = payload
@@ -186,7 +233,8 @@ class Harness:
         self.links: dict[str, object] = {}
         self.run = SoakRun(out=str(self.out), payload=payload, wall_seconds=wall_seconds, sample_s=sample_s,
                            channels=dict(self.channels), capture_rotate_seconds=rotate_seconds,
-                           gateway_sched=gateway_sched, bus_sched=bus_sched)
+                           gateway_sched=gateway_sched, bus_sched=bus_sched, gateway_cpus=self.gateway_cpus,
+                           other_cpus=self.other_cpus)
 
     # -- helpers ---------------------------------------------------------------------------
     def now(self) -> float:
@@ -282,10 +330,10 @@ class Harness:
         self.logs.mkdir(parents=True, exist_ok=True)
         for bus in BUSES:
             serve = self._cli("bus", "serve", "--channel", self.channels[bus], "--clock", "real")
-            self._launch(f"bus-{bus}", sched_prefix(self.bus_sched) + serve)
+            self._launch(f"bus-{bus}", affinity_prefix(self.other_cpus) + sched_prefix(self.bus_sched) + serve)
         for bus in BUSES:
             self._wait_for(self.procs[f"bus-{bus}"], "serving on")
-        gw = sched_prefix(self.gateway_sched) + self._cli(
+        gw = affinity_prefix(self.gateway_cpus) + sched_prefix(self.gateway_sched) + self._cli(
             "gateway", *self._bus_args(), "--capture", str(self.out / CAPTURE),
             "--capture-rotate-seconds", f"{self.run.capture_rotate_seconds:g}", "--stats", str(self.out / "stats.json"))
         if self.payload != "heavy":
@@ -293,7 +341,7 @@ class Harness:
             config.write_text(f'[controller]\npayload = "{self.payload}"\nfriction = "compensated"\n')
             gw += ["--config", str(config)]
         self._wait_for(self._launch("gateway", gw), "gateway running on")
-        plant = self._cli("plant", *self._bus_args(), "--realtime", "--task", "patrol", "--payload", self.payload,
+        plant = affinity_prefix(self.other_cpus) + self._cli("plant", *self._bus_args(), "--realtime", "--task", "patrol", "--payload", self.payload,
                           "--stats", str(self.out / "plant_stats.json"))
         self._wait_for(self._launch("plant", plant), "plant running:")
         self.run.plant_started_s = self.now()
@@ -360,7 +408,7 @@ class Harness:
 
 def soak_gateway(out: Path, *, payload: str = "heavy", wall_seconds: float = 600.0, sample_s: float | None = None,
                  bench_seconds: float = 5.0, gateway_sched: str = GATEWAY_SCHED, bus_sched: str = BUS_SCHED,
-                 rotate_seconds: float | None = None, progress=print) -> dict:
+                 rotate_seconds: float | None = None, gateway_cpus: str = GATEWAY_CPUS, progress=print) -> dict:
     """Run the soak and judge it; writes DIR/results.json and DIR/results.md; returns the results.
     `rotate_seconds`: the gateway's capture rotation (default `default_rotate_seconds(wall_seconds)`)."""
     from gateway.faults.gateway_soak_verdict import judge, write_results
@@ -371,7 +419,7 @@ def soak_gateway(out: Path, *, payload: str = "heavy", wall_seconds: float = 600
         rotate_seconds = default_rotate_seconds(wall_seconds)
     run = Harness(out, payload=payload, wall_seconds=wall_seconds, sample_s=sample_s, bench_seconds=bench_seconds,
                   gateway_sched=gateway_sched, bus_sched=bus_sched, rotate_seconds=rotate_seconds,
-                  progress=progress).execute()
+                  gateway_cpus=gateway_cpus, progress=progress).execute()
     (Path(out) / "harness.json").write_text(json.dumps(run.as_dict(), indent=1) + "\n")
     results = judge(run)
     write_results(Path(out), results)

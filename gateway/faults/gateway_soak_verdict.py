@@ -208,7 +208,8 @@ def interruptions(events: list) -> list:
 def judge(run) -> dict:
     out = Path(run.out)
     res: dict = {"payload": run.payload, "wall_seconds": run.wall_seconds, "measured_wall_s": run.measured_wall_s,
-                 "gateway_sched": run.gateway_sched, "bus_sched": run.bus_sched, "harness_errors": run.errors,
+                 "gateway_sched": run.gateway_sched, "bus_sched": run.bus_sched,
+                 "gateway_cpus": run.gateway_cpus, "other_cpus": run.other_cpus, "harness_errors": run.errors,
                  "processes": run.processes, "criteria": []}
 
     def criterion(name, passed, value, threshold):
@@ -367,7 +368,9 @@ def write_results(out: Path, res: dict) -> None:
 
 def table(res: dict) -> str:
     lines = [f"gateway soak, {res['payload']} payload, {res['measured_wall_s'] or 0:.0f} s wall "
-             f"(asked {res['wall_seconds']:.0f} s; gateway {res['gateway_sched']}, buses {res['bus_sched']}): "
+             f"(asked {res['wall_seconds']:.0f} s; gateway {res['gateway_sched']} on CPUs "
+             f"{res.get('gateway_cpus', 'none')}, buses {res['bus_sched']}, buses and plant on CPUs "
+             f"{res.get('other_cpus', 'none')}): "
              f"**{'PASS' if res['passed'] else 'FAIL'}**", "",
              "| criterion | result | value | threshold |", "|---|---|---|---|"]
     for c in res["criteria"]:

@@ -162,3 +162,18 @@ def test_interruptions_ignore_start_up_and_the_stop():
     drive_fault = [3.0, "running -> safe_hold (drive)"]
     assert interruptions(events[:5] + [drive_fault]) == [drive_fault]
     assert interruptions(events[:2]) == [[None, "never reached running"]]
+
+
+def test_the_gateway_gets_a_cpu_of_its_own_and_the_others_the_rest(monkeypatch):
+    from gateway.faults import gateway_soak
+
+    monkeypatch.setattr(gateway_soak.os, "sched_getaffinity", lambda pid: {0, 1, 2, 3})
+    assert gateway_soak.cpu_split("auto") == ("3", "0,1,2")
+    assert gateway_soak.cpu_split("2-3") == ("2,3", "0,1")
+    assert gateway_soak.cpu_split("none") == ("none", "none")
+    for bad, why in (("0-3", "at least one left"), ("7", "among"), ("x", "use auto, none or a list")):
+        with pytest.raises(ValueError, match=why):
+            gateway_soak.cpu_split(bad)
+    monkeypatch.setattr(gateway_soak.os, "sched_getaffinity", lambda pid: {0})
+    assert gateway_soak.cpu_split("auto") == ("none", "none")  # one CPU: nothing to split
+    assert gateway_soak.affinity_prefix("none") == []
