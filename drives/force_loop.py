@@ -151,7 +151,7 @@ class ForceLoop:
         self._ki = config.ki
         self._w_ref = 2.0 * math.pi * config.reference_corner_hz
         self._integral = 0.0  # force contribution ki * int(e) [N]
-        self._reference = 0.0
+        self._reference: float | None = 0.0  # None: take the next setpoint (after reset)
         self._torque = 0.0  # last output, state of the rate limiter
 
     @property
@@ -165,14 +165,19 @@ class ForceLoop:
     def reset(self, load_cell_force: float = 0.0) -> None:
         """Bumpless start from what the load cell carries now.
 
-        When a brake has been holding the load, the load cell carries it; starting
-        the reference at that force and pre-loading the rate limiter with the torque
-        that holds it means releasing the brake does not drop the load while the
-        command slews up from zero."""
+        When a brake has been holding the load, the load cell carries it: pre-loading
+        the rate limiter with the torque that holds it means releasing the brake does
+        not drop the load while the command slews up from zero. The reference starts
+        at the first setpoint, not at the load cell's force: braked in motion, the
+        boom's flex mode settles onto the brakes, and the load cell's reading at the
+        release holds that transient (heavy payload: LA_A 98 kN against a 91 kN
+        setpoint). Started there, the reference model carried it to the setpoint in
+        ~30 ms, rang the 5 Hz flex mode +-3 kN and J2 sagged 0.88 mrad (5 mm at the
+        payload; 24.7 mm in the real-time soak); from the setpoint, 0.21 mrad."""
         c = self.config
         force = max(-c.max_force, min(c.max_force, load_cell_force))
         self._integral = 0.0
-        self._reference = force
+        self._reference = None
         self._torque = max(-c.max_torque, min(c.max_torque, force * c.torque_per_newton))
 
     def step(self, dt: float, force_setpoint: float, load_cell_force: float, velocity: float = 0.0) -> ForceLoopOutput:
@@ -182,7 +187,9 @@ class ForceLoop:
         force_limited = abs(force_setpoint) > c.max_force
         setpoint = max(-c.max_force, min(c.max_force, force_setpoint))
 
-        if c.reference_filter:
+        if self._reference is None:  # the first step after reset(): start at the setpoint
+            self._reference = setpoint
+        elif c.reference_filter:
             # exact discretisation of wb/(s+wb), valid for any dt
             alpha = 1.0 - math.exp(-self._w_ref * dt)
             self._reference += alpha * (setpoint - self._reference)

@@ -135,3 +135,20 @@ def test_rejects_bad_config():
         config(lead_m=0.0)
     with pytest.raises(ValueError, match="cannot reach"):
         config(plant_gain=0.2, kp=0.0, feedback_bandwidth_hz=1.0)
+
+
+def test_a_restart_holds_the_braked_load_and_starts_the_reference_at_the_setpoint():
+    """reset(load cell force): the motor torque starts at what holds the load the brake
+    carried (no drop while it slews), and the reference at the first setpoint, not at the
+    load cell's reading, which holds the boom's flex transient at the brakes (starting
+    there rang the heavy payload's 5 Hz mode and J2 sagged 5 mm)."""
+    cfg = config()
+    loop = ForceLoop(cfg)
+    loop.reset(98_000.0)  # braked: the load cell carries 98 kN
+    assert loop.torque == pytest.approx(98_000.0 * cfg.torque_per_newton)
+    out = loop.step(DT, 91_000.0, 98_000.0)
+    assert out.reference == 91_000.0  # the setpoint, unfiltered on the first step
+    # the command moves from the holding torque by at most the rate limit
+    assert abs(out.torque - 98_000.0 * cfg.torque_per_newton) <= cfg.max_torque_rate * DT + 1e-9
+    out = loop.step(DT, 92_000.0, 97_000.0)
+    assert 91_000.0 < out.reference < 92_000.0  # then through the reference model again
