@@ -120,7 +120,7 @@ class FrictionCompensator(Protocol):
     """Per-joint friction torque term added to PID + gravity."""
 
     def torque(self, now, insertion_mode, contact_force, qd, tau_applied, inertia, motor_torques,
-               v_ref, tau_other, qd_des=None) -> np.ndarray: ...
+               v_ref, tau_other, qd_des=None, learning=True) -> np.ndarray: ...
 
     @property
     def a_hat(self) -> np.ndarray: ...
@@ -131,7 +131,7 @@ class FrictionCompensator(Protocol):
 
 class NoFriction:
     def torque(self, now, insertion_mode, contact_force, qd, tau_applied, inertia, motor_torques, v_ref, tau_other,
-               qd_des=None):
+               qd_des=None, learning=True):
         return np.zeros(6)
 
     @property
@@ -156,13 +156,15 @@ class DirectDriveFriction:
         self.refit_inline = refit_inline
 
     def torque(self, now, insertion_mode, contact_force, qd, tau_applied, inertia, motor_torques, v_ref, tau_other,
-               qd_des=None):
+               qd_des=None, learning=True):
         """tau_applied: j4..j6 torque actually applied apart from friction (3);
-        qd, inertia, v_ref, tau_other (this command's torque before friction compensation), qd_des: j1..j6."""
+        qd, inertia, v_ref, tau_other (this command's torque before friction compensation), qd_des: j1..j6;
+        learning: False freezes every estimate (see FrictionScheduler.step)."""
         out = np.zeros(6)
         out[END_JOINTS] = self.scheduler.step(
             now, insertion_mode, contact_force, qd[END_JOINTS], tau_applied, inertia[END_JOINTS], motor_torques,
             v_ref[END_JOINTS], tau_other[END_JOINTS], None if qd_des is None else qd_des[END_JOINTS],
+            learning=learning,
         )
         if self.refit_inline and self.scheduler.refit_due(now):
             self.scheduler.refit(now)
@@ -483,9 +485,12 @@ class Controller:
         # from rest (sgn(qd) = 0 there) toward where the PID wants it
         v_ref = qd_des + self._ref_gain * (q_des - q)
         tau_other = tau_pid + tau_ff + tau_g  # the command before friction compensation (read-only below)
+        # Learning in position mode only (the paper records and adapts there): HOLD is also
+        # every cycle the gateway is not running, when the drives brake or re-enable and
+        # the torque they report is not what moved the joint.
         tau_fc = self.friction.torque(
             now, self.mode == Mode.INSERTION, _norm3(contact), qd, tau_applied, inertia,
-            motor, v_ref, tau_other, qd_des,
+            motor, v_ref, tau_other, qd_des, learning=self.mode == Mode.POSITION,
         )
         tau_request = tau_other + tau_fc  # = tau_pid + tau_ff + tau_g + tau_fc, summed in that order
         forces, tau, saturated = self._limit(q, tau_request, arms)

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import gc
 import logging
+import math
 import queue
 import threading
 import time
@@ -26,6 +27,7 @@ from collections.abc import Callable
 import can
 import numpy as np
 
+from dbc.cycle_deadline import compute_deadline_s
 from gateway.cycle import CycleResult, GatewayCycle
 from gateway.supervision import Phase
 from gateway.telemetry import SCHEMA, TOPIC, telemetry_values
@@ -49,7 +51,14 @@ class ComputeTimes:
     RESOLUTION = 10 ** (1 / BINS_PER_DECADE) - 1
     _DECADES = 6  # log10(HIGH_S / LOW_S)
 
-    def __init__(self):
+    def __init__(self, *, deadline_s: float | None = None, budget_s: float | None = None):
+        """deadline_s: a cycle that computes longer overruns (its setpoints miss the next SYNC);
+        budget_s: the compute target, counted apart (`over_budget`). None: not counted."""
+        for name, v in (("deadline_s", deadline_s), ("budget_s", budget_s)):
+            if v is not None and not v > 0:
+                raise ValueError(f"ComputeTimes {name} must be > 0 s or None, got {v}")
+        self.deadline_s = math.inf if deadline_s is None else deadline_s
+        self.budget_s = math.inf if budget_s is None else budget_s
         n = self._DECADES * self.BINS_PER_DECADE
         self._counts = np.zeros(n + 2, dtype=np.int64)  # [0]: below LOW_S, [n + 1]: at or above HIGH_S
         self._edges = self.LOW_S * 10.0 ** (np.arange(n + 1) / self.BINS_PER_DECADE)  # bin i: [edges[i-1], edges[i])
@@ -57,14 +66,17 @@ class ComputeTimes:
         self._sum = 0.0
         self._max = 0.0
         self.overruns = 0
+        self.over_budget = 0
 
-    def add(self, seconds: float, budget: float) -> None:
+    def add(self, seconds: float) -> None:
         self._counts[int(np.searchsorted(self._edges, seconds, side="right"))] += 1
         self._n += 1
         self._sum += seconds
         if seconds > self._max:
             self._max = seconds
-        if seconds > budget:
+        if seconds > self.budget_s:
+            self.over_budget += 1
+        if seconds > self.deadline_s:
             self.overruns += 1
 
     def percentile(self, q: float) -> float:
@@ -78,12 +90,17 @@ class ComputeTimes:
     def summary(self) -> dict:
         if not self._n:
             return {"cycles": 0}
+        thresholds = {}
+        if self.deadline_s < math.inf:
+            thresholds.update(overruns=self.overruns, deadline_us=self.deadline_s * 1e6)
+        if self.budget_s < math.inf:
+            thresholds.update(over_budget=self.over_budget, budget_us=self.budget_s * 1e6)
         return {"cycles": self._n, "p50_us": self.percentile(50) * 1e6, "p99_us": self.percentile(99) * 1e6,
-                "max_us": self._max * 1e6, "mean_us": self._sum / self._n * 1e6, "overruns": self.overruns,
+                "max_us": self._max * 1e6, "mean_us": self._sum / self._n * 1e6, **thresholds,
                 "over_1s": int(self._counts[-1]),
                 "percentiles": f"whole run, log histogram {self.LOW_S * 1e6:g} us to {self.HIGH_S:g} s, "
                                f"{self.BINS_PER_DECADE} bins a decade: p50/p99 read high by at most "
-                               f"{self.RESOLUTION:.1%}; max, mean, overruns exact"}
+                               f"{self.RESOLUTION:.1%}; max, mean, overruns, over budget exact"}
 
 
 class GcPolicy:
@@ -142,7 +159,7 @@ class GcPolicy:
         generation = (2 if oldest >= self.older_every else 1) if older >= self.older_every else 0
         start = self._clock()
         gc.collect(generation)
-        self.pauses.add(self._clock() - start, float("inf"))
+        self.pauses.add(self._clock() - start)
         self.collections[generation] += 1
 
     def stop(self) -> None:
@@ -168,12 +185,14 @@ class GatewayDaemon:
         self.buses = buses
         self.capture = capture
         self.on_cycle = on_cycle
-        self.compute = ComputeTimes()
+        # overrun: the setpoints miss the next SYNC (dbc/cycle_deadline.py); the budget is
+        # #4's target for the cycle's compute, a quarter of the period, counted beside it
+        self.compute = ComputeTimes(deadline_s=compute_deadline_s(cycle.protocol, cycle.rate_hz),
+                                    budget_s=0.25 / cycle.rate_hz)
         self.send_errors = 0
         self.frames_received: Counter[str] = Counter()  # per bus: frames handled, from the bus
         self.frames_to_capture: Counter[str] = Counter()  # per bus: of them, handed to the capture
         self._clock = clock
-        self._budget = 0.25 / cycle.rate_hz  # a quarter of the cycle, the benchmark's target
         self._last_rx_timestamp = 0.0  # sent frames are stamped with the SYNC that caused them
         self.gc_policy = GcPolicy() if gc_policy is None else gc_policy
 
@@ -190,7 +209,7 @@ class GatewayDaemon:
         result = self.cycle.on_frame(bus_name, msg)
         if result is None:
             return None
-        self.compute.add(self._clock() - start, self._budget)
+        self.compute.add(self._clock() - start)
         for name, out in result.frames:
             self._send(name, out)
         if self.capture is not None:
@@ -230,7 +249,16 @@ class GatewayDaemon:
                 n += 1
         return n
 
-    def run(self, stop: threading.Event, *, shutdown_timeout_s: float = 2.0) -> None:
+    def run(self, stop: threading.Event, *, shutdown_timeout_s: float = 2.0, shutdown_limit_s: float = 8.0) -> None:
+        """Until `stop`, then through the safe hold to disabled drives. The hold lasts a number of
+        SYNC cycles (`supervision.hold_before_disable_s` of bus time), so the wait for it is bounded
+        by progress, not by a fixed wall time: it gives up when no cycle has run for
+        shutdown_timeout_s (the SYNC master is gone and nothing can finish the hold), or after
+        shutdown_limit_s in all (under systemd's TimeoutStopSec, so the capture is still closed
+        by this process). A fixed 2 s cut a configured hold longer than that short, and a SYNC
+        master slower than real time (a plant stand-in at 0.3x) with it."""
+        if not 0 < shutdown_timeout_s <= shutdown_limit_s:
+            raise ValueError(f"need 0 < shutdown_timeout_s ({shutdown_timeout_s}) <= shutdown_limit_s ({shutdown_limit_s})")
         inbox: queue.Queue = queue.Queue(maxsize=100_000)
         alive = threading.Event()
         alive.set()
@@ -251,17 +279,30 @@ class GatewayDaemon:
         for t in threads:
             t.start()
         log.info("gateway running on %s", ", ".join(f"{n}={b.channel_info}" for n, b in self.buses.items()))
-        deadline = None
+        stopping_since = None  # monotonic time of the stop request
+        progress = (None, 0.0)  # (cycle number, monotonic time it was first seen) while stopping
         self.gc_policy.start()  # start-up is over: freeze what it allocated, collect only in idle time
         try:
             while True:
-                if stop.is_set() and deadline is None:
+                if stop.is_set() and stopping_since is None:
                     log.info("stop requested: bringing the arm to a safe hold and disabling the drives")
                     self.cycle.stop_requested = True
-                    deadline = time.monotonic() + shutdown_timeout_s
-                if deadline is not None and (self.cycle.supervisor.phase is Phase.DISABLED
-                                             and self._all_drives_disabled() or time.monotonic() > deadline):
-                    break
+                    stopping_since = time.monotonic()
+                    progress = (self.cycle.cycle, stopping_since)
+                if stopping_since is not None:
+                    now = time.monotonic()
+                    if self.cycle.cycle != progress[0]:
+                        progress = (self.cycle.cycle, now)
+                    if self.cycle.supervisor.phase is Phase.DISABLED and self._all_drives_disabled():
+                        break
+                    if now - progress[1] > shutdown_timeout_s:
+                        log.error("shutdown: no SYNC for %.1f s in %s; stopping without the drives disabled",
+                                  shutdown_timeout_s, self.cycle.supervisor.phase.value)
+                        break
+                    if now - stopping_since > shutdown_limit_s:
+                        log.error("shutdown: still in %s after %.1f s; stopping without the drives disabled",
+                                  self.cycle.supervisor.phase.value, shutdown_limit_s)
+                        break
                 try:
                     name, msg = inbox.get(timeout=0.05)
                 except queue.Empty:

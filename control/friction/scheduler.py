@@ -192,7 +192,7 @@ class FrictionScheduler:
         return torque
 
     def step(self, now, insertion_mode: bool, contact_force: float, qd, tau_applied, inertia, tau_motor,
-             v_ref=None, tau_other=None, qd_des=None) -> np.ndarray:
+             v_ref=None, tau_other=None, qd_des=None, learning: bool = True) -> np.ndarray:
         """Compensation torques for the n joints this cycle.
 
         qd: measured velocities; tau_applied: torque actually applied to each joint
@@ -200,13 +200,17 @@ class FrictionScheduler:
         coupling); inertia: M_ii; tau_motor: measured motor torque; v_ref: the
         velocity the joint should have (its sign gives the compensation's
         direction; default qd); qd_des: the reference velocity (enables the
-        breakaway adaptation, with v_ref)."""
+        breakaway adaptation, with v_ref); learning: False freezes the observer, the
+        breakaway correction and the recording whatever the rest says (the controller
+        learns in position mode only: in a hold the drives may be braking, and a
+        braked joint's deceleration read as friction took J5's level from 0.5 to
+        4.3 kN m at one safe hold of the real-time soak, then 370 mm on the next move)."""
         if self._last_refit is None:
             self._last_refit = now
         dt = 0.0 if self._last_step is None else now - self._last_step
         self._last_step = now
         contact = self.contact.step(float(contact_force))
-        adapt = not (insertion_mode or contact)
+        adapt = learning and not (insertion_mode or contact)
         sign = smooth_sign(qd if v_ref is None else v_ref, self.config.reference_smoothing).tolist()
         if v_ref is not None and insertion_mode:
             # Insertion (the paper's feed-forward follows sgn(qd) there): sliding,

@@ -6,6 +6,7 @@ import json
 
 from dbc import load_protocol
 from dbc.busload import DESIGN_LIMIT, bus_loads, format_table
+from dbc.cycle_deadline import bus_deadlines, format_deadlines
 
 
 def register(subparsers) -> None:
@@ -18,10 +19,16 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    loads = bus_loads(load_protocol(args.dbc), args.rate)
+    protocol = load_protocol(args.dbc)
+    loads = bus_loads(protocol, args.rate)
+    deadlines = {d.bus: d for d in bus_deadlines(protocol, args.rate)}
     if args.json:
         print(json.dumps({b.bus: {"periodic_load": b.periodic_load, "worst_case_load": b.worst_case_load,
-                                  "within_limit": b.within(args.limit)} for b in loads}, indent=2))
+                                  "within_limit": b.within(args.limit),
+                                  **({"compute_deadline_s": deadlines[b.bus].deadline_s} if b.bus in deadlines else {})}
+                          for b in loads}, indent=2))
     else:
         print(format_table(loads, args.limit), end="")
-    return 0 if all(b.within(args.limit) for b in loads) else 1
+        print("\n" + format_deadlines(list(deadlines.values())), end="")
+    # a deadline at or below zero: the bus cannot carry SYNC and the setpoints' worst case in one period
+    return 0 if all(b.within(args.limit) for b in loads) and all(d.deadline_s > 0 for d in deadlines.values()) else 1

@@ -208,8 +208,7 @@ def _benchmark(payload, seconds, Simulation, SimSetup, TASKS, RepresentativeTask
     wall = time.perf_counter() - start
     summary = sim.gateway.compute.summary()
     sim.close()
-    return {"case": f"{payload} / compensated", "sim_seconds": seconds, "wall_s": wall,
-            "budget_us": sim.gateway._budget * 1e6, **summary}
+    return {"case": f"{payload} / compensated", "sim_seconds": seconds, "wall_s": wall, **summary}
 
 
 class Harness:

@@ -8,8 +8,12 @@ Criteria (`judge`):
   the stop (no safe hold from stale feedback, a drive fault, ...);
 - cycles: no SYNC missed by the gateway; one telemetry record per cycle in the capture;
 - overruns within the benchmark's figures: the fraction of cycles whose compute
-  exceeded the budget (a quarter of the cycle, the daemon's own count) at most
-  the benchmark's fraction + OVERRUN_MARGIN; compute p50 at most P50_FACTOR x the
+  ran past the deadline (the daemon's own count: the setpoints would miss the
+  next SYNC, `dbc/cycle_deadline.py`) at most the benchmark's fraction +
+  OVERRUN_MARGIN; the cycles over #4's compute budget (a quarter of the period)
+  are shown beside it, not judged: on this machine the benchmark's own median is
+  above that budget, so both fractions sit near 100 % and the comparison would
+  rest on the last few percent; compute p50 at most P50_FACTOR x the
   benchmark's and p99 at most P99_FACTOR x (the soak shares two cores with the
   plant and three bus servers; the benchmark runs alone in one process);
 - memory flat: per process, the least-squares slope of VmRSS after the warm-up
@@ -47,7 +51,7 @@ from gateway.capture.reader import NotFinalisedError
 from gateway.capture.segment import rotated_files, rotated_path
 from gateway.faults.gateway_soak import CAPTURE
 
-OVERRUN_MARGIN = 0.05  # absolute: 5 % of the cycles more than the benchmark's fraction over budget
+OVERRUN_MARGIN = 0.05  # absolute: 5 % of the cycles more than the benchmark's fraction past the deadline
 P50_FACTOR = 1.5  # the median is the cycle's own cost: contention for caches and memory only
 P99_FACTOR = 3.0  # the tail is the scheduler: preemption by the plant, the buses and everyone else
 # A leak worth the name grows with the traffic: one lost Python object per cycle (>= 16 bytes) at
@@ -252,14 +256,16 @@ def judge(run) -> dict:
     # 4. overruns vs the benchmark
     bench = run.benchmark
     frac = compute.get("overruns", 0) / max(compute.get("cycles", 0), 1)
-    res["compute"] = {**compute, "overrun_fraction": frac}
+    res["compute"] = {**compute, "overrun_fraction": frac,
+                      "over_budget_fraction": compute.get("over_budget", 0) / max(compute.get("cycles", 0), 1)}
     res["benchmark"] = bench
     if bench and bench.get("cycles"):
         bfrac = bench["overruns"] / bench["cycles"]
         res["benchmark"]["overrun_fraction"] = bfrac
+        res["benchmark"]["over_budget_fraction"] = bench.get("over_budget", 0) / bench["cycles"]
         criterion("overruns within the benchmark's figures", frac <= bfrac + OVERRUN_MARGIN,
-                  f"{compute.get('overruns')} of {compute.get('cycles')} cycles ({frac:.1%}) over "
-                  f"{bench['budget_us']:.0f} us; benchmark {bfrac:.1%}", f"<= benchmark + {OVERRUN_MARGIN:.0%}")
+                  f"{compute.get('overruns')} of {compute.get('cycles')} cycles ({frac:.2%}) past the "
+                  f"{bench['deadline_us']:.0f} us deadline; benchmark {bfrac:.2%}", f"<= benchmark + {OVERRUN_MARGIN:.0%}")
         criterion("compute p50 within the benchmark's", compute["p50_us"] <= P50_FACTOR * bench["p50_us"],
                   f"{compute['p50_us']:.0f} us vs benchmark {bench['p50_us']:.0f} us",
                   f"<= {P50_FACTOR}x benchmark ({P50_FACTOR * bench['p50_us']:.0f} us)")
@@ -382,12 +388,14 @@ def table(res: dict) -> str:
                   f"{cy.get('missed')} / {cy.get('not_computed')} / {cy.get('send_errors')} |",
                   f"| gateway compute p50 / p99 / max | {c.get('p50_us', 0):.0f} / {c.get('p99_us', 0):.0f} / "
                   f"{c.get('max_us', 0):.0f} us ({c.get('percentiles', '')}) |",
-                  f"| gateway cycles over budget | {c.get('overruns')} ({c.get('overrun_fraction', 0):.1%}) |"]
+                  f"| gateway overruns (past the {c.get('deadline_us', 0):.0f} us deadline) / over the "
+                  f"{c.get('budget_us', 0):.0f} us budget (information) | {c.get('overruns')} "
+                  f"({c.get('overrun_fraction', 0):.2%}) / {c.get('over_budget')} ({c.get('over_budget_fraction', 0):.1%}) |"]
     b = res.get("benchmark")
     if b:
-        lines.append(f"| benchmark ({b['case']}, {b['sim_seconds']:g} s lockstep) p50 / p99 / max, over budget | "
+        lines.append(f"| benchmark ({b['case']}, {b['sim_seconds']:g} s lockstep) p50 / p99 / max, overruns, over budget | "
                      f"{b['p50_us']:.0f} / {b['p99_us']:.0f} / {b['max_us']:.0f} us, "
-                     f"{b.get('overrun_fraction', 0):.1%} |")
+                     f"{b.get('overrun_fraction', 0):.2%}, {b.get('over_budget_fraction', 0):.1%} |")
     p = res.get("plant")
     if p:
         lines.append(f"| plant (information): cycles, overruns, real-time factor, slipped, longest cycle | "

@@ -94,3 +94,39 @@ def test_bad_measurements_are_named(heavy_path):
         ctl.step(0.0, Measurements(q=np.zeros(5), qd=np.zeros(6)))
     with pytest.raises(ValueError, match="friction_compensation"):
         Controller(ControllerConfig(heavy_path, friction_compensation="magic"))
+
+
+def _levels(ctl):
+    return np.array([o.level for o in ctl.friction.scheduler.observers] + list(ctl.friction.scheduler.static))
+
+
+@pytest.mark.parametrize("mode", [Mode.HOLD, Mode.POSITION])
+def test_friction_is_learned_in_position_mode_only(heavy_path, mode):
+    """Braked in a safe hold, a sliding wrist stops within a few cycles while the drive's own hold
+    torque acts: read as friction, that deceleration took J5's level from 0.5 to 4.3 kN m in the
+    real-time soak (then 370 mm on the next move). The same frames in position mode are learned
+    from (the control case: they carry what the observer would read)."""
+    ctl = Controller(ControllerConfig(heavy_path, payload="heavy"))
+    contact = ctl.friction.scheduler.contact
+    contact.on = contact.off = np.inf  # no F/T reading here (it would read the payload's weight as contact)
+    q = ctl.model.nominal_q.copy()
+    qd = np.zeros(6)
+    qd[4] = 0.076
+    now, motor = 0.0, np.zeros(3)
+    for _ in range(300):  # sliding in position mode, the motors applying what was commanded
+        q = q + qd * 1e-3
+        cmd = ctl.step(now, Measurements(q=q, qd=qd, motor_torques=motor, mode=Mode.POSITION, deadman=False))
+        motor = cmd.motor_torques
+        now += 1e-3
+    before = _levels(ctl)
+    for v5, tau5 in ((0.0, -3000.0), (-0.03, -2500.0), (0.0, -1200.0), (-0.11, -2600.0), (0.0, -1100.0),
+                     (-0.07, -470.0), (0.0, -85.0)):  # the soak's J5 at the hold, cycle by cycle
+        qd = np.zeros(6)
+        qd[4] = v5
+        cmd = ctl.step(now, Measurements(q=q, qd=qd, motor_torques=np.array([motor[0], tau5, motor[2]]), mode=mode))
+        now += 1e-3
+    moved = np.abs(_levels(ctl) - before).max()
+    if mode is Mode.HOLD:
+        assert moved == 0.0
+    else:
+        assert moved > 100.0  # N m: what the hold would have taught the observer

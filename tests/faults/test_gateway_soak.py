@@ -138,8 +138,11 @@ def test_the_report_has_every_field(soak):
     assert {c["criterion"] for c in res["criteria"]} == CRITERIA
     for c in res["criteria"]:
         assert c["threshold"] and c["value"] is not None, c["criterion"]
-    for key in ("p50_us", "p99_us", "max_us", "overruns", "overrun_fraction"):
+    for key in ("p50_us", "p99_us", "max_us", "overruns", "overrun_fraction", "deadline_us", "over_budget",
+                "over_budget_fraction", "budget_us"):
         assert key in res["compute"] and key in res["benchmark"], key
+    # the deadline the soak is judged on is the DBC's, the same in the daemon and in the benchmark
+    assert res["compute"]["deadline_us"] == res["benchmark"]["deadline_us"] == pytest.approx(658.4, abs=0.1)
     for key in ("cycles", "overruns", "real_time_factor", "slip_s", "longest_cycle_ms", "laps"):
         assert key in res["plant"], key
     assert res["plant"]["task"] == "patrol" and res["plant"]["realtime"] is True  # `heavylift plant` itself

@@ -3,12 +3,14 @@ handled and captured by the time run() returns, the configured capture rotation.
 
 import queue
 import threading
+import time
 from types import SimpleNamespace
 
 import can
 import numpy as np
 import pytest
 
+from dbc import load_protocol
 from gateway.daemon import ComputeTimes, GatewayDaemon
 from gateway.supervision import Phase
 
@@ -18,13 +20,15 @@ def test_compute_times_cover_the_whole_run_in_bounded_memory():
     # a long run's first part slow, its last 65536 cycles fast: a ring of the last cycles would see only the latter
     samples = np.concatenate([rng.uniform(150e-6, 400e-6, 150_000), rng.uniform(20e-6, 30e-6, 70_000)])
     samples[1234] = 0.0042  # one slow cycle early on
-    times = ComputeTimes()
+    times = ComputeTimes(deadline_s=300e-6, budget_s=250e-6)
     size = times._counts.nbytes
     for s in samples:
-        times.add(float(s), 250e-6)
+        times.add(float(s))
     assert times._counts.nbytes == size  # bounded: the histogram, not the samples
     summary = times.summary()
-    assert summary["cycles"] == len(samples) and summary["overruns"] == int((samples > 250e-6).sum())
+    assert summary["cycles"] == len(samples) and summary["overruns"] == int((samples > 300e-6).sum())
+    assert summary["over_budget"] == int((samples > 250e-6).sum()) > summary["overruns"] > 0
+    assert summary["deadline_us"] == pytest.approx(300.0) and summary["budget_us"] == pytest.approx(250.0)
     assert summary["max_us"] == pytest.approx(4200.0) and summary["mean_us"] == pytest.approx(samples.mean() * 1e6)
     for q in (50, 99):
         exact = np.percentile(samples, q, method="inverted_cdf") * 1e6
@@ -37,12 +41,18 @@ def test_compute_times_cover_the_whole_run_in_bounded_memory():
 def test_compute_times_outside_the_histogram():
     times = ComputeTimes()
     assert times.summary() == {"cycles": 0}
-    times.add(0.2e-6, 1.0)
+    times.add(0.2e-6)
     assert times.summary()["p50_us"] == pytest.approx(0.2)  # below 1 us: at most the maximum
     for _ in range(3):
-        times.add(2.5, 1.0)
+        times.add(2.5)
     s = times.summary()
     assert s["p50_us"] == pytest.approx(2.5e6) and s["max_us"] == pytest.approx(2.5e6) and s["over_1s"] == 3
+    assert "overruns" not in s and "over_budget" not in s  # no threshold given: nothing counted against one
+
+
+def test_compute_times_refuse_a_threshold_that_is_not_a_time():
+    with pytest.raises(ValueError, match="deadline_s must be > 0 s or None, got 0"):
+        ComputeTimes(deadline_s=0.0)
 
 
 class FakeBus:
@@ -72,6 +82,7 @@ class FakeCycle:
     cycle = None
 
     def __init__(self):
+        self.protocol = load_protocol()  # the daemon's deadline comes from its schedule
         self.supervisor = SimpleNamespace(phase=Phase.DISABLED)
         self.stop_requested = False
         self.frames = 0
@@ -108,6 +119,63 @@ def test_run_hands_every_received_frame_to_the_capture_before_it_returns():
                                     "tool": {"received": 1, "to_capture": 1}}
     assert [f for f in capture.frames if f[0] == "end"] == [("end", 0x100 + i % 7, bytes([i % 256]))
                                                             for i in range(2000)]  # in order, per bus
+
+
+class TrickleBus(FakeBus):
+    """SYNC frames every `period` s of wall time, as a SYNC master slower than real time sends them."""
+
+    def __init__(self, name, period):
+        super().__init__(name, 0)
+        self.period = period
+
+    def recv(self, timeout=None):
+        if not timeout:
+            return None  # the drain after the stop: nothing already waiting
+        time.sleep(self.period)  # the bus's pace, not the test's: the daemon reads it from its thread
+        return can.Message(arbitration_id=0x80, data=b"\0\0\0\0")
+
+
+class HoldingCycle(FakeCycle):
+    """Running until stopped, then a safe hold of `hold_cycles` SYNC cycles, then disabled."""
+
+    def __init__(self, hold_cycles):
+        super().__init__()
+        self.supervisor = SimpleNamespace(phase=Phase.RUNNING)
+        self.cycle = 0
+        self.hold_cycles = hold_cycles
+        self._held = 0
+
+    def on_frame(self, bus, msg):
+        self.cycle += 1
+        if self.stop_requested:
+            self._held += 1
+            self.supervisor.phase = Phase.SAFE_HOLD if self._held < self.hold_cycles else Phase.DISABLED
+        return None
+
+
+def test_the_shutdown_waits_for_a_hold_that_outlasts_its_timeout_while_cycles_run():
+    # 40 cycles at 10 ms: 0.4 s of hold against a 0.15 s stall timeout; the SYNC keeps coming
+    cycle = HoldingCycle(hold_cycles=40)
+    daemon = GatewayDaemon(cycle, {"base": TrickleBus("base", 0.01)})
+    stop = threading.Event()
+    stop.set()
+    daemon.run(stop, shutdown_timeout_s=0.15, shutdown_limit_s=5.0)
+    assert cycle.supervisor.phase is Phase.DISABLED and cycle._held >= 40  # (+ what was queued at the end)
+
+
+def test_the_shutdown_gives_up_when_the_sync_stops_or_at_its_limit(caplog):
+    stalled = HoldingCycle(hold_cycles=40)
+    daemon = GatewayDaemon(stalled, {"base": FakeBus("base", 0)})  # no SYNC at all
+    stop = threading.Event()
+    stop.set()
+    daemon.run(stop, shutdown_timeout_s=0.1, shutdown_limit_s=5.0)
+    assert stalled.supervisor.phase is Phase.RUNNING  # nothing could advance it
+    assert "no SYNC for 0.1 s in running" in caplog.text
+    slow = HoldingCycle(hold_cycles=10_000)
+    GatewayDaemon(slow, {"base": TrickleBus("base", 0.01)}).run(stop, shutdown_timeout_s=0.1, shutdown_limit_s=0.3)
+    assert slow.supervisor.phase is Phase.SAFE_HOLD and "still in safe_hold after 0.3 s" in caplog.text
+    with pytest.raises(ValueError, match=r"need 0 < shutdown_timeout_s \(3\) <= shutdown_limit_s \(2\)"):
+        daemon.run(stop, shutdown_timeout_s=3, shutdown_limit_s=2)
 
 
 def test_the_gateway_capture_rotates_as_configured(tmp_path):
