@@ -6,11 +6,19 @@ Two ways to drive it:
 
 - `poll()`: non-blocking, used by an in-process simulation in lockstep with the
   simulated bus;
-- `run(stop)`: one receive thread per bus feeding one queue, the cycle on the
-  calling thread; on `stop` the arm is brought to a safe hold and the drives are
-  disabled, the receive threads stopped and what they and the buses still hold
-  handled (and captured) before it returns. `rx_counters()` says per bus how many
-  frames were received and how many handed to the capture.
+- `run(stop)`: one thread for every bus and the cycle: it waits in select() on
+  all the buses' file descriptors, takes every frame they hold, and handles them in
+  arrival order across the buses. On `stop` the arm is brought to a safe hold and
+  the drives are disabled, and what the buses still hold is handled (and captured)
+  before it returns. `rx_counters()` says per bus how many frames were received and
+  how many handed to the capture.
+
+Why not a receive thread per bus (the earlier design): under load the threads
+contend for the GIL, and one of them could wait 10-25 ms for it while another
+queued SYNC after SYNC. In the real-time soak the gateway then ran up to nine
+cycles on the `end` bus's old feedback and declared it stale: 8 of the 12 safe
+holds of a 600 s run. A bus without a file descriptor makes the loop poll it
+(1 ms) instead.
 """
 
 from __future__ import annotations
@@ -18,7 +26,7 @@ from __future__ import annotations
 import gc
 import logging
 import math
-import queue
+import select
 import threading
 import time
 from collections import Counter
@@ -101,6 +109,24 @@ class ComputeTimes:
                 "percentiles": f"whole run, log histogram {self.LOW_S * 1e6:g} us to {self.HIGH_S:g} s, "
                                f"{self.BINS_PER_DECADE} bins a decade: p50/p99 read high by at most "
                                f"{self.RESOLUTION:.1%}; max, mean, overruns, over budget exact"}
+
+
+def _selectable(buses: dict[str, can.BusABC]) -> list[int] | None:
+    """The buses' file descriptors if every one has one (socketcan, the heavylift virtual bus), else None."""
+    fds = []
+    for bus in buses.values():
+        try:
+            fd = bus.fileno()
+        except (NotImplementedError, AttributeError, OSError):
+            return None
+        if not isinstance(fd, int) or fd < 0:
+            return None
+        fds.append(fd)
+    return fds
+
+
+def _arrival(item) -> tuple:
+    return item[0], item[1]
 
 
 class GcPolicy:
@@ -195,6 +221,7 @@ class GatewayDaemon:
         self._clock = clock
         self._last_rx_timestamp = 0.0  # sent frames are stamped with the SYNC that caused them
         self.gc_policy = GcPolicy() if gc_policy is None else gc_policy
+        self._rx_retry_at: dict[str, float] = {}  # bus -> monotonic time a failed receive is retried
 
     def handle(self, bus_name: str, msg: can.Message) -> CycleResult | None:
         self._last_rx_timestamp = msg.timestamp
@@ -259,26 +286,9 @@ class GatewayDaemon:
         master slower than real time (a plant stand-in at 0.3x) with it."""
         if not 0 < shutdown_timeout_s <= shutdown_limit_s:
             raise ValueError(f"need 0 < shutdown_timeout_s ({shutdown_timeout_s}) <= shutdown_limit_s ({shutdown_limit_s})")
-        inbox: queue.Queue = queue.Queue(maxsize=100_000)
-        alive = threading.Event()
-        alive.set()
-
-        def receive(name: str, bus: can.BusABC) -> None:
-            while alive.is_set():
-                try:
-                    msg = bus.recv(0.05)
-                except can.CanError as e:
-                    log.error("receive on %s failed: %s", name, e)
-                    time.sleep(0.05)
-                    continue
-                if msg is not None:
-                    inbox.put((name, msg))
-
-        threads = [threading.Thread(target=receive, args=item, name=f"rx-{item[0]}", daemon=True)
-                   for item in self.buses.items()]
-        for t in threads:
-            t.start()
-        log.info("gateway running on %s", ", ".join(f"{n}={b.channel_info}" for n, b in self.buses.items()))
+        fds = _selectable(self.buses)
+        log.info("gateway running on %s (%s)", ", ".join(f"{n}={b.channel_info}" for n, b in self.buses.items()),
+                 "select on every bus" if fds is not None else "polling: a bus without fileno()")
         stopping_since = None  # monotonic time of the stop request
         progress = (None, 0.0)  # (cycle number, monotonic time it was first seen) while stopping
         self.gc_policy.start()  # start-up is over: freeze what it allocated, collect only in idle time
@@ -303,37 +313,54 @@ class GatewayDaemon:
                         log.error("shutdown: still in %s after %.1f s; stopping without the drives disabled",
                                   self.cycle.supervisor.phase.value, shutdown_limit_s)
                         break
-                try:
-                    name, msg = inbox.get(timeout=0.05)
-                except queue.Empty:
+                frames = self._received()
+                if not frames:
                     self.gc_policy.idle()
-                    continue
-                self.handle(name, msg)
+                    frames = self._wait(fds, 0.05)
+                for name, msg in frames:
+                    self.handle(name, msg)
         finally:
-            # stop the receive threads (each returns within one recv timeout), then handle what they
-            # queued and what is already in the buses' receive queues: every frame that reached the
-            # gateway is handled, counted and captured before run() returns
+            # what the buses still hold is handled (and captured) before run() returns
             gc_summary = self.gc_policy.summary()
             self.gc_policy.stop()  # shutdown is not real-time work: the collector as it was, whatever follows
-            alive.clear()
-            for t in threads:
-                t.join(timeout=shutdown_timeout_s)
-                if t.is_alive():
-                    log.error("receive thread %s did not stop: frames it still receives are not captured", t.name)
             drained = 0
-            while True:
-                try:
-                    name, msg = inbox.get_nowait()
-                except queue.Empty:
-                    break
-                self.handle(name, msg)
-                drained += 1
-            try:
-                drained += self.poll()
-            except can.CanError as e:
-                log.error("receive after the loop failed: %s", e)
+            while frames := self._received():
+                for name, msg in frames:
+                    self.handle(name, msg)
+                drained += len(frames)
             log.info("gateway stopped (%d frames handled after the loop): %s; received %s; garbage collections %s",
                      drained, self.compute.summary(), self.rx_counters(), gc_summary)
+
+    def _received(self) -> list[tuple[str, can.Message]]:
+        """Every frame the buses already hold, in arrival order across the buses (by timestamp;
+        a tie keeps bus order). SYNC n on one bus must not be handled before the other bus's
+        feedback that reached the gateway before it, or the cycle runs on the feedback before."""
+        batch = []
+        now = time.monotonic()
+        for name, bus in self.buses.items():
+            if self._rx_retry_at.get(name, 0.0) > now:
+                continue
+            try:
+                while (msg := bus.recv(0)) is not None:
+                    batch.append((msg.timestamp, len(batch), name, msg))
+            except can.CanError as e:  # a failing bus must not stop the others: retry it in 50 ms
+                log.error("receive on %s failed: %s", name, e)
+                self._rx_retry_at[name] = now + 0.05
+        batch.sort(key=_arrival)
+        return [(name, msg) for _t, _k, name, msg in batch]
+
+    def _wait(self, fds: list[int] | None, timeout: float) -> list[tuple[str, can.Message]]:
+        """Block until a bus has a frame (or timeout); frames a polling wait took are returned."""
+        if fds is not None:
+            select.select(fds, [], [], timeout)
+            return []
+        name, bus = next(iter(self.buses.items()))
+        try:
+            msg = bus.recv(min(timeout, 1e-3))
+        except can.CanError as e:
+            log.error("receive on %s failed: %s", name, e)
+            return []
+        return [] if msg is None else [(name, msg)]
 
     def _all_drives_disabled(self) -> bool:
         states = self.cycle.drive_states().values()

@@ -157,6 +157,11 @@ class RemoteLink:
                 self._read_available()
         return messages.popleft()
 
+    def fileno(self) -> int:
+        """The connection's socket, for select(): readable when frames arrived that recv() has not
+        read yet. recv(0) until None first: frames already read are buffered here, not in the socket."""
+        return self._sock.fileno()
+
     @property
     def rx_pending(self) -> int:
         self._read_available()

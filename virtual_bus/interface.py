@@ -142,6 +142,13 @@ class HeavyliftBus(can.BusABC):
             return rx.popleft() if rx else None
         return super().recv(timeout)
 
+    def fileno(self) -> int:
+        """The server connection's socket, for select() (recv(0) until None first: frames already
+        read are buffered in the link). In process there is nothing to wait on: lockstep."""
+        if self._local_rx is not None:
+            raise NotImplementedError("an in-process heavylift bus runs in lockstep: poll it, there is no file to wait on")
+        return self._link.fileno()
+
     def _recv_internal(self, timeout: float | None) -> tuple[Message | None, bool]:
         rx = self._local_rx
         if rx is not None:

@@ -262,3 +262,18 @@ def test_the_server_rejects_a_malformed_frame_and_says_why(shared_bus):
         assert link.statistics().frames >= 0  # the connection is still usable
     finally:
         link.close()
+
+
+def test_a_served_bus_can_be_waited_on_with_select(shared_bus):
+    """The gateway's loop waits in select() on every bus's fileno(): readable when a frame arrived."""
+    import select
+
+    with can.Bus(interface="heavylift", channel=shared_bus, node="waiter") as waiter, \
+            can.Bus(interface="heavylift", channel=shared_bus, node="talker") as talker:
+        while waiter.recv(0) is not None:  # what the bus held before
+            pass
+        assert select.select([waiter.fileno()], [], [], 0.05)[0] == []  # nothing to read: select blocks
+        talker.send(can.Message(arbitration_id=0x123, is_extended_id=False, data=b"\x01"))
+        assert select.select([waiter.fileno()], [], [], 5.0)[0] == [waiter.fileno()]
+        msg = waiter.recv(0)
+        assert msg is not None and msg.arbitration_id == 0x123

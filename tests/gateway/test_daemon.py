@@ -2,6 +2,7 @@
 handled and captured by the time run() returns, the configured capture rotation."""
 
 import queue
+import socket
 import threading
 import time
 from types import SimpleNamespace
@@ -119,6 +120,64 @@ def test_run_hands_every_received_frame_to_the_capture_before_it_returns():
                                     "tool": {"received": 1, "to_capture": 1}}
     assert [f for f in capture.frames if f[0] == "end"] == [("end", 0x100 + i % 7, bytes([i % 256]))
                                                             for i in range(2000)]  # in order, per bus
+
+
+class SelectableBus(FakeBus):
+    """A FakeBus with a file descriptor that is readable while it holds frames, as a socket is."""
+
+    def __init__(self, name, frames):
+        super().__init__(name, 0)
+        self._r, self._w = socket.socketpair()
+        for ts, arbitration_id in frames:
+            self.put(can.Message(timestamp=ts, arbitration_id=arbitration_id, data=b""))
+
+    def put(self, msg):
+        self.frames.put(msg)
+        self._w.send(b"x")
+
+    def recv(self, timeout=None):
+        msg = super().recv(timeout)
+        if msg is not None:
+            self._r.recv(1)
+        return msg
+
+    def fileno(self):
+        return self._r.fileno()
+
+
+class RecordingCycle(FakeCycle):
+    def __init__(self):
+        super().__init__()
+        self.order = []
+
+    def on_frame(self, bus, msg):
+        self.order.append((bus, msg.arbitration_id))
+        return None
+
+
+def test_run_handles_the_frames_of_all_buses_in_arrival_order():
+    # SYNC on base arrived after the end bus's feedback: handled first, the cycle would run on older feedback
+    base = SelectableBus("base", [(2.0, 0x80), (4.0, 0x191)])
+    end = SelectableBus("end", [(1.0, 0x194), (3.0, 0x80)])
+    cycle = RecordingCycle()
+    cycle.supervisor.phase = Phase.RUNNING
+    stop = threading.Event()
+    daemon = GatewayDaemon(cycle, {"base": base, "end": end})
+    waiter = threading.Thread(target=daemon.run, args=(stop,), kwargs={"shutdown_timeout_s": 0.1})
+    waiter.start()
+    for _ in range(500):  # the loop is in select() on both buses once the first batch is handled
+        if len(cycle.order) == 4:
+            break
+        time.sleep(0.01)
+    assert cycle.order == [("end", 0x194), ("base", 0x80), ("end", 0x80), ("base", 0x191)]
+    end.put(can.Message(timestamp=5.0, arbitration_id=0x195, data=b""))  # select wakes for it
+    for _ in range(500):
+        if len(cycle.order) == 5:
+            break
+        time.sleep(0.01)
+    stop.set()
+    waiter.join(5)
+    assert cycle.order[-1] == ("end", 0x195) and not waiter.is_alive()
 
 
 class TrickleBus(FakeBus):
