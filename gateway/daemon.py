@@ -36,6 +36,7 @@ import can
 import numpy as np
 
 from dbc.cycle_deadline import compute_deadline_s
+from drives.state_machine import DriveState
 from gateway.cycle import CycleResult, GatewayCycle
 from gateway.supervision import Phase
 from gateway.telemetry import SCHEMA, TOPIC, telemetry_values
@@ -123,6 +124,9 @@ def _selectable(buses: dict[str, can.BusABC]) -> list[int] | None:
             return None
         fds.append(fd)
     return fds
+
+
+_DRIVES_AT_REST = (DriveState.DISABLED, DriveState.FAULT, DriveState.TIMEOUT)
 
 
 def _arrival(item) -> tuple:
@@ -363,5 +367,8 @@ class GatewayDaemon:
         return [] if msg is None else [(name, msg)]
 
     def _all_drives_disabled(self) -> bool:
+        """Every drive out of the setpoint path: disabled, or latched in FAULT or TIMEOUT (braked until
+        an explicit reset; a drive whose watchdog tripped while the hold ran down never reports
+        DISABLED, and the shutdown waited out its whole limit for it)."""
         states = self.cycle.drive_states().values()
-        return all(s in (0, None) for s in states)
+        return all(s is None or s in _DRIVES_AT_REST for s in states)

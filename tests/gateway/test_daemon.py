@@ -222,6 +222,20 @@ def test_the_shutdown_waits_for_a_hold_that_outlasts_its_timeout_while_cycles_ru
     assert cycle.supervisor.phase is Phase.DISABLED and cycle._held >= 40  # (+ what was queued at the end)
 
 
+def test_the_shutdown_ends_once_every_drive_is_out_of_the_setpoint_path(caplog):
+    # disabled, or latched braked (a watchdog that tripped as the hold ran down): nothing left to wait for
+    cycle = HoldingCycle(hold_cycles=1)
+    cycle.drive_states = lambda: {"LA_A": 0, "DD_J4": 4, "DD_J5": 3, "DD_J6": None}
+    stop = threading.Event()
+    stop.set()
+    GatewayDaemon(cycle, {"base": TrickleBus("base", 0.01)}).run(stop, shutdown_timeout_s=1.0, shutdown_limit_s=5.0)
+    assert cycle.supervisor.phase is Phase.DISABLED and "shutdown:" not in caplog.text
+    enabled = HoldingCycle(hold_cycles=1)
+    enabled.drive_states = lambda: {"LA_A": 0, "DD_J4": 1}  # one still ENABLED: wait for it, up to the limit
+    GatewayDaemon(enabled, {"base": TrickleBus("base", 0.01)}).run(stop, shutdown_timeout_s=0.1, shutdown_limit_s=0.3)
+    assert "still in disabled after 0.3 s" in caplog.text
+
+
 def test_the_shutdown_gives_up_when_the_sync_stops_or_at_its_limit(caplog):
     stalled = HoldingCycle(hold_cycles=40)
     daemon = GatewayDaemon(stalled, {"base": FakeBus("base", 0)})  # no SYNC at all
