@@ -18,8 +18,8 @@ moment it queues its setpoints, the last of them is on the wire at worst after
 
 The deadline on a bus is period - C(SYNC) - R; the gateway's is the smallest over
 the buses that carry its setpoints. It bounds compute only: the time between the
-SYNC reaching the bus and the cycle starting (wake-up, the receive thread) is
-not in it, and the drives' own watchdogs judge the whole path.
+SYNC reaching the bus and the cycle starting (the gateway's wake-up from select)
+is not in it, and the drives' own watchdogs judge the whole path.
 """
 
 from __future__ import annotations

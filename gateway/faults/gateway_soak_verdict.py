@@ -255,9 +255,9 @@ def judge(run) -> dict:
 
     # 4. overruns vs the benchmark
     bench = run.benchmark
-    frac = compute.get("overruns", 0) / max(compute.get("cycles", 0), 1)
-    res["compute"] = {**compute, "overrun_fraction": frac,
-                      "over_budget_fraction": compute.get("over_budget", 0) / max(compute.get("cycles", 0), 1)}
+    computed = max(compute.get("cycles", 0), 1)
+    frac = compute.get("overruns", 0) / computed
+    res["compute"] = {**compute, "overrun_fraction": frac, "over_budget_fraction": compute.get("over_budget", 0) / computed}
     res["benchmark"] = bench
     if bench and bench.get("cycles"):
         bfrac = bench["overruns"] / bench["cycles"]
