@@ -128,6 +128,15 @@ class BaseActuators:
         f[2] = tau[2]
         return f
 
+    def stroke_rates(self, q, qd, arms=None) -> np.ndarray:
+        """[dL_la_a, dL_la_b, dL_la_j3]/dt (m/s, extending > 0) for joint rates qd (j1..j3 used)."""
+        a = self.moment_arms(q) if arms is None else arms
+        v = np.asarray(qd, dtype=float)
+        out = np.empty(3)
+        out[:2] = a @ v[self._cols]
+        out[2] = v[2]
+        return out
+
     def joint_torques(self, q, forces, arms=None) -> np.ndarray:
         """(tau_j1, tau_j2, F_j3) from [F_la_a, F_la_b, F_la_j3] load cells."""
         f = np.asarray(forces, dtype=float)

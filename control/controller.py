@@ -102,6 +102,9 @@ class Commands:
     qd_des: np.ndarray
     joint_torque: np.ndarray  # after limits, j1..j6 (N*m, N for j3)
     actuator_forces: np.ndarray  # [la_a, la_b, la_j3] N setpoints for the drives' force loops
+    # [la_a, la_b, la_j3] m/s: the stroke rates of v_ref, the direction each actuator is
+    # meant to move (its drive's friction feed-forward breaks it away that way)
+    actuator_velocity_refs: np.ndarray
     motor_torques: np.ndarray  # j4..j6 N*m setpoints
     pid_torque: np.ndarray
     gravity_torque: np.ndarray
@@ -503,6 +506,7 @@ class Controller:
             qd_des=qd_des,
             joint_torque=tau,
             actuator_forces=forces,
+            actuator_velocity_refs=self.actuators.stroke_rates(q, v_ref, arms),
             motor_torques=tau[END_JOINTS].copy(),
             pid_torque=tau_pid,
             gravity_torque=tau_g,

@@ -180,7 +180,10 @@ class ForceLoop:
         self._reference = None
         self._torque = max(-c.max_torque, min(c.max_torque, force * c.torque_per_newton))
 
-    def step(self, dt: float, force_setpoint: float, load_cell_force: float, velocity: float = 0.0) -> ForceLoopOutput:
+    def step(self, dt: float, force_setpoint: float, load_cell_force: float, velocity: float = 0.0,
+             nut_feedforward: float = 0.0) -> ForceLoopOutput:
+        """nut_feedforward [N]: added to the command outside the loop, e.g. the screw's
+        friction (drives/screw_friction.py); the integrator then carries only what it misses."""
         if not dt > 0:
             raise ValueError(f"ForceLoop dt must be > 0 s, got {dt}")
         c = self.config
@@ -199,8 +202,8 @@ class ForceLoop:
 
         candidate = self._integral + self._ki * error * dt
         candidate = max(-c.integral_limit, min(c.integral_limit, candidate))
-        feedforward = self._reference if c.feedforward else 0.0
-        force_cmd = feedforward + c.kp * error + candidate + c.viscous_compensation * velocity
+        reference_ff = self._reference if c.feedforward else 0.0
+        force_cmd = reference_ff + c.kp * error + candidate + c.viscous_compensation * velocity + nut_feedforward
         wanted = force_cmd * c.torque_per_newton
 
         torque = max(-c.max_torque, min(c.max_torque, wanted))

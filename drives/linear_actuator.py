@@ -20,6 +20,7 @@ from drives.io import ActuatorCommand, LinearActuatorSensors
 from drives.model_numbers import numbers_from_model
 from drives.node import DriveNode, NodeConfig
 from drives.safe_action import PositionHoldConfig
+from drives.screw_friction import ScrewFriction, ScrewFrictionConfig
 from drives.state_machine import Event
 from drives.stuck_signal import StuckSignal
 
@@ -37,6 +38,9 @@ class LinearActuatorConfig:
     # identical load-cell readings in a row that mean a stuck amplifier/ADC (drives/stuck_signal.py);
     # None: no check. Off by default: only a host whose load cell really carries noise may enable it
     stuck_load_cell_samples: int | None = None
+    # learned friction feed-forward of the screw (drives/screw_friction.py); None: the force
+    # loop alone rejects the friction, as in the paper
+    screw_friction: ScrewFrictionConfig | None = None
 
     @classmethod
     def from_numbers(cls, lead_m: float, gear_ratio: float, max_force: float, *, reflected_mass: float = 10_000.0,
@@ -50,17 +54,27 @@ class LinearActuatorConfig:
         return cls(force_loop=loop, reflected_mass=reflected_mass, node=node or NodeConfig())
 
     @classmethod
-    def from_mujoco(cls, model, name: str, **overrides) -> "LinearActuatorConfig":
+    def from_mujoco(cls, model, name: str, *, screw_friction: bool = False, **overrides) -> "LinearActuatorConfig":
         """Read `<prefix>_lead`, `_gear_ratio`, `_max_force`, `_reflected_mass` from
         a mujoco.MjModel's custom numerics (prefix = name.lower(), e.g. la_a).
-        Missing numerics raise KeyError naming them; keyword overrides win."""
+        screw_friction: also enable the screw's friction feed-forward, starting from the
+        drive's stored `_screw_coulomb`, `_screw_load_slope`, `_screw_viscous` and
+        `_screw_breakaway_ratio`. Missing numerics raise KeyError naming them; keyword
+        overrides win."""
         keys = {"lead": "lead_m", "gear_ratio": "gear_ratio", "max_force": "max_force",
                 "reflected_mass": "reflected_mass"}
-        return cls.from_numbers(**numbers_from_model(model, name.lower(), keys, overrides, name))
+        config = cls.from_numbers(**numbers_from_model(model, name.lower(), keys, overrides, name))
+        if not screw_friction:
+            return config
+        stored = numbers_from_model(model, name.lower(), {
+            "screw_coulomb": "coulomb_n", "screw_load_slope": "load_slope", "screw_viscous": "viscous_ns_per_m",
+            "screw_breakaway_ratio": "breakaway_ratio"}, {}, name)
+        return dataclasses.replace(config, screw_friction=ScrewFrictionConfig(**stored))
 
 
 class LinearActuatorDrive(DriveNode):
     SETPOINT_SIGNAL = "ForceSetpoint"
+    REFERENCE_SIGNAL = "StrokeVelocityRef"
     EFFORT_SIGNAL = "LoadCellForce"
 
     def __init__(self, name: str, protocol: Protocol, config: LinearActuatorConfig):
@@ -72,6 +86,8 @@ class LinearActuatorDrive(DriveNode):
         self.loop = ForceLoop(config.force_loop)
         n = config.stuck_load_cell_samples
         self.load_cell_check = StuckSignal(n) if n else None
+        self.friction = ScrewFriction(config.screw_friction) if config.screw_friction is not None else None
+        self._loop_limited = False
         self._command = ActuatorCommand(0.0, True)
 
     def measured_effort(self) -> float:
@@ -84,7 +100,13 @@ class LinearActuatorDrive(DriveNode):
             if self._start_following():
                 self.loop.reset(sensors.load_cell_force)
             if dt > 0:
-                out = self.loop.step(dt, self.setpoint, sensors.load_cell_force, sensors.stroke_velocity)
+                friction = 0.0
+                if self.friction is not None:
+                    # a limited output leaves the integrator short of the friction: nothing to learn
+                    friction = self.friction.step(dt, sensors.stroke_velocity, self.reference, sensors.load_cell_force,
+                                                  self.loop.integral_force, learning=not self._loop_limited)
+                out = self.loop.step(dt, self.setpoint, sensors.load_cell_force, sensors.stroke_velocity, friction)
+                self._loop_limited = out.torque_limited or out.rate_limited
                 self._flag_overload |= out.force_limited or out.torque_limited
                 self._flag_rate |= out.rate_limited
             self._command = ActuatorCommand(self.loop.torque, False)

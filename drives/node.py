@@ -58,6 +58,7 @@ class DriveNode:
     effort signal names and the control law."""
 
     SETPOINT_SIGNAL: str  # e.g. "ForceSetpoint"
+    REFERENCE_SIGNAL: str | None = None  # a motion reference sent beside the setpoint, applied with it
     EFFORT_SIGNAL: str  # FB signal of the measured effort, e.g. "LoadCellForce"
 
     def __init__(self, name: str, protocol: Protocol, node: NodeConfig, hold: PositionHoldConfig):
@@ -75,6 +76,8 @@ class DriveNode:
         self._hold = PositionHold(hold)
         self.pending_setpoint: float | None = None  # accepted, applied at next SYNC
         self.setpoint: float | None = None  # applied; None = nothing to follow yet
+        self.pending_reference = 0.0  # REFERENCE_SIGNAL of the pending setpoint's frame
+        self.reference = 0.0  # ... of the applied one
         self.sync_cycle: int | None = None
         self._sensors = None  # latest sample from control_step
         self._last_step: float | None = None
@@ -146,6 +149,8 @@ class DriveNode:
         elif rx.kind == "SP":
             self.watchdog.setpoint_valid(now)
             self.pending_setpoint = float(v[self.SETPOINT_SIGNAL])
+            if self.REFERENCE_SIGNAL is not None:
+                self.pending_reference = float(v[self.REFERENCE_SIGNAL])
             request = StateRequest(v["StateRequest"])
             if request is not StateRequest.OPERATE or self.state is DriveState.HOLD:
                 self._event(now, REQUEST_EVENTS[request])
@@ -157,6 +162,7 @@ class DriveNode:
             self._event(now, Event.WATCHDOG)
         if self.machine.supervised and self.pending_setpoint is not None:
             self.setpoint, self.pending_setpoint = self.pending_setpoint, None
+            self.reference = self.pending_reference
         if sensors is not None:
             self._sensors = sensors
         return [self.feedback_frame()]

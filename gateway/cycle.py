@@ -146,7 +146,8 @@ class GatewayCycle:
                 self.controller.restart(meas.q)  # braked or re-enabling: bumpless when it runs again
             commands = self.controller.step(now, meas)
             frames = self.frames.setpoint_frames(
-                commands.actuator_forces.tolist() + commands.motor_torques.tolist(), sup.state_request)
+                commands.actuator_forces.tolist() + commands.motor_torques.tolist(), sup.state_request,
+                commands.actuator_velocity_refs.tolist())
         else:
             self.stats.not_computed += 1
             frames = self.frames.setpoint_frames(_ZERO_SETPOINTS, sup.state_request)

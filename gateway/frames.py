@@ -18,6 +18,11 @@ _new_message = can.Message.__new__  # _message fills the slots directly: a third
 
 SETPOINT_SIGNAL = {"LA_A": "ForceSetpoint", "LA_B": "ForceSetpoint", "LA_J3": "ForceSetpoint",
                    "DD_J4": "TorqueSetpoint", "DD_J5": "TorqueSetpoint", "DD_J6": "TorqueSetpoint"}
+# the motion reference beside a setpoint: the actuators' drives take their friction
+# feed-forward's breakaway direction from it (drives/screw_friction.py)
+REFERENCE_SIGNAL = {"LA_A": "StrokeVelocityRef", "LA_B": "StrokeVelocityRef", "LA_J3": "StrokeVelocityRef"}
+REFERENCE_DRIVES = tuple(REFERENCE_SIGNAL)
+_NO_REFERENCES = (0.0,) * len(REFERENCE_DRIVES)
 
 
 class FrameBuilder:
@@ -29,6 +34,10 @@ class FrameBuilder:
             spec = protocol.by_name(f"SP_{drive}").signal(signal)
             own = force_limit_n if signal == "ForceSetpoint" else torque_limit_nm
             self._limits[drive] = min(own, spec.maximum, -spec.minimum)
+        self._reference_limits = {}
+        for drive, signal in REFERENCE_SIGNAL.items():
+            spec = protocol.by_name(f"SP_{drive}").signal(signal)
+            self._reference_limits[drive] = min(spec.maximum, -spec.minimum)
         self.clamped: Counter[str] = Counter()
         self._heartbeat_counter = 0
         # per-drive (codec, signal, bus) of SP_<drive>: no name lookups in the 1 kHz path
@@ -41,8 +50,17 @@ class FrameBuilder:
         for drive, (codec, signal) in self._setpoint_codecs.items():
             bus = codec.buses[0]
             counter = self._counters.setdefault((codec.name, bus), AliveCounter())
-            self._setpoint_plan.append((drive, self._limits[drive], codec.encoder((signal, "StateRequest")), counter,
-                                        codec.frame_id, codec.is_extended, codec.is_fd, codec.brs, bus))
+            reference = REFERENCE_SIGNAL.get(drive)
+            names = (signal, "StateRequest") if reference is None else (signal, reference, "StateRequest")
+            ref_index = None if reference is None else REFERENCE_DRIVES.index(drive)
+            self._setpoint_plan.append((drive, self._limits[drive], codec.encoder(names), counter,
+                                        codec.frame_id, codec.is_extended, codec.is_fd, codec.brs, bus, ref_index))
+
+    def _clamp(self, name: str, value: float, limit: float) -> float:
+        if -limit <= value <= limit:  # False for NaN
+            return value
+        self.clamped[name] += 1
+        return 0.0 if value != value else max(-limit, min(limit, value))
 
     def _message(self, name: str, values: dict, bus: str) -> tuple[str, can.Message]:
         codec = self._codecs.get(name)
@@ -58,28 +76,43 @@ class FrameBuilder:
             data = codec.encode(values)
         return bus, _message(codec.frame_id, data, codec.is_extended, codec.is_fd, codec.brs)
 
-    def setpoints(self, setpoints: dict[str, float], state_request: int) -> list[tuple[str, can.Message]]:
-        """SP_<drive> for each drive: force (N) for LA_*, torque (N*m) for DD_*."""
+    def setpoints(self, setpoints: dict[str, float], state_request: int,
+                  references: dict[str, float] | None = None) -> list[tuple[str, can.Message]]:
+        """SP_<drive> for each drive: force (N) for LA_*, torque (N*m) for DD_*; references:
+        stroke velocity references (m/s) of the LA_* drives (missing: 0, no direction).
+        A clamped reference is counted as "<drive>.StrokeVelocityRef"."""
         frames = []
+        references = references or {}
         for drive, value in setpoints.items():
-            limit = self._limits[drive]
-            if not -limit <= value <= limit:  # also catches NaN
-                self.clamped[drive] += 1
-                value = 0.0 if value != value else max(-limit, min(limit, value))
+            value = self._clamp(drive, value, self._limits[drive])
             codec, signal = self._setpoint_codecs[drive]
-            frames.append(self._message(codec.name, {signal: value, "StateRequest": state_request}, codec.buses[0]))
+            values = {signal: value, "StateRequest": state_request}
+            reference = REFERENCE_SIGNAL.get(drive)
+            if reference is not None:
+                values[reference] = self._clamp(f"{drive}.{reference}", references.get(drive, 0.0),
+                                                self._reference_limits[drive])
+            frames.append(self._message(codec.name, values, codec.buses[0]))
         return frames
 
-    def setpoint_frames(self, values, state_request: int) -> list[tuple[str, can.Message]]:
-        """setpoints() for every drive, values (floats) in SETPOINT_SIGNAL order: the same
-        frames, clamps and counters, without the mappings."""
+    def setpoint_frames(self, values, state_request: int, references=_NO_REFERENCES) -> list[tuple[str, can.Message]]:
+        """setpoints() for every drive, values (floats) in SETPOINT_SIGNAL order and references
+        in REFERENCE_DRIVES order: the same frames, clamps and counters, without the mappings."""
         frames = []
         append = frames.append
-        for (drive, limit, encode, counter, frame_id, extended, fd, brs, bus), value in zip(self._setpoint_plan, values):
+        clamp = self._clamp
+        for (drive, limit, encode, counter, frame_id, extended, fd, brs, bus, ref), value in zip(self._setpoint_plan,
+                                                                                                  values):
             if not -limit <= value <= limit:  # also catches NaN
-                self.clamped[drive] += 1
-                value = 0.0 if value != value else max(-limit, min(limit, value))
-            append((bus, _message(frame_id, encode(counter.next(), value, state_request), extended, fd, brs)))
+                value = clamp(drive, value, limit)
+            if ref is None:
+                data = encode(counter.next(), value, state_request)
+            else:
+                reference = references[ref]
+                ref_limit = self._reference_limits[drive]
+                if not -ref_limit <= reference <= ref_limit:
+                    reference = clamp(f"{drive}.{REFERENCE_SIGNAL[drive]}", reference, ref_limit)
+                data = encode(counter.next(), value, reference, state_request)
+            append((bus, _message(frame_id, data, extended, fd, brs)))
         return frames
 
     def drive_command(self, drive: str, command: int) -> tuple[str, can.Message]:

@@ -202,10 +202,21 @@ class LevelObserver:
     total magnitude L_hat w(qd), the quantity the paper's observer estimates
     (and the fit pipeline fits eq. (2) to). Adaptation stops below v_cutoff
     and while frozen (contact), like FrictionObserver.
+
+    directional=True keeps one level per direction of sliding, each adapted only
+    while the joint slides that way and read through ``level_toward``. Why: u is
+    net of the model's gravity and coupling only, so whatever else the joint
+    needs (the PID integrator's share of a model error, a cable, an asymmetric
+    seal) the observer reads as friction: +d sliding one way, -d the other. One
+    level then carries the last direction's offset into the next: on the light
+    task J4 slid forward at L + 11 N m and, reversed, was compensated with it
+    against L - 8 (19 N m of push, 2.4 mrad against its 4.7 kN m/rad loop,
+    2.0 mm at the payload). Per direction each slide starts from what that
+    direction last needed (0.46 mm).
     """
 
     def __init__(self, gains: ObserverGains, velocity_factor: float = 0.0, level0: float = 0.0,
-                 lower: float = 0.0):
+                 lower: float = 0.0, directional: bool = False):
         if gains.mu != 1.0:
             raise ValueError(f"LevelObserver implements mu = 1 only, got mu={gains.mu}")
         if not velocity_factor >= 0:
@@ -213,7 +224,8 @@ class LevelObserver:
         self.gains = gains
         self.a1 = float(velocity_factor)
         self.lower = float(lower)  # < 0 when the level is a correction to a prior model
-        self._level = float(level0)
+        self.directional = bool(directional)
+        self._levels = [float(level0), float(level0)]  # sliding negative, positive (one shared if not directional)
         self._last_time: float | None = None
         self._last_qd = 0.0
         self._last_u = 0.0
@@ -221,9 +233,17 @@ class LevelObserver:
         self._slide_sign = 0
         self.skipped_updates = 0
 
+    def _index(self, direction: float) -> int:
+        return 1 if self.directional and direction > 0.0 else 0
+
     @property
     def level(self) -> float:
-        return self._level
+        """The level toward the last velocity's direction (the only one if not directional)."""
+        return self._levels[self._index(self._last_qd)]
+
+    def level_toward(self, direction: float) -> float:
+        """The level of sliding in the direction of ``direction``'s sign."""
+        return self._levels[self._index(direction)]
 
     def factor(self, qd: float) -> float:
         return 1.0 + self.a1 * abs(qd)
@@ -231,10 +251,12 @@ class LevelObserver:
     @property
     def a_hat(self) -> float:
         """Estimated total friction magnitude at the last velocity [N*m]."""
-        return self._level * self.factor(self._last_qd)
+        return self.level * self.factor(self._last_qd)
 
     def set_level(self, level: float) -> None:
-        self._level = min(max(float(level), self.lower), self.gains.a_max)
+        """Set the level (both directions' if directional)."""
+        level = min(max(float(level), self.lower), self.gains.a_max)
+        self._levels = [level, level]
 
     def step(self, now: float, qd: float, u: float, inertia: float, adapt: bool = True) -> float:
         """Advance to ``now``; u: torque applied to the joint (excluding friction),
@@ -259,10 +281,12 @@ class LevelObserver:
                     self.skipped_updates += 1
                 else:
                     sign = (self._last_qd > 0.0) - (self._last_qd < 0.0)
-                    level = (self._level + dt * rate * (self._last_u * sign - w * self._level)
+                    i = self._index(sign)
+                    old = self._levels[i]
+                    level = (old + dt * rate * (self._last_u * sign - w * old)
                              - inertia * (g.phi(abs(qd)) - g.phi(prev_speed)))
-                    self._level = min(max(level, self.lower), g.a_max)
+                    self._levels[i] = min(max(level, self.lower), g.a_max)
         self._last_time = now
         self._last_qd = qd
         self._last_u = u
-        return self._level
+        return self.level

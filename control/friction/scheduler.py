@@ -102,6 +102,13 @@ class SchedulerConfig:
     static_speed: float = 0.015  # rad/s
     ref_moving_speed: float = 0.001  # rad/s
     breakaway_limit: float = 1.2
+    # b is the excess of the level at rest over the model; once the joint slides above the
+    # observer's cut-off the observer has the friction and b relaxes with this time constant.
+    # Kept, b learned from a momentary slowdown (light J4 at 11 mrad/s in a 20 mrad/s move)
+    # pushed the sliding joint on at exp(-(qd/static_speed)^2) ~ 12 % of 124 N m: 2.2 mm.
+    breakaway_decay_s: float = 0.05
+    # one observer level per direction of sliding (observer.LevelObserver, directional)
+    directional_levels: bool = True
 
     def __post_init__(self):
         if not 0 <= self.contact_off <= self.contact_on:
@@ -129,7 +136,8 @@ class FrictionScheduler:
         n = len(config.observer_gains)
         prior = config.prior or (None,) * n
         self.prior = prior
-        self.observers = [LevelObserver(g, p.a1 if p is not None else 0.0, 0.0, -np.inf if p is not None else 0.0)
+        self.observers = [LevelObserver(g, p.a1 if p is not None else 0.0, 0.0, -np.inf if p is not None else 0.0,
+                                        directional=config.directional_levels)
                           for g, p in zip(config.observer_gains, prior)]
         self.recorders = [
             FitRecorder(config.recorder_capacity, config.recorder_decimation, config.fit_options.transient_speed)
@@ -172,7 +180,7 @@ class FrictionScheduler:
             fp = fitted.params
             a1, a2, a3, a4, delta = fp.a1, fp.a2, fp.a3, fp.a4, 0.0
         else:
-            p, a1, delta = self.prior[i], obs.a1, obs.level
+            p, a1, delta = self.prior[i], obs.a1, obs.level_toward(sign)
             a2, a3, a4 = (0.0, 0.0, 0.0) if p is None else (p.a2, p.a3, p.a4)
         # b only in position mode (frozen there in contact, like the observer): learned from
         # free-space stiction, it is stale in insertion, where contact holds the joints
@@ -240,7 +248,7 @@ class FrictionScheduler:
             known = obs.factor(q_i) * self._prior_level(self.prior[i], tm) * ((q_i > 0.0) - (q_i < 0.0))
             obs.step(now, q_i, ta_l[i] - known, in_l[i], adapt)
             if breakaway:
-                self._breakaway(i, dt, q_i, qdes_l[i], vr_l[i], tm)
+                self._breakaway(i, dt, q_i, qdes_l[i], vr_l[i], tm, sign[i])
             other = None if other_l is None else other_l[i]
             if adapt:
                 self.recorders[i].record(now, self.estimate(i, q_i, tm), tm, q_i)
@@ -253,7 +261,8 @@ class FrictionScheduler:
         self._a_hat = np.array([self.estimate(i, qd_l[i], tm_l[i]) for i in range(self.n)])
         return np.array(out)
 
-    def _breakaway(self, i: int, dt: float, qd: float, qd_des: float, v_ref: float, tau_motor: float) -> None:
+    def _breakaway(self, i: int, dt: float, qd: float, qd_des: float, v_ref: float, tau_motor: float,
+                   sign: float = 1.0) -> None:
         """Learn the low-speed level from a stuck joint that should move; the observer
         cannot (no information below its cut-off). Stuck, the friction holds the whole
         applied torque, so a joint that stays stuck while its reference runs away shows
@@ -278,25 +287,34 @@ class FrictionScheduler:
         Not the sliding error v_ref - qd: stuck, that is qd_des + (Kp/Kd) e and
         raises b for a joint that is waiting ahead of its reference. Holds
         (qd_des ~ 0) are left alone: adapting there would hunt around q_des.
+        A stuck joint shows a deficit only once the compensation pushes the whole
+        modelled level its way (|s(v_ref)| = 1): inside the reference's linear zone the
+        push is partial on purpose, and a start from rest on a slow reference sits there
+        for its first ~0.1 s. Raised there, b reached 61 N m before the light J4 broke
+        away and then pushed it 0.34 mrad ahead (sign: this cycle's s(v_ref)).
         """
         c = self.config
         speed = abs(qd)
-        if abs(qd_des) <= c.ref_moving_speed or speed >= self.observers[i].gains.v_cutoff:
+        if speed >= self.observers[i].gains.v_cutoff:
+            if c.breakaway_decay_s > 0.0:
+                self.static[i] *= math.exp(-dt / c.breakaway_decay_s)
+            return
+        if abs(qd_des) <= c.ref_moving_speed:
             return
         direction = 1.0 if qd_des > 0.0 else -1.0
         lag = (v_ref - qd_des) * direction
         stuck = speed < c.stuck_speed
         if stuck:
-            if lag <= 0.0:
+            if lag <= 0.0 or abs(sign) < 1.0:
                 return
         elif lag < 0.0:
             pass  # sliding slowly ahead of its reference: over-estimate, lower b
-        elif lag > 0.0 and qd * direction < abs(qd_des):
+        elif lag > 0.0 and qd * direction < abs(qd_des) and abs(sign) >= 1.0:
             pass  # creeping behind a reference that runs away (see below): raise b
         else:
             return
         prior = self._prior_level(self.prior[i], tau_motor)
-        level = max(prior + self.observers[i].level, 0.0)
+        level = max(prior + self.observers[i].level_toward(qd_des), 0.0)
         bound = c.breakaway_limit * prior if prior > 0.0 else c.breakaway_limit * level
         b = self.static[i] + dt * c.breakaway_gain * level * lag
         self.static[i] = min(max(b, 0.0), bound)
@@ -304,7 +322,7 @@ class FrictionScheduler:
     def estimate(self, i: int, qd: float, tau_motor: float) -> float:
         """Observer estimate of joint i's friction magnitude (prior + correction)."""
         obs = self.observers[i]
-        return max(obs.factor(qd) * (self._prior_level(self.prior[i], tau_motor) + obs.level), 0.0)
+        return max(obs.factor(qd) * (self._prior_level(self.prior[i], tau_motor) + obs.level_toward(qd)), 0.0)
 
     def refit_due(self, now) -> bool:
         return self._last_refit is not None and now - self._last_refit >= self.config.refit_period

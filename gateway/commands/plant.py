@@ -24,6 +24,8 @@ def register(subparsers) -> None:
                    help="an operator performs this task; patrol: the payload's task waypoints there and back, "
                         "in position mode, for as long as the plant runs")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--no-screw-friction", action="store_true",
+                   help="the actuator drives without their screw friction feed-forward (the force loop alone)")
     p.add_argument("--realtime", action="store_true",
                    help="pace to the wall clock as a SYNC master (a late cycle slips the schedule) and count overruns")
     p.add_argument("--duration", type=float, default=None, metavar="S", help="stop after S simulated seconds")
@@ -60,7 +62,7 @@ def run(args) -> int:
     except ConfigError as e:
         raise SystemExit(f"heavylift plant: {e}")
     plant = Plant(args.payload, friction=args.friction, seed=args.seed)
-    host = PlantHost(protocol, plant)
+    host = PlantHost(protocol, plant, screw_friction=not args.no_screw_friction)
     operator = build_operator(args.task, args.payload, plant)
     if operator is not None:
         host.operator = operator

@@ -84,7 +84,10 @@ class Simulation:
         plant_friction, compensation = FRICTION_CASES[setup.friction]
         self.plant = Plant(setup.payload, friction=setup.plant_friction or plant_friction,
                            base_motion=base_motion, seed=setup.seed, noise=setup.noise)
-        self.host = PlantHost(self.protocol, self.plant, operator, rate_hz=setup.rate_hz)
+        # the actuator drives' friction feed-forward belongs to the compensation: off in the
+        # uncompensated case, as the controller's J4-J6 compensation is
+        self.host = PlantHost(self.protocol, self.plant, operator, rate_hz=setup.rate_hz,
+                              screw_friction=compensation == "compensated")
         self.network = Network(BUSES)
         self.plant_buses = {b: self.network.bus(b, node="plant", reaction_delay=PLANT_REACTION_S) for b in BUSES}
         gateway_buses = {b: self.network.bus(b, node="gateway", reaction_delay=GATEWAY_COMPUTE_S) for b in BUSES}

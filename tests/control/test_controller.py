@@ -97,7 +97,9 @@ def test_bad_measurements_are_named(heavy_path):
 
 
 def _levels(ctl):
-    return np.array([o.level for o in ctl.friction.scheduler.observers] + list(ctl.friction.scheduler.static))
+    """Every learned quantity: each observer's level in both directions, the breakaway corrections."""
+    sched = ctl.friction.scheduler
+    return np.array([o.level_toward(d) for o in sched.observers for d in (1.0, -1.0)] + list(sched.static))
 
 
 @pytest.mark.parametrize("mode", [Mode.HOLD, Mode.POSITION])

@@ -127,3 +127,34 @@ def test_level_observer_settle_time_waits_out_each_start_and_reversal():
     assert settled[-1] == pytest.approx(plain[-1], rel=0.05)
     with pytest.raises(ValueError):
         ObserverGains(k=1.0, settle_time=-1.0)
+
+
+def test_a_directional_level_observer_keeps_each_directions_level_across_reversals():
+    """A torque the model does not know (here a constant 20 N m pushing forward) reads as
+    friction L - d sliding forward and L + d sliding back. One level carries the last
+    direction's value into the next slide; per direction each starts from its own."""
+    from control.friction.observer import LevelObserver
+
+    level, push, inertia = 300.0, 20.0, 10.0
+    forward, back = level - push, level + push  # u needed to slide at constant speed
+
+    def run(directional):
+        obs = LevelObserver(ObserverGains(k=50.0, v_cutoff=0.02), directional=directional)
+        at_reversal = []
+        k = 0
+        for lap in range(4):
+            for v, u in ((0.05, forward), (-0.05, -back)):
+                at_reversal.append(obs.level_toward(v))  # what the new slide is compensated with
+                for _ in range(400):
+                    obs.step(k * DT, v, u, inertia)
+                    k += 1
+        return obs, at_reversal
+
+    obs, starts = run(True)
+    assert obs.level_toward(1.0) == pytest.approx(forward, rel=1e-3)
+    assert obs.level_toward(-1.0) == pytest.approx(back, rel=1e-3)
+    assert np.allclose(starts[2::2], forward, rtol=1e-3) and np.allclose(starts[3::2], back, rtol=1e-3)
+    single, starts = run(False)
+    # the single level starts every slide from the other direction's value: 2 d off
+    assert np.allclose(starts[2::2], back, rtol=1e-3) and np.allclose(starts[3::2], forward, rtol=1e-3)
+    assert single.level_toward(1.0) == single.level_toward(-1.0) == single.level

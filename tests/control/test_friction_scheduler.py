@@ -127,6 +127,20 @@ def test_a_joint_creeping_behind_its_reference_raises_the_breakaway_correction()
     assert _creep(qd=0.005, qd_des=0.05, lag=-0.02, b0=100.0) < 100.0
 
 
+def test_the_breakaway_correction_relaxes_once_the_joint_slides_where_the_observer_learns():
+    """b is the level at rest's excess over the model. Kept while sliding above the observer's
+    cut-off, a b learned from a momentary slowdown (the light J4 at 11 mrad/s in a 20 mrad/s
+    move) pushed it on at 12 % of its 124 N m for 0.8 s: 2.4 mrad, 2.2 mm at the payload."""
+    config = SchedulerConfig((GAINS,))
+    sliding = 2 * GAINS.v_cutoff
+    steps = int(config.breakaway_decay_s / DT)
+    # one decay time: b / e (the observer's cut-off is where it starts)
+    assert _creep(qd=sliding, qd_des=sliding, lag=0.0, steps=steps + 1, b0=100.0) == \
+        __import__("pytest").approx(100.0 / math.e, rel=0.02)
+    # below the cut-off (creeping, or stuck) it is kept for the breakaway it is there for
+    assert _creep(qd=0.0, qd_des=0.0, lag=0.0, steps=steps, b0=100.0) == 100.0
+
+
 def test_contact_in_position_mode_freezes_adaptation_and_nothing_else():
     """A contact read in position mode stops the learning; the compensation keeps the
     position-mode rules. Switching to insertion's sgn(qd) there fed a joint's own

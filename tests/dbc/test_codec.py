@@ -69,12 +69,24 @@ def test_round_trip_through_bytes(proto):
 
 
 def test_golden_setpoint_frame(proto):
-    # 1234.56 N -> raw 123456 = 0x0001E240; StateRequest OPERATE; counter 5
-    body = (123456).to_bytes(4, "little", signed=True) + bytes([1, 5])
+    # 1234.56 N -> raw 123456 = 0x0001E240; StateRequest OPERATE; -12.345 mm/s -> raw -12345
+    # (24 bits, two's complement); byte 8 padding; counter 5; CRC over the ID and bytes 0..9
+    body = (123456).to_bytes(4, "little", signed=True) + bytes([1]) + (-12345).to_bytes(3, "little", signed=True)
+    body += bytes([0, 5])
     crc = crc16_ccitt_false((0x111).to_bytes(2, "little") + body)
     expected = body + crc.to_bytes(2, "little")
-    assert expected.hex() == "40e20100010587f3"
-    assert proto.by_name("SP_LA_A").encode_e2e({"ForceSetpoint": 1234.56, "StateRequest": 1}, 5) == expected
+    assert expected.hex() == "40e2010001c7cfff0005ec35"
+    values = {"ForceSetpoint": 1234.56, "StateRequest": 1, "StrokeVelocityRef": -0.012345}
+    assert proto.by_name("SP_LA_A").encode_e2e(values, 5) == expected
+    assert proto.by_name("SP_LA_A").decode(expected)["StrokeVelocityRef"] == pytest.approx(-0.012345)
+
+
+def test_golden_torque_setpoint_frame(proto):
+    # the direct drives' setpoint has no motion reference: 8 bytes. -350.125 N m -> raw -350125
+    body = (-350125).to_bytes(4, "little", signed=True) + bytes([1, 7])
+    crc = crc16_ccitt_false((0x116).to_bytes(2, "little") + body)
+    expected = body + crc.to_bytes(2, "little")
+    assert proto.by_name("SP_DD_J6").encode_e2e({"TorqueSetpoint": -350.125, "StateRequest": 1}, 7) == expected
 
 
 def test_golden_feedback_frame_with_24_bit_velocity_and_fault_bits(proto):
@@ -111,15 +123,15 @@ def test_missing_and_unknown_signals_are_named(proto):
     with pytest.raises(EncodeError, match=r"SP_LA_B\.StateRequest: missing"):
         codec.encode_e2e({"ForceSetpoint": 1.0}, 0)
     with pytest.raises(EncodeError, match=r"unknown signal\(s\) \['Torque'\]"):
-        codec.encode_e2e({"ForceSetpoint": 1.0, "StateRequest": 0, "Torque": 2}, 0)
+        codec.encode_e2e({"ForceSetpoint": 1.0, "StateRequest": 0, "StrokeVelocityRef": 0.0, "Torque": 2}, 0)
 
 
 def test_decode_frame_never_raises_and_says_why(proto):
-    good = proto.by_name("SP_LA_A").encode_e2e({"ForceSetpoint": 10.0, "StateRequest": 1}, 1)
+    good = proto.by_name("SP_LA_A").encode_e2e({"ForceSetpoint": 10.0, "StateRequest": 1, "StrokeVelocityRef": 0.0}, 1)
     assert proto.decode_frame(0x111, good).ok
     assert proto.decode_frame(0x5FF, good).status is DecodeStatus.UNKNOWN_ID
     short = proto.decode_frame(0x111, good[:-1])
-    assert short.status is DecodeStatus.WRONG_LENGTH and "8 bytes, got 7" in short.error
+    assert short.status is DecodeStatus.WRONG_LENGTH and "12 bytes, got 11" in short.error
     corrupted = bytearray(good)
     corrupted[0] ^= 0x01
     assert proto.decode_frame(0x111, bytes(corrupted)).status is DecodeStatus.CRC_ERROR

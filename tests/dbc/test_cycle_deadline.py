@@ -17,14 +17,18 @@ def fd(length):  # the DBC's frames: CAN FD with bit-rate switching, 1 / 5 Mbit/
 def test_the_deadline_at_one_kilohertz_from_the_frames_on_the_drive_buses():
     buses = {b.bus: b for b in bus_deadlines(load_protocol(), 1000.0)}
     assert set(buses) == {"base", "end"}  # the tool bus carries no setpoints
+    # the actuators' 12-byte setpoints (force and stroke velocity reference) on base, the
+    # direct drives' 8-byte ones on end
+    setpoint_length = {"base": 12, "end": 8}
     for b in buses.values():
+        n = setpoint_length[b.bus]
         assert b.sync_s == pytest.approx(fd(4))
-        assert b.setpoints_s == pytest.approx(3 * fd(8))  # three 8-byte setpoints
+        assert b.setpoints_s == pytest.approx(3 * fd(n))
         assert b.blocking_s == pytest.approx(fd(16))  # a 16-byte feedback frame already on the wire
         assert b.interference_s == 0.0  # nothing periodic outranks SP_* but SYNC, sent once a cycle
         assert b.event_s == pytest.approx(fd(5))  # the emergency stop, ID 0
-        assert b.deadline_s == pytest.approx(1e-3 - fd(4) - fd(16) - 3 * fd(8) - fd(5))
-    assert compute_deadline_s(load_protocol(), 1000.0) == pytest.approx(658.4e-6, abs=0.1e-6)
+        assert b.deadline_s == pytest.approx(1e-3 - fd(4) - fd(16) - 3 * fd(n) - fd(5))
+    assert compute_deadline_s(load_protocol(), 1000.0) == pytest.approx(634.4e-6, abs=0.1e-6)  # base's
 
 
 def test_the_deadline_shrinks_with_the_period_and_vanishes_when_the_bus_time_fills_it():
@@ -57,13 +61,14 @@ def test_errors_name_the_problem():
 
 def test_the_table_shows_each_term():
     text = format_deadlines(bus_deadlines(load_protocol(), 1000.0))
-    assert "base  1000 - SYNC 48.6 - (blocking 72.6 + setpoints 169.8 + higher priority 0.0 + event 50.6) = 658.4 us" in text
+    assert "base  1000 - SYNC 48.6 - (blocking 72.6 + setpoints 193.8 + higher priority 0.0 + event 50.6) = 634.4 us" in text
+    assert "end   1000 - SYNC 48.6 - (blocking 72.6 + setpoints 169.8 + higher priority 0.0 + event 50.6) = 658.4 us" in text
 
 
 def test_busload_prints_the_deadline_and_fails_a_rate_that_leaves_no_time(capsys):
     from gateway.cli import main
 
     assert main(["busload"]) == 0
-    assert "= 658.4 us" in capsys.readouterr().out
+    assert "= 634.4 us" in capsys.readouterr().out
     assert main(["busload", "--rate", "3000"]) == 1
     assert "-8.3 us: NO TIME LEFT to compute" in capsys.readouterr().out

@@ -46,9 +46,13 @@ class Sender:
         self.counters[name] = (counter + 1) & 0xFF
         return codec.frame_id, codec.encode_e2e(values, counter)
 
-    def sp(self, value: float, request: StateRequest = StateRequest.OPERATE) -> tuple[int, bytes]:
-        signal = "ForceSetpoint" if self.node.startswith("LA") else "TorqueSetpoint"
-        return self._e2e(f"SP_{self.node}", {signal: value, "StateRequest": int(request)})
+    def sp(self, value: float, request: StateRequest = StateRequest.OPERATE, reference: float = 0.0) -> tuple[int, bytes]:
+        """reference: the actuators' stroke velocity reference (m/s); the direct drives have none."""
+        if self.node.startswith("LA"):
+            values = {"ForceSetpoint": value, "StrokeVelocityRef": reference}
+        else:
+            values = {"TorqueSetpoint": value}
+        return self._e2e(f"SP_{self.node}", {**values, "StateRequest": int(request)})
 
     def cmd(self, command: Command) -> tuple[int, bytes]:
         return self._e2e(f"DRIVE_CMD_{self.node}", {"Command": int(command)})

@@ -148,6 +148,14 @@ def test_setpoint_applied_at_sync_not_on_arrival():
     assert drive.setpoint == pytest.approx(80_000.0)
 
 
+def test_the_stroke_velocity_reference_is_applied_with_its_setpoint():
+    drive, tx, now = enabled_drive(setpoint=60_000.0)
+    feed(drive, now + 0.0002, tx.sp(80_000.0, reference=-0.0125))
+    assert drive.reference == 0.0 and drive.pending_reference == pytest.approx(-0.0125)
+    feed(drive, now + SYNC_PERIOD, tx.sync())
+    assert drive.setpoint == pytest.approx(80_000.0) and drive.reference == pytest.approx(-0.0125)
+
+
 def test_enable_keeps_brake_until_first_setpoint_then_releases_bumplessly():
     drive, tx = make_la(), Sender("LA_A")
     drive.control_step(0.0, LA_SENSORS)

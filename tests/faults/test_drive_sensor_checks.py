@@ -63,8 +63,9 @@ class _Gateway:
         return self._e2e(f"DRIVE_CMD_{self.node}", {"Command": int(Command.ENABLE)})
 
     def setpoint(self, value):
-        signal = "ForceSetpoint" if self.node.startswith("LA") else "TorqueSetpoint"
-        return self._e2e(f"SP_{self.node}", {signal: value, "StateRequest": int(StateRequest.OPERATE)})
+        values = {"ForceSetpoint": value, "StrokeVelocityRef": 0.0} if self.node.startswith("LA") else \
+            {"TorqueSetpoint": value}
+        return self._e2e(f"SP_{self.node}", {**values, "StateRequest": int(StateRequest.OPERATE)})
 
     def sync(self):
         self.cycle += 1

@@ -142,7 +142,7 @@ def test_the_report_has_every_field(soak):
                 "over_budget_fraction", "budget_us"):
         assert key in res["compute"] and key in res["benchmark"], key
     # the deadline the soak is judged on is the DBC's, the same in the daemon and in the benchmark
-    assert res["compute"]["deadline_us"] == res["benchmark"]["deadline_us"] == pytest.approx(658.4, abs=0.1)
+    assert res["compute"]["deadline_us"] == res["benchmark"]["deadline_us"] == pytest.approx(634.4, abs=0.1)
     for key in ("cycles", "overruns", "real_time_factor", "slip_s", "longest_cycle_ms", "laps"):
         assert key in res["plant"], key
     assert res["plant"]["task"] == "patrol" and res["plant"]["realtime"] is True  # `heavylift plant` itself

@@ -12,7 +12,7 @@ from gateway.capture.reader import CaptureReader, CorruptCaptureError, NotFinali
 from gateway.config import ConfigError, load_config, parse_config
 from virtual_bus.socketcan_frame import FrameFormatError, pack_can_frame
 
-SP = {"ForceSetpoint": 1.0, "StateRequest": 1, "Counter": 0, "CRC": 0}
+SP = {"ForceSetpoint": 1.0, "StateRequest": 1, "StrokeVelocityRef": 0.0, "Counter": 0, "CRC": 0}
 
 
 # -- dbc/codec.py: a TypeError leaked out of encode for non-numbers -------------------
@@ -48,7 +48,8 @@ def test_regression_encode_huge_int_message_does_not_fail_to_print():
 @pytest.mark.parametrize("counter", ["a", None, 1.5])
 def test_regression_encode_e2e_bad_counter_is_encode_error(counter):
     with pytest.raises(EncodeError) as err:
-        protocol().by_name("SP_LA_A").encode_e2e({"ForceSetpoint": 1.0, "StateRequest": 1}, counter)
+        protocol().by_name("SP_LA_A").encode_e2e({"ForceSetpoint": 1.0, "StateRequest": 1, "StrokeVelocityRef": 0.0},
+                                                 counter)
     assert err.value.signal_name == "Counter"
 
 

@@ -46,7 +46,7 @@ def test_bad_frames_are_counted_by_reason_and_dropped(proto):
 def test_a_node_sending_with_the_gateways_ids_is_detected_not_obeyed(proto):
     store = InputStore(proto)
     codec = proto.by_name("SP_LA_A")
-    assert store.accept("base", codec.frame_id, codec.encode_e2e({"ForceSetpoint": 5.0, "StateRequest": 1}, 0),
+    assert store.accept("base", codec.frame_id, codec.encode_e2e({"ForceSetpoint": 5.0, "StateRequest": 1, "StrokeVelocityRef": 0.0}, 0),
                         cycle=0, timestamp=0) is None
     assert store.collisions == {"SP_LA_A": 1} and store.get("SP_LA_A") is None
 
@@ -64,6 +64,21 @@ def test_setpoints_are_clamped_counted_and_carry_fresh_counters(proto):
     assert builder.clamped == {"LA_A": 1, "LA_B": 1}
     again = {m.arbitration_id: m for _, m in builder.setpoints({"LA_A": 1.0}, 1)}
     assert proto.by_name("SP_LA_A").counter_of(bytes(again[0x111].data)) == 1
+
+
+def test_actuator_setpoints_carry_their_stroke_velocity_reference_clamped_and_counted(proto):
+    builder = FrameBuilder(proto, force_limit_n=100_000.0, torque_limit_nm=20_000.0)
+    values = [1000.0, 2000.0, 3000.0, 10.0, 20.0, 30.0]
+    frames = builder.setpoint_frames(values, 1, [0.0125, -9.0, float("nan")])
+    by_id = {m.arbitration_id: bytes(m.data) for _, m in frames}
+    refs = [proto.decode_frame(fid, by_id[fid]).values["StrokeVelocityRef"] for fid in (0x111, 0x112, 0x113)]
+    assert refs == [pytest.approx(0.0125), pytest.approx(-8.388608), 0.0]  # the DBC's range; NaN: no direction
+    assert builder.clamped == {"LA_B.StrokeVelocityRef": 1, "LA_J3.StrokeVelocityRef": 1}
+    assert len(by_id[0x111]) == 12 and len(by_id[0x116]) == 8  # the direct drives' setpoints carry none
+    # the mapping form builds the same bytes (its own counters, both at 0 here)
+    twin = FrameBuilder(proto, force_limit_n=100_000.0, torque_limit_nm=20_000.0)
+    mapped = twin.setpoints({"LA_A": 1000.0}, 1, {"LA_A": 0.0125})
+    assert bytes(mapped[0][1].data) == by_id[0x111]
 
 
 def test_status_and_heartbeat_go_on_every_bus_with_own_counters(proto):

@@ -176,3 +176,49 @@ def test_lugre_bristles_are_damped_and_explicitly_stable():
     inertia = full[p._dd_dofs, p._dd_dofs]
     assert lug.sigma1 * p.timestep / inertia.min() < 1.0
     assert lug.sigma1 / (2.0 * np.sqrt(lug.sigma0 * inertia[0])) > 0.3
+
+
+def _j3_force_to(p, direction, tau0, fpt, rate=500.0, limit=3.0):
+    """Ramp J3's motor force from the hold at `rate` N/s in `direction` until the joint moves:
+    the extra force at breakaway (N). A drive's commissioning breakaway test, on the plant."""
+    dof = p.active_dof[2]
+    t = p.time
+    start = t
+    while t - start < limit:
+        tau = tau0.copy()
+        tau[2] = tau0[2] + direction * rate * (t - start) / fpt
+        p.step(t, tau)
+        t += p.timestep
+        if abs(p.data.qvel[dof]) > 1e-6:  # slow ramp, fine threshold: 0.5 % over the true level
+            return rate * (t - start)
+    raise AssertionError("J3 never broke away")
+
+
+def test_the_j3_actuators_breakaway_test_gives_the_ratio_its_drive_stores():
+    """The screw friction feed-forward breaks a stuck actuator away with its sliding level
+    times a stored breakaway ratio (drives/screw_friction.py). That ratio is what a
+    commissioning breakaway test measures: ramp the force from a hold until the stroke moves
+    (both ways, so gravity cancels), against the level the drive slides at (20 mm/s, where
+    eq. (1)'s shaping has settled)."""
+    import mujoco
+
+    from drives.linear_actuator import LinearActuatorConfig
+    from virtual_bus.plant.friction import default_eq1
+    from virtual_bus.plant.names import model_path
+
+    p = Plant("light", friction="paper", noise=False)
+    tau0, fpt = p.hold_torques(), p.force_per_torque[2]
+    for _ in range(200):  # settle onto the hold
+        p.step(p.time, tau0)
+    up = _j3_force_to(p, +1.0, tau0, fpt)
+    p2 = Plant("light", friction="paper", noise=False)
+    for _ in range(200):
+        p2.step(p2.time, tau0)
+    down = _j3_force_to(p2, -1.0, tau0, fpt)
+    rest_level = 0.5 * (up + down)  # the hold's own error cancels between the two directions
+    eq1 = default_eq1()["la_j3"]
+    load = abs(p.hold_forces()[2])
+    sliding_level = eq1.coulomb(0.02, load)
+    model = mujoco.MjModel.from_xml_path(str(model_path("light")))
+    stored = LinearActuatorConfig.from_mujoco(model, "LA_J3", screw_friction=True).screw_friction
+    assert rest_level / sliding_level == pytest.approx(stored.breakaway_ratio, rel=0.03)

@@ -48,7 +48,10 @@ class IdleOperator:
 
 
 class PlantHost:
-    def __init__(self, protocol: Protocol, plant: Plant, operator=None, *, rate_hz: float = 1000.0):
+    def __init__(self, protocol: Protocol, plant: Plant, operator=None, *, rate_hz: float = 1000.0,
+                 screw_friction: bool = False):
+        """screw_friction: the actuator drives feed their screws' friction forward
+        (drives/screw_friction.py), from the values the model stores for them."""
         self.protocol = protocol
         self.plant = plant
         self.operator = operator if operator is not None else IdleOperator()
@@ -60,7 +63,7 @@ class PlantHost:
         stuck = STUCK_LOAD_CELL_SAMPLES if sensing.noise and sensing.load_cell_noise > 0 else None
 
         def actuator(name):
-            config = LinearActuatorConfig.from_mujoco(m, name)
+            config = LinearActuatorConfig.from_mujoco(m, name, screw_friction=screw_friction)
             return LinearActuatorDrive(name, protocol, dataclasses.replace(config, stuck_load_cell_samples=stuck))
 
         self.drives = {

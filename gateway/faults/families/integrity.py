@@ -27,7 +27,8 @@ def integrity_faults(short: bool, payload: str = "light") -> list[Fault]:
     # window after clearing is 1.0 + 0.5 s + enabling + settling, not the default 1.6 s.
     collision_recovery_s = 2.2
     out = []
-    inject, clear = rogue("base", "SP_LA_J3", values={"ForceSetpoint": 3000.0, "StateRequest": 1})
+    inject, clear = rogue("base", "SP_LA_J3", values={"ForceSetpoint": 3000.0, "StateRequest": 1,
+                                                                  "StrokeVelocityRef": 0.0})
     out.append(Fault("id-collision", "integrity", inject, clear=clear, duration_s=0.2, recovery_s=collision_recovery_s,
                      description="a second node on the base bus sends SP_LA_J3 (3 kN) with its own valid counter",
                      rule=Rule(NEXT_CYCLE_S, (COLLISION,), reaction="detected, not obeyed")))

@@ -17,18 +17,34 @@
     <numeric name="la_a_screw_inertia" data="0.01"/>
     <numeric name="la_a_max_force" data="150000"/>
     <numeric name="la_a_reflected_mass" data="10856.6"/>
+    <!-- what each actuator drive has stored for its screw friction feed-forward
+         (drives/screw_friction.py): c0 [N], c1 [N/N], cv [N s/m] as the drive itself learned
+         them from zero in 60 s of the light Patrol (gateway.sim.runner, seed 1); the breakaway
+         ratio from the commissioning breakaway test (tests/plant/test_friction.py) -->
+    <numeric name="la_a_screw_coulomb" data="1508"/>
+    <numeric name="la_a_screw_load_slope" data="0.0045"/>
+    <numeric name="la_a_screw_viscous" data="13803"/>
+    <numeric name="la_a_screw_breakaway_ratio" data="1.43"/>
     <numeric name="la_b_lead" data="0.02"/>
     <numeric name="la_b_gear_ratio" data="5"/>
     <numeric name="la_b_rotor_inertia" data="0.004"/>
     <numeric name="la_b_screw_inertia" data="0.01"/>
     <numeric name="la_b_max_force" data="150000"/>
     <numeric name="la_b_reflected_mass" data="10856.6"/>
+    <numeric name="la_b_screw_coulomb" data="1661"/>
+    <numeric name="la_b_screw_load_slope" data="0.0013"/>
+    <numeric name="la_b_screw_viscous" data="5099"/>
+    <numeric name="la_b_screw_breakaway_ratio" data="1.43"/>
     <numeric name="la_j3_lead" data="0.01"/>
     <numeric name="la_j3_gear_ratio" data="3"/>
     <numeric name="la_j3_rotor_inertia" data="0.001"/>
     <numeric name="la_j3_screw_inertia" data="0.002"/>
     <numeric name="la_j3_max_force" data="40000"/>
     <numeric name="la_j3_reflected_mass" data="4342.63"/>
+    <numeric name="la_j3_screw_coulomb" data="476"/>
+    <numeric name="la_j3_screw_load_slope" data="0.0001"/>
+    <numeric name="la_j3_screw_viscous" data="4245"/>
+    <numeric name="la_j3_screw_breakaway_ratio" data="1.43"/>
     <numeric name="j4_max_torque" data="30000"/>
     <numeric name="j4_rotor_inertia" data="5"/>
     <numeric name="j5_max_torque" data="8000"/>
