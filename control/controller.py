@@ -222,18 +222,13 @@ HEAVY_J4_PRIOR = DirectDriveFrictionParams(a1=10.43, a2=794.3, a3=0.194, a4=-6.8
 def default_friction_prior(payload: str | None = None) -> tuple[DirectDriveFrictionParams, ...]:
     """Nominal eq. (2) models of J4-J6, the compensation's model-based term at start-up.
 
-    J5 and J6 carry the same 8 kN m motor as the paper's joint 6: its identified row
-    (a previous run's fit), from this repository's commissioning identification: the
-    paper's pipeline on `heavylift experiment fit`'s J6 identification motion (seed 0:
-    a1 +0.7 %, a2 -0.2 %, a3 -0.0 % of the plant's). It was the paper's own Table I row
-    (a1 10.19, a2 352.29, a3 0.182, a4 -1.3e-6), whose a1 alone is 0.1 % of the level
-    at 5 mrad/s; with the observer's other errors removed, that was what was left
-    between the light task and frictionless: 1.52 against 1.37 mm (1.44 with this row).
-    J4, the larger end-pitch motor: the same row with the level scaled x 2.5 (a4 / 2.5
-    keeps the load curve's shape over its torque range), except with the heavy payload
-    (HEAVY_J4_PRIOR, its own fit at that load). The observer refines the level online
-    and the refits replace the whole model in insertion mode."""
-    j6 = DirectDriveFrictionParams(a1=10.07, a2=349.4, a3=0.187, a4=-1.98e-6)
+    J5 and J6 carry the same 8 kN m motor as the paper's joint 6: its *identified*
+    Table I row (a previous run's fit). J4, the larger end-pitch motor: the same row
+    with the level scaled x 2.5 (a4 / 2.5 keeps the load curve's shape over its
+    torque range), except with the heavy payload (HEAVY_J4_PRIOR, its own fit at
+    that load). The observer refines the level online and the refits
+    replace the whole model in insertion mode."""
+    j6 = DirectDriveFrictionParams(a1=10.19, a2=352.29, a3=0.182, a4=-1.3e-6)
     j4 = DirectDriveFrictionParams(a1=j6.a1, a2=2.5 * j6.a2, a3=j6.a3, a4=j6.a4 / 2.5)
     if payload == "heavy":
         j4 = HEAVY_J4_PRIOR

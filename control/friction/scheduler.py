@@ -17,8 +17,8 @@ velocity back as +-L; J4 chattered at 12 Hz, the F/T sensor read the vibration a
 contact, and the contact kept it going (a patrol 16 % of the time in contact, 39 mm).
 
 Prior model (the paper's architecture has a model-based term): ``prior`` holds a
-nominal eq. (2) model per joint (for J5/J6 an *identified* row, i.e. the last fit:
-control.controller.default_friction_prior; J4 the same motor family scaled to its torque rating, or with
+nominal eq. (2) model per joint (for J5/J6 the paper's *identified* Table I row,
+i.e. the last fit; J4 the same motor family scaled to its torque rating, or with
 the heavy payload its own fit at that load: control.controller.HEAVY_J4_PRIOR). The
 compensation magnitude is then
 
