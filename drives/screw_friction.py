@@ -87,7 +87,7 @@ class ScrewFriction:
         self.c0 = config.coulomb_n  # N
         self.c1 = config.load_slope  # N per N of load-cell force
         self.cv = config.viscous_ns_per_m  # N s/m
-        # where the sliding data sit (running means of |F_lc| and |v|): see step
+        # where the sliding data sit (running means of |F_lc| and |v|): see _learn
         self._load_centre: float | None = None
         self._speed_centre: float | None = None
 
@@ -118,7 +118,7 @@ class ScrewFriction:
         self.cv = max(self.cv + gain * (speed - vc) / (c.speed_scale * c.speed_scale), 0.0)
         self.c0 = min(max(mean_level - self.c1 * fc - self.cv * vc, 0.0), c.max_level)
 
-    def step(self, dt: float, velocity: float, velocity_ref: float | None, load_cell_force: float,
+    def step(self, dt: float, velocity: float, velocity_ref: float, load_cell_force: float,
              integral_force: float, learning: bool = True) -> float:
         c = self.config
         speed = abs(velocity)
@@ -127,9 +127,6 @@ class ScrewFriction:
         level = self.level(load_cell_force)
         sliding = 1.0 if velocity > 0 else (-1.0 if velocity < 0 else 0.0)
         at_rest = math.exp(-speed / c.rest_speed)
-        if velocity_ref is None:
-            direction = sliding
-        else:
-            intended = max(-1.0, min(1.0, velocity_ref / c.reference_speed))
-            direction = at_rest * c.breakaway_ratio * intended + (1.0 - at_rest) * sliding
+        intended = max(-1.0, min(1.0, velocity_ref / c.reference_speed))
+        direction = at_rest * c.breakaway_ratio * intended + (1.0 - at_rest) * sliding
         return level * direction + self.cv * velocity

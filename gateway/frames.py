@@ -37,7 +37,7 @@ class FrameBuilder:
         self._reference_limits = {}
         for drive, signal in REFERENCE_SIGNAL.items():
             spec = protocol.by_name(f"SP_{drive}").signal(signal)
-            self._reference_limits[drive] = min(spec.maximum, -spec.minimum)
+            self._reference_limits[drive] = (f"{drive}.{signal}", min(spec.maximum, -spec.minimum))
         self.clamped: Counter[str] = Counter()
         self._heartbeat_counter = 0
         # per-drive (codec, signal, bus) of SP_<drive>: no name lookups in the 1 kHz path
@@ -52,9 +52,10 @@ class FrameBuilder:
             counter = self._counters.setdefault((codec.name, bus), AliveCounter())
             reference = REFERENCE_SIGNAL.get(drive)
             names = (signal, "StateRequest") if reference is None else (signal, reference, "StateRequest")
-            ref_index = None if reference is None else REFERENCE_DRIVES.index(drive)
+            # (index into the references, clamp-counter name, limit), or None
+            ref = None if reference is None else (REFERENCE_DRIVES.index(drive), *self._reference_limits[drive])
             self._setpoint_plan.append((drive, self._limits[drive], codec.encoder(names), counter,
-                                        codec.frame_id, codec.is_extended, codec.is_fd, codec.brs, bus, ref_index))
+                                        codec.frame_id, codec.is_extended, codec.is_fd, codec.brs, bus, ref))
 
     def _clamp(self, name: str, value: float, limit: float) -> float:
         if -limit <= value <= limit:  # False for NaN
@@ -89,8 +90,8 @@ class FrameBuilder:
             values = {signal: value, "StateRequest": state_request}
             reference = REFERENCE_SIGNAL.get(drive)
             if reference is not None:
-                values[reference] = self._clamp(f"{drive}.{reference}", references.get(drive, 0.0),
-                                                self._reference_limits[drive])
+                name, limit = self._reference_limits[drive]
+                values[reference] = self._clamp(name, references.get(drive, 0.0), limit)
             frames.append(self._message(codec.name, values, codec.buses[0]))
         return frames
 
@@ -107,10 +108,10 @@ class FrameBuilder:
             if ref is None:
                 data = encode(counter.next(), value, state_request)
             else:
-                reference = references[ref]
-                ref_limit = self._reference_limits[drive]
+                index, name, ref_limit = ref
+                reference = references[index]
                 if not -ref_limit <= reference <= ref_limit:
-                    reference = clamp(f"{drive}.{REFERENCE_SIGNAL[drive]}", reference, ref_limit)
+                    reference = clamp(name, reference, ref_limit)
                 data = encode(counter.next(), value, reference, state_request)
             append((bus, _message(frame_id, data, extended, fd, brs)))
         return frames

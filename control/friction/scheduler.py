@@ -262,7 +262,7 @@ class FrictionScheduler:
         return np.array(out)
 
     def _breakaway(self, i: int, dt: float, qd: float, qd_des: float, v_ref: float, tau_motor: float,
-                   sign: float = 1.0) -> None:
+                   sign: float) -> None:
         """Learn the low-speed level from a stuck joint that should move; the observer
         cannot (no information below its cut-off). Stuck, the friction holds the whole
         applied torque, so a joint that stays stuck while its reference runs away shows
