@@ -22,12 +22,16 @@ import numpy as np
 class AdmittanceParams:
     """mass [kg, kg*m^2] and damping [N*s/m, N*m*s/rad] per twist axis (6),
     force/torque deadband [N, N*m] on the input wrench (sensor offset, hand tremor),
+    contact_force/torque_deadband [N, N*m] on the contact estimate alone, before it
+    joins the handle's wrench (its error floor, see Admittance.step),
     max_linear_speed [m/s], max_angular_speed [rad/s] (norm limits on the output)."""
 
     mass: np.ndarray
     damping: np.ndarray
     force_deadband: float = 5.0
     torque_deadband: float = 1.0
+    contact_force_deadband: float = 0.0
+    contact_torque_deadband: float = 0.0
     max_linear_speed: float = 0.05
     max_angular_speed: float = 0.1
 
@@ -37,7 +41,8 @@ class AdmittanceParams:
             if np.any(value <= 0) or not np.all(np.isfinite(value)):
                 raise ValueError(f"admittance {name} must be 6 finite values > 0, got {value}")
             object.__setattr__(self, name, value)
-        for name in ("force_deadband", "torque_deadband", "max_linear_speed", "max_angular_speed"):
+        for name in ("force_deadband", "torque_deadband", "contact_force_deadband", "contact_torque_deadband",
+                     "max_linear_speed", "max_angular_speed"):
             if getattr(self, name) < 0:
                 raise ValueError(f"admittance {name} must be >= 0, got {getattr(self, name)}")
 
@@ -80,13 +85,29 @@ class Admittance:
         """Bumpless entry: start from the payload's current commanded twist (or rest)."""
         self._twist = np.zeros(6) if twist is None else np.asarray(twist, dtype=float).copy()
 
-    def step(self, dt: float, wrench) -> np.ndarray:
+    def step(self, dt: float, wrench, contact=None) -> np.ndarray:
+        """Twist for the operator's wrench plus the estimated contact wrench.
+
+        The contact estimate (F/T minus the payload's modelled weight and inertia) has an
+        error floor the handle's own sensor does not: the deck's motion and the model's
+        orientation error at the F/T sensor. On the light payload in free space it reads
+        a few N of lateral bias and 6-17 N of scatter; with the operator pushing along the
+        slot, the shared norm deadband passes nearly all of that bias, and 3.8 N against the
+        operator's 2 N/mm correction drifted the payload 1.3 mm sideways, into the mouth's
+        face of the 2 mm slot. Hence its own deadband, above that bias and below the
+        contacts that guide the payload into the mouth (control.controller.CONTACT_DEADBAND)."""
         if not dt > 0:
             raise ValueError(f"admittance dt must be > 0 s, got {dt}")
         w = np.asarray(wrench, dtype=float)
         if w.shape != (6,):
             raise ValueError(f"wrench must have shape (6,) [force, torque], got {w.shape}")
         p = self.params
+        if contact is not None:
+            c = np.asarray(contact, dtype=float)
+            if c.shape != (6,):
+                raise ValueError(f"contact wrench must have shape (6,) [force, torque], got {c.shape}")
+            w = w + np.concatenate([_deadband(c[:3], p.contact_force_deadband),
+                                    _deadband(c[3:], p.contact_torque_deadband)])
         w = np.concatenate([_deadband(w[:3], p.force_deadband), _deadband(w[3:], p.torque_deadband)])
         v = (p.mass * self._twist + dt * w) / (p.mass + dt * p.damping)
         v[:3] = _limit_norm(v[:3], p.max_linear_speed)

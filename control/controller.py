@@ -258,6 +258,20 @@ ADMITTANCE_POLE_FRACTION = 0.3
 ADMITTANCE_ROTATION_MASS_RATIO = 4.0
 
 
+# N, N m: the deadband of the contact estimate alone (control.admittance.Admittance.step).
+# Light: in free space on the way to the mouth the estimate reads a lateral bias of 2-4 N
+# (the 135 kg payload's weight and inertia against the model) in a scatter up to 37 N
+# (p99). 10 N takes the bias out: the light insertion ends 0.72 and 0.55 mm off axis on
+# seeds 0 and 2 (the code before it: not inserted on seed 2, 227 mm). Not more: the
+# contacts at the mouth guide the payload in, and at 20 N (or 30 N with 8 N m on the
+# torques) the frictionless light insertion stopped at the mouth, 1.4-7 mm off axis,
+# where at 10 N it inserts 0.15 mm off.
+# Heavy: none. Its scatter while inserting is +-100 N (1350 kg of its own inertia), and
+# its 10 mm slot takes the drift (0.08 and 0.49 mm lateral on seeds 0 and 2 without one).
+# "none" shares light's schedule.
+CONTACT_DEADBAND = {"heavy": (0.0, 0.0), "light": (10.0, 0.0), "none": (10.0, 0.0)}
+
+
 def default_admittance(payload: str) -> AdmittanceParams:
     """Insertion admittance per payload. The damping sets the speed an operator's
     push gives (v = F / D): ~200 N on the heavy handle and ~60 N on the light one
@@ -269,7 +283,9 @@ def default_admittance(payload: str) -> AdmittanceParams:
     pole = ADMITTANCE_POLE_FRACTION * 2.0 * np.pi * PAYLOAD_BANDWIDTH_HZ[payload]
     ratio = ADMITTANCE_ROTATION_MASS_RATIO
     return AdmittanceParams(mass=[linear / pole] * 3 + [ratio * angular / pole] * 3,
-                            damping=[linear] * 3 + [angular] * 3)
+                            damping=[linear] * 3 + [angular] * 3,
+                            contact_force_deadband=CONTACT_DEADBAND[payload][0],
+                            contact_torque_deadband=CONTACT_DEADBAND[payload][1])
 
 
 @dataclass(frozen=True)
@@ -462,7 +478,7 @@ class Controller:
                 q_des = self.rate.step_twist(dt, meas.joystick)
         else:  # INSERTION
             handle = self._handle_at_payload(meas.handle_wrench, poses)
-            q_des = self.rate.step_twist(dt, self.admittance.step(dt, handle + contact))
+            q_des = self.rate.step_twist(dt, self.admittance.step(dt, handle, contact))
         qd_des = self.rate.qd_des
 
         tau_pid = self.pid.step(dt, q_des, q, qd, qd_des, self._saturated)

@@ -23,10 +23,11 @@ toward zero. This is the drive's own version of the paper's idea for J4-J6 (lear
 the friction, compensate it), with the load cell as the measurement.
 
 Learning only while sliding (|v| > learn_speed) and while the force loop's output
-is not held by a limit (the drive says which). The integrator also carries the
-reflected mass's share of an acceleration; over a move's speed-up and slow-down
-that averages out. The breakaway ratio is not learned: a stuck screw says only that
-the push was too small, never by how much it was too large, so it is a
+is not held by a limit (the drive says which), each step bounded (residual_limit_n,
+regressor_limit). The integrator also carries the reflected mass's share of an
+acceleration; over a move's speed-up and slow-down that averages out, over an
+impact it does not. The breakaway ratio is not learned: a stuck screw says only
+that the push was too small, never by how much it was too large, so it is a
 commissioning value (the breakaway test, tests/plant/test_friction.py).
 """
 from __future__ import annotations
@@ -47,6 +48,8 @@ class ScrewFrictionConfig:
     force_scale: |F_lc| normalisation of the load-dependent regressor;
     speed_scale: v normalisation of the viscous regressor;
     max_level: bound on c0 + c1 |F_lc| (a fraction of max force is plausible);
+    residual_limit_n: the most of the integrator one learning step believes (see _learn);
+    regressor_limit: bound on the centred regressors, in units of their scales;
     breakaway_ratio: the level at rest over the sliding level (commissioning value,
     >= 1; 1 = no stiction beyond sliding); coulomb_n, load_slope, viscous_ns_per_m:
     the starting values of (c0, c1, cv), what the drive has stored from its last run
@@ -59,6 +62,8 @@ class ScrewFrictionConfig:
     force_scale: float = 50_000.0
     speed_scale: float = 0.02
     max_level: float = 20_000.0
+    residual_limit_n: float = 300.0
+    regressor_limit: float = 3.0
     breakaway_ratio: float = 1.0
     centring_time_s: float = 10.0
     coulomb_n: float = 0.0
@@ -67,7 +72,7 @@ class ScrewFrictionConfig:
 
     def __post_init__(self):
         for name in ("adaptation_time_s", "learn_speed", "rest_speed", "reference_speed", "force_scale",
-                     "speed_scale", "max_level", "centring_time_s"):
+                     "speed_scale", "max_level", "centring_time_s", "residual_limit_n", "regressor_limit"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise ValueError(f"ScrewFrictionConfig.{name} must be finite and > 0, got {value}")
@@ -102,7 +107,14 @@ class ScrewFriction:
         level where the data sit (F_c, v_c: running means). Raw regressors s, s|F|, v
         are nearly parallel (|F| on an actuator varies by tens of % around its mean), and
         gradient steps along them split the level between c0 and c1 wrongly for hundreds
-        of seconds; centred, the three directions are nearly orthogonal."""
+        of seconds; centred, the three directions are nearly orthogonal.
+
+        Bounded: the residual to residual_limit_n, each centred regressor to
+        regressor_limit of its scale. A friction error is tens to hundreds of N and moves
+        slowly; an impact fills the integrator with kN for tens of ms at several times the
+        usual speed. Unbounded, a slot-wall contact in the light insertion (integrator
+        -3.4 kN in 15 ms, stroke at 0.1-0.3 m/s) took J3's cv from 3.9e3 to 7.3e4 N s/m in
+        0.75 s, and that feed-forward then drove the stroke it was learning from."""
         c = self.config
         alpha = min(dt / c.centring_time_s, 1.0)
         if self._load_centre is None:
@@ -112,10 +124,14 @@ class ScrewFriction:
             self._speed_centre += alpha * (speed - self._speed_centre)
         fc, vc = self._load_centre, self._speed_centre
         s = 1.0 if velocity > 0 else -1.0
+        residual = min(max(residual, -c.residual_limit_n), c.residual_limit_n)
         gain = dt / c.adaptation_time_s * residual * s
         mean_level = self.c0 + self.c1 * fc + self.cv * vc + gain
-        self.c1 = max(self.c1 + gain * (load - fc) / (c.force_scale * c.force_scale), 0.0)
-        self.cv = max(self.cv + gain * (speed - vc) / (c.speed_scale * c.speed_scale), 0.0)
+        bound = c.regressor_limit
+        load_x = min(max((load - fc) / c.force_scale, -bound), bound)
+        speed_x = min(max((speed - vc) / c.speed_scale, -bound), bound)
+        self.c1 = max(self.c1 + gain * load_x / c.force_scale, 0.0)
+        self.cv = max(self.cv + gain * speed_x / c.speed_scale, 0.0)
         self.c0 = min(max(mean_level - self.c1 * fc - self.cv * vc, 0.0), c.max_level)
 
     def step(self, dt: float, velocity: float, velocity_ref: float, load_cell_force: float,

@@ -40,6 +40,30 @@ def test_speed_limit_and_deadband():
     assert np.linalg.norm(v[:3]) == pytest.approx(0.05)
 
 
+def test_the_contact_estimate_has_its_own_deadband_so_its_bias_does_not_steer_the_push():
+    """An operator pushes along the slot (60 N, x); the contact estimate carries a free-space
+    bias sideways (4 N, y) and a small moment. Summed before one norm deadband, the bias
+    passes whole and drifts the payload sideways at F / D; deadbanded on its own it does
+    not. A wall's reaction, far above that floor, still acts less only the deadband."""
+    params = AdmittanceParams(mass=[100.0] * 6, damping=[1500.0] * 6, contact_force_deadband=10.0,
+                              contact_torque_deadband=1.0, max_linear_speed=1.0, max_angular_speed=1.0)
+    push, bias = np.array([60.0, 0, 0, 0, 0, 0]), np.array([0.0, 4.0, 0, 0, 0, 0.5])
+    shared, separate = Admittance(params), Admittance(params)
+    for _ in range(3000):
+        v_shared = shared.step(1e-3, push + bias)
+        v_separate = separate.step(1e-3, push, bias)
+    kept = 1.0 - 5.0 / np.hypot(60.0, 4.0)  # the shared norm deadband shrinks the sum by 5 N
+    assert v_shared[1] == pytest.approx(kept * 4.0 / 1500.0, rel=1e-3)  # 2.4 mm/s sideways
+    assert v_separate[1] == 0.0 and v_separate[5] == 0.0
+    assert v_separate[0] == pytest.approx((60.0 - params.force_deadband) / 1500.0, rel=1e-3)
+    wall = Admittance(params)
+    for _ in range(3000):
+        v_wall = wall.step(1e-3, push, [-500.0, 0, 0, 0, 0, 0])
+    assert v_wall[0] == pytest.approx((60.0 - (500.0 - 10.0) + 5.0) / 1500.0, rel=1e-3)
+    with pytest.raises(ValueError, match=r"contact wrench must have shape \(6,\)"):
+        wall.step(1e-3, push, [1.0, 2.0, 3.0])
+
+
 def test_contact_wrench_removes_payload_weight():
     m, g = 135.0, np.array([0.0, 0.3, -9.8])  # tilted deck
     com, ft = np.array([1.0, 0.0, 1.5]), np.array([0.8, 0.0, 1.5])

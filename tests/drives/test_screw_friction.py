@@ -67,6 +67,30 @@ def test_it_learns_only_while_sliding_and_when_allowed():
     assert f.level(50_000.0) + 0.02 * f.cv > before[0] + 0.01 * 50_000.0 + 0.02 * before[2]
 
 
+def test_an_impact_moves_the_learned_friction_only_at_the_bounded_rate():
+    """A slot-wall impact on the light insertion's J3: the stroke rebounds at 0.1-0.3 m/s
+    and the force loop's integrator holds -3.4 kN of the reflected mass's deceleration for
+    tens of ms. That is not friction. Each learning step believes at most residual_limit_n
+    of it, with the centred regressors bounded to regressor_limit of their scales, so 50 ms
+    of it moves cv by at most that rate; unbounded it tripled cv."""
+    def impact(config):
+        f = ScrewFriction(config)
+        for _ in range(20_000):  # steady sliding at 30 mm/s, no residual: the centres settle there
+            f.step(DT, 0.03, 0.03, 60.0, 0.0)
+        before = (f.c0, f.cv)
+        for _ in range(50):
+            f.step(DT, -0.25, 0.03, 60.0, 3400.0)
+        return before, (f.c0, f.cv)
+
+    c = stored(coulomb_n=550.0, load_slope=1e-4, viscous_ns_per_m=4300.0)
+    (c0, cv), (c0_after, cv_after) = impact(c)
+    rate = c.residual_limit_n / c.adaptation_time_s * c.regressor_limit / c.speed_scale  # N s/m per s
+    assert 0.0 < abs(cv_after - cv) <= 1.0001 * 50 * DT * rate  # 1.1e3 on 4.3e3
+    assert abs(c0_after - c0) < 0.1 * c0
+    (_, cv), (_, cv_unbounded) = impact(dataclasses.replace(c, residual_limit_n=1e12, regressor_limit=1e12))
+    assert abs(cv_unbounded - cv) > 3 * abs(cv_after - cv)
+
+
 def test_bad_settings_name_the_field():
     with pytest.raises(ValueError, match="breakaway_ratio must be >= 1, got 0.9"):
         ScrewFrictionConfig(breakaway_ratio=0.9)
@@ -74,6 +98,8 @@ def test_bad_settings_name_the_field():
         ScrewFrictionConfig(adaptation_time_s=0.0)
     with pytest.raises(ValueError, match="coulomb_n must be finite and >= 0, got -1"):
         ScrewFrictionConfig(coulomb_n=-1.0)
+    with pytest.raises(ValueError, match="residual_limit_n must be finite and > 0, got inf"):
+        ScrewFrictionConfig(residual_limit_n=math.inf)
 
 
 def test_the_drive_adds_the_feed_forward_to_its_force_loop_at_the_nut():
