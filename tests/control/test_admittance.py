@@ -42,8 +42,8 @@ def test_speed_limit_and_deadband():
 
 def test_the_contact_estimate_has_its_own_deadband_so_its_bias_does_not_steer_the_push():
     """An operator pushes along the slot (60 N, x); the contact estimate carries a free-space
-    bias sideways (4 N, y) and a small moment. Summed before one norm deadband, the bias
-    passes whole and drifts the payload sideways at F / D; deadbanded on its own it does
+    bias sideways (4 N, y) and a small moment. Summed before one norm deadband, 92 % of
+    the bias passes and drifts the payload sideways at F / D; deadbanded on its own it does
     not. A wall's reaction, far above that floor, still acts less only the deadband."""
     params = AdmittanceParams(mass=[100.0] * 6, damping=[1500.0] * 6, contact_force_deadband=10.0,
                               contact_torque_deadband=1.0, max_linear_speed=1.0, max_angular_speed=1.0)

@@ -72,7 +72,7 @@ def test_an_impact_moves_the_learned_friction_only_at_the_bounded_rate():
     and the force loop's integrator holds -3.4 kN of the reflected mass's deceleration for
     tens of ms. That is not friction. Each learning step believes at most residual_limit_n
     of it, with the centred regressors bounded to regressor_limit of their scales, so 50 ms
-    of it moves cv by at most that rate; unbounded it tripled cv."""
+    of it moves cv by at most that rate (4.3e3 -> 3.2e3); unbounded it took cv to 0."""
     def impact(config):
         f = ScrewFriction(config)
         for _ in range(20_000):  # steady sliding at 30 mm/s, no residual: the centres settle there
