@@ -199,6 +199,9 @@ def default_observer_gains() -> tuple[ObserverGains, ...]:
     # 0.075 on the light paper-friction task no longer inserts: off by default. (Measured
     # before contact in position mode kept the position-mode rules and the breakaway
     # correction reached the creeping band: with it off LuGre is now 5.7 mm.)
+    # Measured again with the narrow zone of s(v_ref) (scheduler._reference_zones): 20 ms
+    # took LuGre from 50 to 9.3 mm but the drift case from 1.5 to 16.8 mm; the scheduler
+    # now keeps the observer off motion against the reference instead.
     return tuple(ObserverGains(k=50.0, mu=1.0, v_cutoff=0.02, max_rate=500.0, sign_smoothing=0.002,
                                settle_time=0.0) for _ in range(3))
 
@@ -266,10 +269,17 @@ ADMITTANCE_ROTATION_MASS_RATIO = 4.0
 # contacts at the mouth guide the payload in, and at 20 N (or 30 N with 8 N m on the
 # torques) the frictionless light insertion stopped at the mouth, 1.4-7 mm off axis,
 # where at 10 N it inserts 0.15 mm off.
-# Heavy: none. Its scatter while inserting is +-100 N (1350 kg of its own inertia), and
-# its 10 mm slot takes the drift (0.08 and 0.49 mm lateral on seeds 0 and 2 without one).
+# Heavy: 200 N, 100 N m. Its estimate scatters +-100 N while inserting (1350 kg of its
+# own inertia), and a slip of the J1/J2 screws reads as a jolt: their breakaway push
+# follows a vertical reference that wanders +-0.3 mm/s around zero in the slot, a slip at
+# 3-5 mm/s stops within a few ms, and the F/T read 0.6-1.8 kN and 130-330 N m of "contact".
+# Without a deadband the admittance turned that into a rotation, J4 broke away, and the
+# arm and the admittance fed each other up to 6 kN and 100 mrad on J4: on seed 1 not
+# inserted, 0.36 m deep, 6.9 mm off axis (with the deadband 0.448 m, 2.3 mm; seed 3:
+# 0.431 m, 1.8 mm became 0.448 m, 0.6 mm). A wall of the 10 mm slot pushes on the 1350 kg
+# payload with kilonewtons, far above 200 N.
 # "none" shares light's schedule.
-CONTACT_DEADBAND = {"heavy": (0.0, 0.0), "light": (10.0, 0.0), "none": (10.0, 0.0)}
+CONTACT_DEADBAND = {"heavy": (200.0, 100.0), "light": (10.0, 0.0), "none": (10.0, 0.0)}
 
 
 def default_admittance(payload: str) -> AdmittanceParams:

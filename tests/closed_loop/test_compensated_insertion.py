@@ -1,0 +1,27 @@
+"""The full heavy task, friction compensated, on a seed where the insertion used to fail.
+
+Seed 1 with no deadband on the heavy payload's contact estimate: the J1/J2 screws
+slipped in the slot (their breakaway push follows a vertical reference that wanders
+around zero), the F/T read the jolt as kilonewtons of contact, the admittance turned
+it into a rotation and J4 and the admittance fed each other: not inserted, 0.36 m
+deep, 6.9 mm off axis. With control.controller.CONTACT_DEADBAND's 200 N / 100 N m:
+inserted 0.448 m, 2.3 mm off axis. The reduced tests insert frictionless on seed 0
+only, where this never showed.
+"""
+from gateway.sim.runner import SimSetup, Simulation, maneuver_errors
+from virtual_bus.plant.tasks import TASKS, RepresentativeTask
+
+TRACKING_SPEC_M = 0.025
+
+
+def test_heavy_compensated_insertion_on_seed_1_is_within_tolerance():
+    sim = Simulation(SimSetup(payload="heavy", friction="compensated", seed=1), None)
+    spec = TASKS["heavy"]()
+    task = RepresentativeTask(spec, sim.plant)
+    sim.attach_operator(task)
+    sim.run(spec.duration_s)
+    worst, rms = maneuver_errors(sim.trace)
+    assert worst < TRACKING_SPEC_M, f"max tracking error {worst * 1e3:.1f} mm"
+    ins = task.insertion_error(sim.plant)
+    assert ins["inserted"], ins
+    assert ins["lateral_m"] <= ins["clearance_m"] / 2, ins
