@@ -200,8 +200,8 @@ def default_observer_gains() -> tuple[ObserverGains, ...]:
     # before contact in position mode kept the position-mode rules and the breakaway
     # correction reached the creeping band: with it off LuGre is now 5.7 mm.)
     # Measured again with the narrow zone of s(v_ref) (scheduler._reference_zones): 20 ms
-    # took LuGre from 50 to 9.3 mm but the drift case from 1.5 to 16.8 mm; the scheduler
-    # now keeps the observer off motion against the reference instead.
+    # took LuGre from 50 to 9.3 mm but the drift case from 1.5 to 14.8 mm (16.8 mm without
+    # the zone); the scheduler keeps the observer off motion against the reference instead.
     return tuple(ObserverGains(k=50.0, mu=1.0, v_cutoff=0.02, max_rate=500.0, sign_smoothing=0.002,
                                settle_time=0.0) for _ in range(3))
 

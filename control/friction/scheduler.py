@@ -305,7 +305,7 @@ class FrictionScheduler:
         level fell 830 N m below the prior and the joint crept 70 mrad behind its next
         move (50 mm). Hence, in ``step``, no observer learning while a joint slides
         against its moving reference (LuGre 1.8 mm; the observer's settle_time, 20 ms,
-        also held LuGre, to 9.3 mm, but took the drift case from 1.5 to 16.8 mm)."""
+        also held LuGre, to 9.3 mm, but took the drift case from 1.5 to 14.8 mm)."""
         c = self.config
         if qd_des is None or insertion_mode:
             self._since_moving = [math.inf] * self.n
