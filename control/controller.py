@@ -199,9 +199,6 @@ def default_observer_gains() -> tuple[ObserverGains, ...]:
     # 0.075 on the light paper-friction task no longer inserts: off by default. (Measured
     # before contact in position mode kept the position-mode rules and the breakaway
     # correction reached the creeping band: with it off LuGre is now 5.7 mm.)
-    # Measured again with the narrow zone of s(v_ref) (scheduler._reference_zones): 20 ms
-    # took LuGre from 50 to 9.3 mm but the drift case from 1.5 to 14.8 mm (16.8 mm without
-    # the zone); the scheduler keeps the observer off motion against the reference instead.
     return tuple(ObserverGains(k=50.0, mu=1.0, v_cutoff=0.02, max_rate=500.0, sign_smoothing=0.002,
                                settle_time=0.0) for _ in range(3))
 
@@ -274,10 +271,12 @@ ADMITTANCE_ROTATION_MASS_RATIO = 4.0
 # follows a vertical reference that wanders +-0.3 mm/s around zero in the slot, a slip at
 # 3-5 mm/s stops within a few ms, and the F/T read 0.6-1.8 kN and 130-330 N m of "contact".
 # Without a deadband the admittance turned that into a rotation, J4 broke away, and the
-# arm and the admittance fed each other up to 6 kN and 100 mrad on J4: on seed 1 not
-# inserted, 0.36 m deep, 6.9 mm off axis (with the deadband 0.448 m, 2.3 mm; seed 3:
-# 0.431 m, 1.8 mm became 0.448 m, 0.6 mm). A wall of the 10 mm slot pushes on the 1350 kg
-# payload with kilonewtons, far above 200 N.
+# arm and the admittance fed each other up to 6 kN and 100 mrad on J4 (traced on seed 0
+# in a run with a narrower s(v_ref) zone, which changed J4's approach by 0.7 mrad: not
+# inserted, 7.8 mm off axis). On seed 1 this code without the deadband did not insert
+# either, 0.36 m deep, 6.9 mm off axis; with it 0.448 m, 2.3 mm (seed 3: 0.431 m, 1.8 mm
+# became 0.448 m, 0.6 mm). A wall of the 10 mm slot pushes on the 1350 kg payload with
+# kilonewtons, far above 200 N.
 # "none" shares light's schedule.
 CONTACT_DEADBAND = {"heavy": (200.0, 100.0), "light": (10.0, 0.0), "none": (10.0, 0.0)}
 

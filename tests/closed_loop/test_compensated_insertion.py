@@ -1,12 +1,11 @@
 """The full heavy task, friction compensated, on a seed where the insertion used to fail.
 
-Seed 1 with no deadband on the heavy payload's contact estimate: the J1/J2 screws
-slipped in the slot (their breakaway push follows a vertical reference that wanders
-around zero), the F/T read the jolt as kilonewtons of contact, the admittance turned
-it into a rotation and J4 and the admittance fed each other: not inserted, 0.36 m
-deep, 6.9 mm off axis. With control.controller.CONTACT_DEADBAND's 200 N / 100 N m:
-inserted 0.448 m, 2.3 mm off axis. The reduced tests insert frictionless on seed 0
-only, where this never showed.
+Seed 1 with no deadband on the heavy payload's contact estimate: not inserted, 0.36 m
+deep, 6.9 mm off axis. Where that was traced (seed 0 after a 0.7 mrad change in J4's
+approach), the J1/J2 screws slipped in the slot, the F/T read the jolt as kilonewtons
+of contact, and the admittance and J4 fed each other. With
+control.controller.CONTACT_DEADBAND's 200 N / 100 N m: inserted 0.448 m, 2.3 mm off
+axis. The reduced tests insert frictionless on seed 0 only, where this never showed.
 """
 from gateway.sim.runner import SimSetup, Simulation, maneuver_errors
 from virtual_bus.plant.tasks import TASKS, RepresentativeTask
