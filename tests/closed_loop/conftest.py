@@ -18,11 +18,11 @@ class RunResult:
     wall_s: float
 
 
-def run_task(spec: TaskSpec, payload: str, friction: str, duration_s: float | None = None) -> RunResult:
-    sim = Simulation(SimSetup(payload=payload, friction=friction, seed=0), None)
+def run_task(spec: TaskSpec, payload: str, friction: str, duration_s: float | None = None,
+             seed: int = 0) -> RunResult:
+    sim = Simulation(SimSetup(payload=payload, friction=friction, seed=seed), None)
     task = RepresentativeTask(spec, sim.plant)
-    sim.host.operator = task
-    sim.host.sample = sim.plant.read_sensors(sim.plant.time)  # the task moved the plant to its start pose
+    sim.attach_operator(task)  # the task moved the plant to its start pose
     t0 = time.perf_counter()
     sim.run(duration_s if duration_s is not None else spec.duration_s)
     worst, rms = maneuver_errors(sim.trace)

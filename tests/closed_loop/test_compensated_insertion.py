@@ -7,20 +7,13 @@ of contact, and the admittance and J4 fed each other. With
 control.controller.CONTACT_DEADBAND's 200 N / 100 N m: inserted 0.448 m, 2.3 mm off
 axis. The reduced tests insert frictionless on seed 0 only, where this never showed.
 """
-from gateway.sim.runner import SimSetup, Simulation, maneuver_errors
-from virtual_bus.plant.tasks import TASKS, RepresentativeTask
-
-TRACKING_SPEC_M = 0.025
+from gateway.experiments.paper import TRACKING_SPEC_M
+from virtual_bus.plant.tasks import TASKS
 
 
-def test_heavy_compensated_insertion_on_seed_1_is_within_tolerance():
-    sim = Simulation(SimSetup(payload="heavy", friction="compensated", seed=1), None)
-    spec = TASKS["heavy"]()
-    task = RepresentativeTask(spec, sim.plant)
-    sim.attach_operator(task)
-    sim.run(spec.duration_s)
-    worst, rms = maneuver_errors(sim.trace)
-    assert worst < TRACKING_SPEC_M, f"max tracking error {worst * 1e3:.1f} mm"
-    ins = task.insertion_error(sim.plant)
+def test_heavy_compensated_insertion_on_seed_1_is_within_tolerance(closed_loop):
+    result = closed_loop(TASKS["heavy"](), "heavy", "compensated", seed=1)
+    assert result.max_error < TRACKING_SPEC_M, f"max tracking error {result.max_error * 1e3:.1f} mm"
+    ins = result.insertion
     assert ins["inserted"], ins
     assert ins["lateral_m"] <= ins["clearance_m"] / 2, ins

@@ -11,9 +11,8 @@ import math
 
 import pytest
 
+from gateway.experiments.paper import TRACKING_SPEC_M
 from virtual_bus.plant.tasks import Segment, TaskSpec, heavy_task, light_task
-
-TRACKING_SPEC_M = 0.025
 
 
 def reduced_light() -> TaskSpec:
