@@ -203,6 +203,17 @@ def default_observer_gains() -> tuple[ObserverGains, ...]:
                                settle_time=0.0) for _ in range(3))
 
 
+# The narrow zone of s(v_ref) behind a moving reference (SchedulerConfig.
+# moving_reference_smoothing; 2 mrad/s elsewhere), J4-J6: J4 only. With 2 mrad/s
+# everywhere the heavy J4 stuck 0.62 mrad behind a reference slowing to a stop, the heavy
+# run's worst moment (2.27 mm against 2.03 frictionless). Narrow on J4: heavy 2.02 mm,
+# light 1.49 mm (1.52 before, 1.37 frictionless). Narrow on J4 and J5: light 1.49 mm too.
+# Narrow on J4-J6: heavy 2.14 mm, light 1.51 mm, and the J6 identification sweeps, which
+# reverse through zero speed on every leg, fitted a3 2.7 % low (1.1 % with J6 wide; Table I's
+# bound is 2 %).
+MOVING_REFERENCE_SMOOTHING = (0.0005, 0.002, 0.002)  # rad/s
+
+
 # J4 with the heavy payload, commissioning identification: the paper's fit pipeline
 # (control.friction.fit, downsample 10) on the observer's data from
 # gateway.experiments.operators.JointSweeps on J4 (heavy plant, paper friction,
@@ -364,7 +375,8 @@ class Controller:
             self.friction = DirectDriveFriction(config.scheduler or SchedulerConfig(
                 tuple(config.observer_gains),
                 prior=(default_friction_prior(config.payload) if config.friction_prior == "payload"
-                       else config.friction_prior)))
+                       else config.friction_prior),
+                moving_reference_smoothing=MOVING_REFERENCE_SMOOTHING))
         else:
             raise ValueError(f"friction_compensation must be 'none' or 'compensated', got {config.friction_compensation!r}")
         self.payload_inertia = _body_diag_inertia(m.path, "payload")

@@ -37,8 +37,9 @@ with a1 = 0: the paper's observer.
 
 Sign: the friction torque to cancel (its Coulomb part; the viscous part a1 L qd
 follows the actual motion, see ``_compensation``) is applied in the direction the joint is
-*meant* to move, s(v_ref) with v_ref = qd_des + lambda (q_des - q) (smoothed
-linearly inside ``reference_smoothing``), not sgn(qd): at rest sgn(qd) = 0 gives
+*meant* to move, s(v_ref) with v_ref = qd_des + lambda (q_des - q) (linear inside
+a zone, narrow where the push makes up a lag along a moving reference and wide
+elsewhere, see ``_reference_zones``), not sgn(qd): at rest sgn(qd) = 0 gives
 no breakaway torque at all, so a joint sticks until the PID alone overcomes
 stiction. The observer itself uses sgn(qd) (friction opposes actual motion).
 In insertion a joint sliding faster than ``stuck_speed`` gets sgn(qd)
@@ -66,7 +67,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .feedforward import FrictionFeedforward, smooth_sign
+from .feedforward import FrictionFeedforward
 from .fit import FitOptions, FitRecorder, FitResult, fit_from_recorder
 from .models import DirectDriveFrictionParams
 from .observer import LevelObserver, ObserverGains
@@ -87,7 +88,13 @@ class SchedulerConfig:
     recorder_decimation: int = 10
     fit_options: FitOptions = field(default_factory=FitOptions)
     feedforward_smoothing: float = 0.005  # rad/s
-    reference_smoothing: float = 0.002  # rad/s, linear zone of s(v_ref)
+    # rad/s, the linear zone of s(v_ref): reference_smoothing at holds and in insertion;
+    # per joint, moving_reference_smoothing where the push makes up a lag along a moving
+    # reference (|qd_des| > ref_moving_speed), widening back over hold_widening_s once it
+    # stops (see FrictionScheduler._reference_zones). None: reference_smoothing everywhere.
+    reference_smoothing: float = 0.002
+    moving_reference_smoothing: tuple[float, ...] | None = None
+    hold_widening_s: float = 0.5  # s
     # Breakaway adaptation (see FrictionScheduler._breakaway): a low-speed correction
     # b >= 0 per joint, learned from a joint that sticks while its reference moves and
     # applied with the weight exp(-(qd/static_speed)^2), i.e. where the observer (cut-off
@@ -113,8 +120,26 @@ class SchedulerConfig:
     def __post_init__(self):
         if not 0 <= self.contact_off <= self.contact_on:
             raise ValueError(f"need 0 <= contact_off ({self.contact_off}) <= contact_on ({self.contact_on})")
+        for name in ("reference_smoothing", "hold_widening_s"):
+            if not getattr(self, name) >= 0.0:
+                raise ValueError(f"SchedulerConfig.{name} must be >= 0, got {getattr(self, name)}")
+        zones = self.moving_reference_smoothing
+        if zones is not None:
+            if len(zones) != len(self.observer_gains):
+                raise ValueError(f"SchedulerConfig.moving_reference_smoothing has {len(zones)} entries, "
+                                 f"one per joint expected ({len(self.observer_gains)})")
+            if not all(0.0 <= w <= self.reference_smoothing for w in zones):
+                raise ValueError(f"SchedulerConfig.moving_reference_smoothing must be in [0, reference_smoothing="
+                                 f"{self.reference_smoothing}] rad/s per joint, got {zones}")
         if self.prior is not None and len(self.prior) != len(self.observer_gains):
             raise ValueError(f"prior has {len(self.prior)} entries, observer_gains {len(self.observer_gains)}")
+
+
+def _saturated_sign(v: float, zone: float) -> float:
+    """v / zone clipped to [-1, 1]; sgn(v) for a zero zone."""
+    if zone <= 0.0:
+        return float((v > 0.0) - (v < 0.0))
+    return min(max(v / zone, -1.0), 1.0)
 
 
 class ContactDetector:
@@ -151,6 +176,8 @@ class FrictionScheduler:
         self._last_step: float | None = None
         self.static = [0.0] * n  # breakaway corrections b, N m
         self._a_hat = np.zeros(n)
+        self._since_moving = [math.inf] * n  # s since each joint's reference last moved
+        self._moving_direction = [0.0] * n  # and the direction it moved in
         self.n = n
 
     @property
@@ -219,7 +246,9 @@ class FrictionScheduler:
         self._last_step = now
         contact = self.contact.step(float(contact_force))
         adapt = learning and not (insertion_mode or contact)
-        sign = smooth_sign(qd if v_ref is None else v_ref, self.config.reference_smoothing).tolist()
+        toward = np.asarray(qd if v_ref is None else v_ref, dtype=float).tolist()
+        zones = self._reference_zones(dt, insertion_mode, qd_des, toward)
+        sign = [_saturated_sign(v, w) for v, w in zip(toward, zones)]
         if v_ref is not None and insertion_mode:
             # Insertion (the paper's feed-forward follows sgn(qd) there): sliding,
             # the friction is exactly L sgn(qd), so cancel that; only stuck is it anywhere in
@@ -239,19 +268,24 @@ class FrictionScheduler:
         other_l = None if tau_other is None else np.asarray(tau_other, dtype=float).tolist()
         breakaway = (adapt and dt > 0.0 and qd_des is not None and v_ref is not None
                      and self.config.breakaway_gain > 0.0)
+        qdes_l = None if qd_des is None else np.asarray(qd_des, dtype=float).tolist()
         if breakaway:
-            qdes_l, vr_l = np.asarray(qd_des, dtype=float).tolist(), np.asarray(v_ref, dtype=float).tolist()
+            vr_l = np.asarray(v_ref, dtype=float).tolist()
         out = [0.0] * self.n
         for i, obs in enumerate(self.observers):
             q_i, tm = qd_l[i], tm_l[i]
             # the observer sees the applied torque minus the prior's friction: it estimates the correction
             known = obs.factor(q_i) * self._prior_level(self.prior[i], tm) * ((q_i > 0.0) - (q_i < 0.0))
-            obs.step(now, q_i, ta_l[i] - known, in_l[i], adapt)
+            # not while sliding against a moving reference (see _reference_zones), and the fit
+            # records only what the observer learns from
+            learns = adapt and not (qdes_l is not None and q_i * qdes_l[i] < 0.0)
+            obs.step(now, q_i, ta_l[i] - known, in_l[i], learns)
             if breakaway:
                 self._breakaway(i, dt, q_i, qdes_l[i], vr_l[i], tm, sign[i])
             other = None if other_l is None else other_l[i]
             if adapt:
-                self.recorders[i].record(now, self.estimate(i, q_i, tm), tm, q_i)
+                if learns:
+                    self.recorders[i].record(now, self.estimate(i, q_i, tm), tm, q_i)
                 fitted, self.sources[i] = None, SOURCE_OBSERVER
             elif self.feedforward[i] is not None:
                 fitted, self.sources[i] = self.feedforward[i], SOURCE_FEEDFORWARD
@@ -260,6 +294,51 @@ class FrictionScheduler:
             out[i] = self._compensation(i, q_i, other, tm, sign[i], fitted, insertion_mode)
         self._a_hat = np.array([self.estimate(i, qd_l[i], tm_l[i]) for i in range(self.n)])
         return np.array(out)
+
+    def _reference_zones(self, dt: float, insertion_mode: bool, qd_des, toward: list[float]) -> list[float]:
+        """The linear zone of s(v_ref) per joint: narrow behind a moving reference.
+
+        At rest the zone w is a dead band: a stuck joint gets only |v_ref|/w of its level
+        and waits for the PID to make up the rest, so with v_ref ~ lambda e (lambda =
+        Kp/Kd: 2.1/s heavy, 3.8/s light) it lags by up to w/lambda. At 2 mrad/s that was
+        the heavy J4 stuck 0.62 mrad behind a reference slowing to a stop (0.71 mm at the
+        payload: 2.27 mm max against 2.03 frictionless). Narrow, the push is also a relay
+        on the position error: at 0.5 mrad/s a tenth of a mrad of e flips the whole level.
+        So only the push that makes up a lag along the reference's last motion gets the
+        narrow zone; a joint ahead of its reference, or a push back against the
+        reference's motion, keeps the wide one, and a relay needs both. It widens again
+        over hold_widening_s of a hold. Insertion keeps the wide zone: the admittance's
+        reference is contact noise around zero there. The narrow zone is per joint
+        (control.controller.MOVING_REFERENCE_SMOOTHING: J4 only).
+
+        With the full push a joint with no stiction to hold it (the light J4 on a LuGre
+        plant) stick-slips, rebounding backwards at 20-30 mrad/s for ~10 ms at a time,
+        and the observer read the rebounds as sliding the other way: that direction's
+        level fell 830 N m below the prior and the joint crept 70 mrad behind its next
+        move (50 mm). Hence, in ``step``, no observer learning while a joint slides
+        against its moving reference (LuGre 1.8 mm; the observer's settle_time, 20 ms,
+        also held LuGre, to 9.3 mm, but took the drift case from 1.5 to 14.8 mm)."""
+        c = self.config
+        if qd_des is None or insertion_mode or c.moving_reference_smoothing is None:
+            self._since_moving = [math.inf] * self.n
+            return [c.reference_smoothing] * self.n
+        zones = []
+        for i, v in enumerate(np.asarray(qd_des, dtype=float).tolist()):
+            if abs(v) > c.ref_moving_speed:
+                since, self._moving_direction[i] = 0.0, (1.0 if v > 0.0 else -1.0)
+            else:
+                since = self._since_moving[i] + dt
+            self._since_moving[i] = since
+            direction = self._moving_direction[i]
+            if toward[i] * direction <= 0.0 or (toward[i] - v) * direction <= 0.0:
+                widened = 1.0  # not a push that makes up a lag along the reference's motion: see above
+            elif since == 0.0:
+                widened = 0.0
+            else:
+                widened = min(since / c.hold_widening_s, 1.0) if c.hold_widening_s > 0.0 else 1.0
+            narrow, wide = c.moving_reference_smoothing[i], c.reference_smoothing
+            zones.append(narrow + (wide - narrow) * widened)
+        return zones
 
     def _breakaway(self, i: int, dt: float, qd: float, qd_des: float, v_ref: float, tau_motor: float,
                    sign: float) -> None:

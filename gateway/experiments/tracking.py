@@ -18,7 +18,12 @@ from .scenarios import Scenario
 
 CASES = ("none", "uncompensated", "compensated")
 COLORS = {"none": "tab:green", "uncompensated": "tab:red", "compensated": "tab:blue"}
-QUICK_S = 3.5  # reduced form: the light task's first 3 s of motion
+# Reduced form: the light task's first segment (motion from 0.5 s to 6.5 s) and its stop.
+# It holds the full task's worst moments of the compensated run (2.8 s, the first move's
+# J4 and J5 starts) and of the frictionless one (6.55 s, the stop), so its compensated /
+# frictionless ratio is the full task's (1.09x). At 3.5 s it ended before the frictionless
+# run's worst moment and read 1.107x.
+QUICK_S = 7.0
 
 
 def payloads(quick: bool) -> tuple[str, ...]:

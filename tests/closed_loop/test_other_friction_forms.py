@@ -4,7 +4,9 @@ LuGre has no true stiction: below its Stribeck level a joint creeps at 0.01-0.02
 rad/s, between the breakaway correction's reach and the observer's cut-off. The
 light J4 used to creep 35 mrad behind its reference and slip (27.9 mm; 75 mm
 before position-mode contact kept the position-mode rules). The maneuver must stay
-inside the 2.5 cm specification (measured: 5.7 mm).
+inside the 2.5 cm specification (measured: 1.8 mm; 50 mm with the narrow zone of
+s(v_ref) before the observer stopped learning from stick-slip rebounds against
+the reference).
 """
 
 from gateway.experiments.paper import TRACKING_SPEC_M

@@ -10,6 +10,7 @@ the Table I identified-vs-actual gap on a loaded joint.
 import math
 
 import numpy as np
+import pytest
 
 from control.friction.models import DirectDriveFrictionParams
 from control.friction.observer import ObserverGains
@@ -161,3 +162,68 @@ def test_contact_in_position_mode_freezes_adaptation_and_nothing_else():
     for k in range(100):
         sched.step(k * DT, False, contact, [0.05], [LEVEL + 200.0], [J], [LEVEL + 200.0], [0.05], [0.0], [0.05])
     assert sched.observers[0].level == 0.0 and sched.sources == ["frozen_observer"]
+
+
+def test_the_push_at_rest_is_full_only_where_it_makes_up_a_lag_along_a_moving_reference():
+    """A stuck joint behind a moving reference: the zone is 0.5 mrad/s and 1.5 mrad/s of v_ref
+    gets its whole level (the heavy J4 stuck 0.62 mrad behind a reference slowing to a stop
+    with the 2 mrad/s zone everywhere). Anything else keeps the 2 mrad/s zone: a joint ahead
+    of its reference, a push back against the reference's motion (with both, the push is a
+    relay on the position error, and the light J4 on a LuGre plant chattered through a
+    reversal), insertion; and at a hold the zone widens back over hold_widening_s. Without a
+    narrow zone (None, a joint of its own) the 2 mrad/s zone holds everywhere."""
+    prior = DirectDriveFrictionParams(a1=0.0, a2=LEVEL, a3=0.0, a4=0.0)
+    config = SchedulerConfig((GAINS,), prior=(prior,), breakaway_gain=0.0, moving_reference_smoothing=(0.0005,))
+    assert (config.reference_smoothing, config.hold_widening_s) == (0.002, 0.5)
+    sched = FrictionScheduler(config)
+    wide = FrictionScheduler(SchedulerConfig((GAINS,), prior=(prior,), breakaway_gain=0.0))
+    clock = iter(range(10_000))
+
+    def push(qd_des, v_ref, insertion=False):
+        t = next(clock) * DT
+        out = float(sched.step(t, insertion, 0.0, [0.0], [0.0], [J], [0.0], [v_ref], [0.0], [qd_des])[0])
+        assert wide.step(t, insertion, 0.0, [0.0], [0.0], [J], [0.0], [v_ref], [0.0], [qd_des])[0] == \
+            LEVEL * min(max(v_ref / 0.002, -1.0), 1.0)
+        return out
+
+    assert push(0.0012, 0.0015) == LEVEL  # behind a moving reference: 1.5 over the 0.5 mrad/s zone
+    assert push(0.0012, 0.0010) == LEVEL * 0.0010 / 0.002  # ahead of it: the wide zone
+    assert push(0.0012, -0.0010) == -LEVEL * 0.0010 / 0.002  # back against its motion: wide
+    assert push(0.0012, 0.0015, insertion=True) == LEVEL * 0.0015 / 0.002  # insertion: wide
+    assert push(0.0012, 0.0015) == LEVEL
+    # the reference stops with the joint 1 mrad/s of v_ref behind: the zone widens linearly,
+    # 0.5 + 1.5 x 0.25 / 0.5 = 1.25 mrad/s after 0.25 s, 2 mrad/s after 0.5 s
+    pushes = [push(0.0, 0.001) for _ in range(1000)]
+    assert math.isclose(pushes[249], LEVEL * 0.001 / 0.00125, rel_tol=1e-9)
+    assert all(a >= b for a, b in zip(pushes, pushes[1:]))  # it only widens during the hold
+    assert pushes[-1] == LEVEL * 0.001 / 0.002
+    assert push(0.0012, 0.0015) == LEVEL  # moving again: narrow at once
+
+
+def test_a_zone_config_error_names_the_field():
+    with pytest.raises(ValueError, match=r"moving_reference_smoothing must be in \[0, reference_smoothing"):
+        SchedulerConfig((GAINS,), moving_reference_smoothing=(-1e-3,))
+    with pytest.raises(ValueError, match=r"moving_reference_smoothing must be in \[0, reference_smoothing"):
+        SchedulerConfig((GAINS,), moving_reference_smoothing=(0.003,))  # wider than the zone it narrows
+    with pytest.raises(ValueError, match="moving_reference_smoothing has 2 entries, one per joint expected"):
+        SchedulerConfig((GAINS,), moving_reference_smoothing=(0.0005, 0.0005))
+    with pytest.raises(ValueError, match="hold_widening_s"):
+        SchedulerConfig((GAINS,), hold_widening_s=float("nan"))
+
+
+def test_the_observer_does_not_learn_from_sliding_against_a_moving_reference():
+    """A LuGre joint's stick-slip rebounds run backwards at 20-30 mrad/s while its reference
+    moves on; read as sliding, they took the other direction's level 830 N m below the prior.
+    The same torque while sliding along the reference, or at a hold, is learned."""
+    prior = DirectDriveFrictionParams(a1=0.0, a2=LEVEL, a3=0.0, a4=0.0)
+
+    def learned(qd, qd_des):
+        sched = FrictionScheduler(SchedulerConfig((GAINS,), prior=(prior,), breakaway_gain=0.0))
+        for k in range(200):  # 0.2 s with 200 N m more applied than the prior's friction explains
+            applied = -(LEVEL + 200.0)
+            sched.step(k * DT, False, 0.0, [qd], [applied], [J], [applied], [qd_des], [0.0], [qd_des])
+        return sched.observers[0].level_toward(-1.0)
+
+    assert learned(-0.03, 0.01) == 0.0  # sliding backwards against a forward reference
+    assert learned(-0.03, -0.01) > 190.0  # along it: the 200 N m the prior misses is learned (20 ms)
+    assert learned(-0.03, 0.0) > 190.0  # at a hold

@@ -31,11 +31,10 @@ def test_compensation_beats_no_compensation_in_tracking(quick_results):
     assert cases["uncompensated"]["rms_m"] > cases["compensated"]["rms_m"]
     assert light["uncompensated_worse_ok"]
     assert cases["compensated"]["max_m"] < paper.TRACKING_SPEC_M
-    # Against frictionless: the issue asks for 1.10x and this run gives 1.12x (J4 and J5's
-    # first start, 0.1-0.2 % of their friction against 0.9 Hz loops). The bound keeps what
-    # the actuator drives' screw friction feed-forward and the observer's per-direction
-    # levels won from sliding back: the force loops alone and one level gave 2.2x here.
-    assert light["compensated_over_frictionless"] < 1.25
+    # Within 10 % of frictionless, the issue's bound (measured 1.09x). The force loops alone
+    # with one observer level gave 2.2x here; without the narrow zone of s(v_ref) on J4 the
+    # full task gave 1.11x.
+    assert light["compensated_over_frictionless"] <= 1 + paper.FRICTIONLESS_MARGIN, light["cases"]
 
 
 def test_observer_converges_toward_true_friction_while_moving(quick_results):
