@@ -273,13 +273,6 @@ class GatewayCycle:
             log.info("cycle %d: %s", number, event)
         return released
 
-    def _setpoints(self, commands: Commands | None) -> dict[str, float]:
-        if commands is None:
-            return {d: 0.0 for d in DRIVES}
-        f, t = commands.actuator_forces, commands.motor_torques
-        return {"LA_A": float(f[0]), "LA_B": float(f[1]), "LA_J3": float(f[2]),
-                "DD_J4": float(t[0]), "DD_J5": float(t[1]), "DD_J6": float(t[2])}
-
     def _status_values(self, number: int, sup: SupervisorOutputs, commands: Commands | None) -> dict:
         if sup.phase is Phase.WAIT_NODES or sup.phase is Phase.ENABLING:
             mode = 0
