@@ -286,7 +286,8 @@ ADMITTANCE_ROTATION_MASS_RATIO = 4.0
 # in a run with a narrower s(v_ref) zone, which changed J4's approach by 0.7 mrad: not
 # inserted, 7.8 mm off axis). On seed 1 this code without the deadband did not insert
 # either, 0.36 m deep, 6.9 mm off axis; with it 0.448 m, 2.3 mm (seed 3: 0.431 m, 1.8 mm
-# became 0.448 m, 0.6 mm). A wall of the 10 mm slot pushes on the 1350 kg payload with
+# became 0.448 m, 0.6 mm; with the narrow zone on J4 as well, seeds 1 and 3 end 0.85 and
+# 1.17 mm off axis). A wall of the 10 mm slot pushes on the 1350 kg payload with
 # kilonewtons, far above 200 N.
 # "none" shares light's schedule.
 CONTACT_DEADBAND = {"heavy": (200.0, 100.0), "light": (10.0, 0.0), "none": (10.0, 0.0)}

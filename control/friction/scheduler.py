@@ -247,7 +247,8 @@ class FrictionScheduler:
         contact = self.contact.step(float(contact_force))
         adapt = learning and not (insertion_mode or contact)
         toward = np.asarray(qd if v_ref is None else v_ref, dtype=float).tolist()
-        zones = self._reference_zones(dt, insertion_mode, qd_des, toward)
+        qdes_l = None if qd_des is None else np.asarray(qd_des, dtype=float).tolist()
+        zones = self._reference_zones(dt, insertion_mode, qdes_l, toward)
         sign = [_saturated_sign(v, w) for v, w in zip(toward, zones)]
         if v_ref is not None and insertion_mode:
             # Insertion (the paper's feed-forward follows sgn(qd) there): sliding,
@@ -268,7 +269,6 @@ class FrictionScheduler:
         other_l = None if tau_other is None else np.asarray(tau_other, dtype=float).tolist()
         breakaway = (adapt and dt > 0.0 and qd_des is not None and v_ref is not None
                      and self.config.breakaway_gain > 0.0)
-        qdes_l = None if qd_des is None else np.asarray(qd_des, dtype=float).tolist()
         if breakaway:
             vr_l = np.asarray(v_ref, dtype=float).tolist()
         out = [0.0] * self.n
@@ -295,7 +295,8 @@ class FrictionScheduler:
         self._a_hat = np.array([self.estimate(i, qd_l[i], tm_l[i]) for i in range(self.n)])
         return np.array(out)
 
-    def _reference_zones(self, dt: float, insertion_mode: bool, qd_des, toward: list[float]) -> list[float]:
+    def _reference_zones(self, dt: float, insertion_mode: bool, qd_des: list[float] | None,
+                         toward: list[float]) -> list[float]:
         """The linear zone of s(v_ref) per joint: narrow behind a moving reference.
 
         At rest the zone w is a dead band: a stuck joint gets only |v_ref|/w of its level
@@ -323,7 +324,7 @@ class FrictionScheduler:
             self._since_moving = [math.inf] * self.n
             return [c.reference_smoothing] * self.n
         zones = []
-        for i, v in enumerate(np.asarray(qd_des, dtype=float).tolist()):
+        for i, v in enumerate(qd_des):
             if abs(v) > c.ref_moving_speed:
                 since, self._moving_direction[i] = 0.0, (1.0 if v > 0.0 else -1.0)
             else:

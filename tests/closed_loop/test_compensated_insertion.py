@@ -5,7 +5,8 @@ deep, 6.9 mm off axis. Where that was traced (seed 0 after a 0.7 mrad change in 
 approach), the J1/J2 screws slipped in the slot, the F/T read the jolt as kilonewtons
 of contact, and the admittance and J4 fed each other. With
 control.controller.CONTACT_DEADBAND's 200 N / 100 N m: inserted 0.448 m, 2.3 mm off
-axis (0.85 mm since the narrow zone of s(v_ref) on J4). The reduced tests insert frictionless on seed 0 only, where this never showed.
+axis (0.85 mm since the narrow zone of s(v_ref) on J4). The reduced tests insert
+frictionless on seed 0 only, where this never showed.
 """
 from gateway.experiments.paper import TRACKING_SPEC_M
 from virtual_bus.plant.tasks import TASKS
