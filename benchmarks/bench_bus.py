@@ -22,7 +22,7 @@ import uuid
 
 import can
 
-from virtual_bus.network import Network
+from heavylift.virtual_bus.network import Network
 
 
 def best_of(runs: int, fn) -> float:
@@ -111,7 +111,7 @@ def across_processes(frames: int) -> tuple[float, int, int]:
     channel = "bench-" + uuid.uuid4().hex[:6]
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     server = subprocess.Popen(
-        [sys.executable, "-m", "gateway.cli", "bus", "serve", "--channel", channel],
+        [sys.executable, "-m", "heavylift.gateway.cli", "bus", "serve", "--channel", channel],
         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, env=env,
     )
     try:

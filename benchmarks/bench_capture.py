@@ -30,11 +30,11 @@ import can
 from mcap.reader import make_reader
 from mcap.writer import CompressionType, Writer
 
-from dbc import load_protocol
-from dbc.frame_time import frame_seconds
-from gateway.capture import CaptureReader, CaptureWriter
-from gateway.capture.mcap_file import McapFileWriter
-from gateway.capture.raw_frame import RAW_FRAME_SCHEMA_BYTES, SCHEMA_NAME, encode_frame, timestamp_ns
+from heavylift.dbc import load_protocol
+from heavylift.dbc.frame_time import frame_seconds
+from heavylift.gateway.capture import CaptureReader, CaptureWriter
+from heavylift.gateway.capture.mcap_file import McapFileWriter
+from heavylift.gateway.capture.raw_frame import RAW_FRAME_SCHEMA_BYTES, SCHEMA_NAME, encode_frame, timestamp_ns
 
 CYCLE_FRAMES = 20  # frames per 1 ms cycle handed over in one write_frames call
 

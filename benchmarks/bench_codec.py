@@ -16,7 +16,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from dbc import load_protocol  # noqa: E402
+from heavylift.dbc import load_protocol  # noqa: E402
 
 REPEAT, NUMBER = 5, 2000
 

@@ -43,17 +43,17 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
-from control.controller import Controller, ControllerConfig  # noqa: E402
-from gateway.capture import CaptureWriter  # noqa: E402
-from gateway.config import Controller as ControllerSection  # noqa: E402
-from gateway.config import GatewayConfig  # noqa: E402
-from gateway.cycle import GatewayCycle  # noqa: E402
-from gateway.daemon import GatewayDaemon, GcPolicy  # noqa: E402
-from gateway.frames import _message  # noqa: E402
-from gateway.sim.runner import SimSetup, Simulation, maneuver_errors  # noqa: E402
-from dbc import load_protocol  # noqa: E402
-from virtual_bus.plant.names import model_path  # noqa: E402
-from virtual_bus.plant.tasks import TASKS, RepresentativeTask  # noqa: E402
+from heavylift.control.controller import Controller, ControllerConfig  # noqa: E402
+from heavylift.gateway.capture import CaptureWriter  # noqa: E402
+from heavylift.gateway.config import Controller as ControllerSection  # noqa: E402
+from heavylift.gateway.config import GatewayConfig  # noqa: E402
+from heavylift.gateway.cycle import GatewayCycle  # noqa: E402
+from heavylift.gateway.daemon import GatewayDaemon, GcPolicy  # noqa: E402
+from heavylift.gateway.frames import _message  # noqa: E402
+from heavylift.gateway.sim.runner import SimSetup, Simulation, maneuver_errors  # noqa: E402
+from heavylift.dbc import load_protocol  # noqa: E402
+from heavylift.virtual_bus.plant.names import model_path  # noqa: E402
+from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask  # noqa: E402
 
 
 def physics_only(payload: str, steps: int) -> float:

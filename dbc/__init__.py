@@ -1,8 +1,8 @@
 """The heavylift protocol: the DBC file and the codecs generated from it at load."""
 
-from dbc.codec import EncodeError, LayoutError, MessageCodec, SignalSpec
-from dbc.e2e import AliveCounter, E2EReceiver, E2EStatus
-from dbc.protocol import DEFAULT_DBC, BusSpec, Decoded, DecodeStatus, Protocol, load_protocol
+from heavylift.dbc.codec import EncodeError, LayoutError, MessageCodec, SignalSpec
+from heavylift.dbc.e2e import AliveCounter, E2EReceiver, E2EStatus
+from heavylift.dbc.protocol import DEFAULT_DBC, BusSpec, Decoded, DecodeStatus, Protocol, load_protocol
 
 __all__ = [
     "AliveCounter", "BusSpec", "DEFAULT_DBC", "Decoded", "DecodeStatus", "E2EReceiver", "E2EStatus",

@@ -13,8 +13,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from dbc.frame_time import frame_seconds
-from dbc.protocol import Protocol
+from heavylift.dbc.frame_time import frame_seconds
+from heavylift.dbc.protocol import Protocol
 
 DESIGN_LIMIT = 0.60  # highest load the design accepts at the control rate
 

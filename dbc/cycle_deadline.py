@@ -26,8 +26,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from dbc.busload import message_seconds
-from dbc.protocol import Protocol
+from heavylift.dbc.busload import message_seconds
+from heavylift.dbc.protocol import Protocol
 
 SYNC_MESSAGE = "SYNC"
 

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import cantools
 
-from dbc.codec import MessageCodec
+from heavylift.dbc.codec import MessageCodec
 
 DEFAULT_DBC = Path(__file__).with_name("heavylift.dbc")
 SEND_TYPES = ("Sync", "Cyclic", "Event")

@@ -10,7 +10,7 @@ import enum
 from collections import Counter, deque
 from dataclasses import dataclass, field
 
-from drives.state_machine import Transition
+from heavylift.drives.state_machine import Transition
 
 
 class RejectReason(enum.Enum):

@@ -10,14 +10,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from dbc import Protocol
-from drives.direct_drive import MotorModel, MotorModelConfig
-from drives.encoder_check import EncoderCheck, EncoderCheckConfig
-from drives.io import ActuatorCommand, DirectDriveSensors
-from drives.model_numbers import numbers_from_model
-from drives.node import DriveNode, NodeConfig
-from drives.safe_action import PositionHoldConfig
-from drives.state_machine import Event
+from heavylift.dbc import Protocol
+from heavylift.drives.direct_drive import MotorModel, MotorModelConfig
+from heavylift.drives.encoder_check import EncoderCheck, EncoderCheckConfig
+from heavylift.drives.io import ActuatorCommand, DirectDriveSensors
+from heavylift.drives.model_numbers import numbers_from_model
+from heavylift.drives.node import DriveNode, NodeConfig
+from heavylift.drives.safe_action import PositionHoldConfig
+from heavylift.drives.state_machine import Event
 
 DIRECT_DRIVES = ("DD_J4", "DD_J5", "DD_J6")
 

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import enum
 
-from dbc import MessageCodec
-from drives.io import Frame
-from drives.state_machine import DriveState
+from heavylift.dbc import MessageCodec
+from heavylift.drives.io import Frame
+from heavylift.drives.state_machine import DriveState
 
 
 class NodeState(enum.IntEnum):

@@ -14,15 +14,15 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass, field
 
-from dbc import Protocol
-from drives.force_loop import ForceLoop, ForceLoopConfig
-from drives.io import ActuatorCommand, LinearActuatorSensors
-from drives.model_numbers import numbers_from_model
-from drives.node import DriveNode, NodeConfig
-from drives.safe_action import PositionHoldConfig
-from drives.screw_friction import ScrewFriction, ScrewFrictionConfig
-from drives.state_machine import Event
-from drives.stuck_signal import StuckSignal
+from heavylift.dbc import Protocol
+from heavylift.drives.force_loop import ForceLoop, ForceLoopConfig
+from heavylift.drives.io import ActuatorCommand, LinearActuatorSensors
+from heavylift.drives.model_numbers import numbers_from_model
+from heavylift.drives.node import DriveNode, NodeConfig
+from heavylift.drives.safe_action import PositionHoldConfig
+from heavylift.drives.screw_friction import ScrewFriction, ScrewFrictionConfig
+from heavylift.drives.state_machine import Event
+from heavylift.drives.stuck_signal import StuckSignal
 
 LINEAR_ACTUATORS = ("LA_A", "LA_B", "LA_J3")
 

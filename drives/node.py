@@ -26,15 +26,15 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from dbc import Protocol
-from drives.diagnostics import DriveDiagnostics
-from drives.heartbeat import Heartbeat
-from drives.io import Frame
-from drives.reception import FrameGate, Received
-from drives.safe_action import PositionHold, PositionHoldConfig, SafeAction
-from drives.state_machine import (COMMAND_EVENTS, REQUEST_EVENTS, Command, DriveState, DriveStateMachine, Event,
+from heavylift.dbc import Protocol
+from heavylift.drives.diagnostics import DriveDiagnostics
+from heavylift.drives.heartbeat import Heartbeat
+from heavylift.drives.io import Frame
+from heavylift.drives.reception import FrameGate, Received
+from heavylift.drives.safe_action import PositionHold, PositionHoldConfig, SafeAction
+from heavylift.drives.state_machine import (COMMAND_EVENTS, REQUEST_EVENTS, Command, DriveState, DriveStateMachine, Event,
                                   StateRequest, Transition)
-from drives.watchdog import SetpointWatchdog, WatchdogConfig
+from heavylift.drives.watchdog import SetpointWatchdog, WatchdogConfig
 
 _FAULT_BITS = ("FaultWatchdog", "FaultE2E", "FaultOverload", "FaultRateLimit", "FaultSensor", "FaultEStop",
                "FaultOverTemp", "FaultInternal")

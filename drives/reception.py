@@ -17,9 +17,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from dbc import DecodeStatus, E2EReceiver, E2EStatus, Protocol
-from drives.diagnostics import DriveDiagnostics, RejectReason
-from drives.state_machine import Command, StateRequest
+from heavylift.dbc import DecodeStatus, E2EReceiver, E2EStatus, Protocol
+from heavylift.drives.diagnostics import DriveDiagnostics, RejectReason
+from heavylift.drives.state_machine import Command, StateRequest
 
 _DECODE_REASONS = {DecodeStatus.WRONG_LENGTH: RejectReason.WRONG_LENGTH,
                    DecodeStatus.WRONG_FORMAT: RejectReason.WRONG_FORMAT,

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import can
 
-from gateway.config import ConfigError, parse_bus_spec
+from heavylift.gateway.config import ConfigError, parse_bus_spec
 
 
 def open_buses(specs: dict[str, str], *, can_filters: dict[str, list[dict]] | None = None,

@@ -9,7 +9,7 @@ import pkgutil
 import sys
 from collections.abc import Sequence
 
-from gateway import commands
+from heavylift.gateway import commands
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -16,13 +16,13 @@ from dataclasses import dataclass, field
 import can
 import numpy as np
 
-from control.controller import Commands, Controller, JoystickMode, Measurements, Mode
-from dbc import Protocol
-from gateway.config import GatewayConfig
-from gateway.frames import FrameBuilder
-from gateway.inputs import InputStore
-from gateway.joystick_interlock import ZeroPositionInterlock
-from gateway.supervision import (DRIVES, MODE_NONE, ControlMode, Phase, Supervisor, SupervisorInputs,
+from heavylift.control.controller import Commands, Controller, JoystickMode, Measurements, Mode
+from heavylift.dbc import Protocol
+from heavylift.gateway.config import GatewayConfig
+from heavylift.gateway.frames import FrameBuilder
+from heavylift.gateway.inputs import InputStore
+from heavylift.gateway.joystick_interlock import ZeroPositionInterlock
+from heavylift.gateway.supervision import (DRIVES, MODE_NONE, ControlMode, Phase, Supervisor, SupervisorInputs,
                                  SupervisorOutputs)
 
 log = logging.getLogger("heavylift.gateway")

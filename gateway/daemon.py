@@ -35,11 +35,11 @@ from collections.abc import Callable
 import can
 import numpy as np
 
-from dbc.cycle_deadline import compute_deadline_s
-from drives.state_machine import DriveState
-from gateway.cycle import CycleResult, GatewayCycle
-from gateway.supervision import Phase
-from gateway.telemetry import SCHEMA, TOPIC, telemetry_values
+from heavylift.dbc.cycle_deadline import compute_deadline_s
+from heavylift.drives.state_machine import DriveState
+from heavylift.gateway.cycle import CycleResult, GatewayCycle
+from heavylift.gateway.supervision import Phase
+from heavylift.gateway.telemetry import SCHEMA, TOPIC, telemetry_values
 
 log = logging.getLogger("heavylift.gateway")
 

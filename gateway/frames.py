@@ -12,7 +12,7 @@ from collections import Counter
 
 import can
 
-from dbc import AliveCounter, Protocol
+from heavylift.dbc import AliveCounter, Protocol
 
 _new_message = can.Message.__new__  # _message fills the slots directly: a third of Message(...)'s cost
 

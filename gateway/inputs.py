@@ -12,8 +12,8 @@ import binascii
 from collections import Counter
 from dataclasses import dataclass
 
-from dbc import DecodeStatus, E2EReceiver, Protocol
-from dbc.e2e import E2EStatus
+from heavylift.dbc import DecodeStatus, E2EReceiver, Protocol
+from heavylift.dbc.e2e import E2EStatus
 
 _ACCEPTED = frozenset(s for s in E2EStatus if s.accepted)
 _crc_hqx = binascii.crc_hqx

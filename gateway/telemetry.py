@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from gateway.cycle import CycleResult
+from heavylift.gateway.cycle import CycleResult
 
 TOPIC = "/controller/state"
 _VECTOR = {"type": "array", "items": {"type": "number"}}

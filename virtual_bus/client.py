@@ -18,9 +18,9 @@ from collections import deque
 import can
 from can import Message
 
-from virtual_bus import wire
-from virtual_bus.socketcan_frame import CANFD_BRS, CANFD_ESI, CANFD_FDF, pack_canfd_frame, split_can_id
-from virtual_bus.statistics import BusStatistics
+from heavylift.virtual_bus import wire
+from heavylift.virtual_bus.socketcan_frame import CANFD_BRS, CANFD_ESI, CANFD_FDF, pack_canfd_frame, split_can_id
+from heavylift.virtual_bus.statistics import BusStatistics
 
 _READ_CHUNK = 1 << 18
 _SOCKET_BUFFER = 1 << 20

@@ -51,7 +51,7 @@ from typing import NamedTuple
 
 from can import BusState
 
-from virtual_bus.socketcan_frame import (
+from heavylift.virtual_bus.socketcan_frame import (
     CAN_ERR_ACK,
     CAN_ERR_BUSERROR,
     CAN_ERR_BUSOFF,
@@ -252,6 +252,6 @@ def describe_error_frame(msg) -> ErrorFrameInfo:
 
 
 def keys_of(ids: Iterable[int], extended: bool = False) -> frozenset[int]:
-    from virtual_bus.frame import EXTENDED_KEY
+    from heavylift.virtual_bus.frame import EXTENDED_KEY
 
     return frozenset(int(i) | (EXTENDED_KEY if extended else 0) for i in ids)

@@ -22,7 +22,7 @@ import logging
 import math
 from collections import deque
 
-from virtual_bus.error_confinement import (
+from heavylift.virtual_bus.error_confinement import (
     AUTO,
     BUS_OFF_LIMIT,
     CAN_ERR_PROT_BIT,
@@ -50,9 +50,9 @@ from virtual_bus.error_confinement import (
     keys_of,
     state_for,
 )
-from virtual_bus.faults import BABBLE, BIT_ERROR, STUCK, UNPLUG, FaultInjector, FaultRule
-from virtual_bus.frame import frame_from_template, template_of
-from virtual_bus.socketcan_frame import CAN_ERR_ACK, CAN_ERR_BUSERROR, CAN_ERR_BUSOFF, CAN_ERR_PROT, CAN_ERR_RESTARTED
+from heavylift.virtual_bus.faults import BABBLE, BIT_ERROR, STUCK, UNPLUG, FaultInjector, FaultRule
+from heavylift.virtual_bus.frame import frame_from_template, template_of
+from heavylift.virtual_bus.socketcan_frame import CAN_ERR_ACK, CAN_ERR_BUSERROR, CAN_ERR_BUSOFF, CAN_ERR_PROT, CAN_ERR_RESTARTED
 
 LOG = logging.getLogger(__name__)
 
@@ -178,7 +178,7 @@ class ErrorConfinementMixin:
                     queue.pop()
 
     def _start_babbler(self, rule: FaultRule, injector, start: float) -> None:
-        from virtual_bus.port import Port
+        from heavylift.virtual_bus.port import Port
 
         class BabblerPort(_SilentPort, Port):
             def deliver(self, frame, timestamp, data, own) -> int:

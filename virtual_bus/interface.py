@@ -32,10 +32,10 @@ import logging
 import can
 from can import BusState, CanProtocol, Message
 
-from virtual_bus.error_confinement import AUTO, BusOffError, Controller, ErrorCounters, ErrorState
-from virtual_bus.medium import DEFAULT_RX_LIMIT, DEFAULT_TX_LIMIT, TransmitQueueFull
-from virtual_bus.socketcan_frame import FrameFormatError
-from virtual_bus.statistics import BusStatistics
+from heavylift.virtual_bus.error_confinement import AUTO, BusOffError, Controller, ErrorCounters, ErrorState
+from heavylift.virtual_bus.medium import DEFAULT_RX_LIMIT, DEFAULT_TX_LIMIT, TransmitQueueFull
+from heavylift.virtual_bus.socketcan_frame import FrameFormatError
+from heavylift.virtual_bus.statistics import BusStatistics
 
 LOG = logging.getLogger(__name__)
 
@@ -90,7 +90,7 @@ class HeavyliftBus(can.BusABC):
             self._local_rx = self._link.rx
             self.channel_info = f"heavylift bus {channel!r} (in process, node {self._link.port.node!r})"
         else:
-            from virtual_bus.client import RemoteLink  # sockets only when asked for
+            from heavylift.virtual_bus.client import RemoteLink  # sockets only when asked for
 
             if reaction_delay:
                 raise can.CanInitializationError("reaction_delay applies only in process (network=...)")
@@ -187,7 +187,7 @@ class HeavyliftBus(can.BusABC):
 
     @staticmethod
     def _detect_available_configs() -> list[dict]:
-        from virtual_bus.server import running_channels
+        from heavylift.virtual_bus.server import running_channels
 
         return [{"interface": "heavylift", "channel": channel} for channel in running_channels()]
 

@@ -46,10 +46,10 @@ from typing import NamedTuple
 
 from can import Message
 
-from dbc.frame_time import FD_LENGTHS, error_frame_bits, frame_seconds
-from virtual_bus.errors import ErrorConfinementMixin
-from virtual_bus.faults import CORRUPT, DELAY, DROP, FAILING_KINDS, FaultInjector
-from virtual_bus.frame import (
+from heavylift.dbc.frame_time import FD_LENGTHS, error_frame_bits, frame_seconds
+from heavylift.virtual_bus.errors import ErrorConfinementMixin
+from heavylift.virtual_bus.faults import CORRUPT, DELAY, DROP, FAILING_KINDS, FaultInjector
+from heavylift.virtual_bus.frame import (
     ERROR_PRIORITY,
     EXTENDED_KEY,
     TEMPLATE_IS_REMOTE,
@@ -58,8 +58,8 @@ from virtual_bus.frame import (
     priority_of,
     template_of,
 )
-from virtual_bus.port import DEFAULT_RX_LIMIT, DEFAULT_TX_LIMIT, Port
-from virtual_bus.socketcan_frame import (
+from heavylift.virtual_bus.port import DEFAULT_RX_LIMIT, DEFAULT_TX_LIMIT, Port
+from heavylift.virtual_bus.socketcan_frame import (
     CAN_EFF_FLAG,
     CAN_EFF_MASK,
     CAN_ERR_BUSERROR,
@@ -73,7 +73,7 @@ from virtual_bus.socketcan_frame import (
     CANFD_FDF,
     FrameFormatError,
 )
-from virtual_bus.statistics import BusStatistics, IdStatistics
+from heavylift.virtual_bus.statistics import BusStatistics, IdStatistics
 
 # re-exported: the medium is where callers look for a bus's building blocks
 __all__ = [

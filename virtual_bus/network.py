@@ -32,10 +32,10 @@ from collections.abc import Iterable, Mapping
 
 from can import Message
 
-from virtual_bus.clock import SimulatedClock
-from virtual_bus.faults import FaultInjector
-from virtual_bus.medium import DEFAULT_BITRATE, DEFAULT_DATA_BITRATE, Medium, Port
-from virtual_bus.statistics import BusStatistics
+from heavylift.virtual_bus.clock import SimulatedClock
+from heavylift.virtual_bus.faults import FaultInjector
+from heavylift.virtual_bus.medium import DEFAULT_BITRATE, DEFAULT_DATA_BITRATE, Medium, Port
+from heavylift.virtual_bus.statistics import BusStatistics
 
 
 class LocalLink:
@@ -133,7 +133,7 @@ class Network:
     ):
         """A python-can bus for `node` on `channel`. Options as for HeavyliftBus
         (can_filters, fd, rx_limit, tx_limit, ignore_rx_error_frames)."""
-        from virtual_bus.interface import HeavyliftBus  # the interface imports this module
+        from heavylift.virtual_bus.interface import HeavyliftBus  # the interface imports this module
 
         bus = HeavyliftBus(
             channel,

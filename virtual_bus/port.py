@@ -7,13 +7,13 @@ from typing import TYPE_CHECKING
 
 from can import Message
 
-from virtual_bus.error_confinement import AUTO, Controller
-from virtual_bus.frame import EXTENDED_KEY, Frame
-from virtual_bus.socketcan_frame import CAN_EFF_MASK, CAN_SFF_MASK
-from virtual_bus.statistics import PortStatistics
+from heavylift.virtual_bus.error_confinement import AUTO, Controller
+from heavylift.virtual_bus.frame import EXTENDED_KEY, Frame
+from heavylift.virtual_bus.socketcan_frame import CAN_EFF_MASK, CAN_SFF_MASK
+from heavylift.virtual_bus.statistics import PortStatistics
 
 if TYPE_CHECKING:
-    from virtual_bus.medium import Medium
+    from heavylift.virtual_bus.medium import Medium
 
 DEFAULT_RX_LIMIT = 65_536  # frames a port's receive queue holds before it counts drops
 DEFAULT_TX_LIMIT = 1_024  # frames a port's transmit FIFO holds before send fails

@@ -28,11 +28,11 @@ import termios
 import time
 from collections.abc import Callable
 
-from virtual_bus import wire
-from virtual_bus.clock import RealTimeClock
-from virtual_bus.error_confinement import BusOffError
-from virtual_bus.faults import BABBLE, FaultInjector
-from virtual_bus.medium import (
+from heavylift.virtual_bus import wire
+from heavylift.virtual_bus.clock import RealTimeClock
+from heavylift.virtual_bus.error_confinement import BusOffError
+from heavylift.virtual_bus.faults import BABBLE, FaultInjector
+from heavylift.virtual_bus.medium import (
     DEFAULT_BITRATE,
     DEFAULT_DATA_BITRATE,
     Medium,
@@ -41,8 +41,8 @@ from virtual_bus.medium import (
     TransmitQueueFull,
     frame_from_template,
 )
-from virtual_bus.socketcan_frame import CANFD_BRS, CANFD_ESI, CANFD_FDF, FrameFormatError, split_can_id
-from virtual_bus.statistics import PortStatistics
+from heavylift.virtual_bus.socketcan_frame import CANFD_BRS, CANFD_ESI, CANFD_FDF, FrameFormatError, split_can_id
+from heavylift.virtual_bus.statistics import PortStatistics
 
 LOG = logging.getLogger(__name__)
 

@@ -21,7 +21,7 @@ import struct
 
 from can import Message
 
-from dbc.frame_time import FD_LENGTHS
+from heavylift.dbc.frame_time import FD_LENGTHS
 
 CAN_EFF_FLAG = 0x80000000  # 29-bit extended identifier
 CAN_RTR_FLAG = 0x40000000  # remote transmission request

@@ -8,9 +8,9 @@ translates to and from can-utils logs. The `.mcap` python-can plugin lives in
 and a lean chunk builder for the messages).
 """
 
-from gateway.capture.reader import CaptureReader, NotFinalisedError, RawRecord, read_frames
-from gateway.capture.recover import RecoveryReport, recover_file
-from gateway.capture.writer import CaptureError, CaptureStats, CaptureWriter
+from heavylift.gateway.capture.reader import CaptureReader, NotFinalisedError, RawRecord, read_frames
+from heavylift.gateway.capture.recover import RecoveryReport, recover_file
+from heavylift.gateway.capture.writer import CaptureError, CaptureStats, CaptureWriter
 
 __all__ = [
     "CaptureError", "CaptureReader", "CaptureStats", "CaptureWriter", "NotFinalisedError", "RawRecord",

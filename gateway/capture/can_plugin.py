@@ -16,8 +16,8 @@ from typing import Any
 import can
 from can.io.generic import MessageReader, SizedMessageWriter
 
-from gateway.capture.reader import CaptureReader
-from gateway.capture.writer import CaptureWriter
+from heavylift.gateway.capture.reader import CaptureReader
+from heavylift.gateway.capture.writer import CaptureWriter
 
 
 class MCAPWriter(SizedMessageWriter):

@@ -8,9 +8,9 @@ from pathlib import Path
 
 import can
 
-from gateway.capture import candump, topics
-from gateway.capture.reader import CaptureReader
-from gateway.capture.writer import CaptureStats, CaptureWriter
+from heavylift.gateway.capture import candump, topics
+from heavylift.gateway.capture.reader import CaptureReader
+from heavylift.gateway.capture.writer import CaptureStats, CaptureWriter
 
 _BACKLOG_LIMIT = 50_000  # a batch import waits for the writer instead of overrunning its queue
 

@@ -21,11 +21,11 @@ import base64
 import json
 from dataclasses import asdict, dataclass, field
 
-from dbc.frame_time import error_frame_bits, fd_length_for, frame_seconds
+from heavylift.dbc.frame_time import error_frame_bits, fd_length_for, frame_seconds
 
-from gateway.capture.metadata import PRODUCT_RECORD
-from gateway.capture.raw_frame import sequence_step
-from gateway.capture.reader import CaptureReader
+from heavylift.gateway.capture.metadata import PRODUCT_RECORD
+from heavylift.gateway.capture.raw_frame import sequence_step
+from heavylift.gateway.capture.reader import CaptureReader
 
 DEFAULT_BITRATE = 1_000_000
 DEFAULT_DATA_BITRATE = 5_000_000

@@ -70,8 +70,8 @@ from mcap.records import (
     SummaryOffset,
 )
 
-from gateway.capture import raw_frame
-from gateway.capture.raw_frame import SEQUENCE_MASK, timestamps_ns
+from heavylift.gateway.capture import raw_frame
+from heavylift.gateway.capture.raw_frame import SEQUENCE_MASK, timestamps_ns
 
 COMPRESSIONS = ("zstd", "lz4", "none")
 MAGIC = b"\x89MCAP0\r\n"  # 0x89 M C A P 0 \r \n, at the start and the end of the file

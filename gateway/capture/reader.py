@@ -17,7 +17,7 @@ from mcap.exceptions import McapError
 from mcap.reader import make_reader
 from mcap.records import Channel, Message, Schema
 
-from gateway.capture import raw_frame, topics
+from heavylift.gateway.capture import raw_frame, topics
 
 
 class NotFinalisedError(ValueError):

@@ -21,7 +21,7 @@ from mcap.records import Attachment, Channel, Chunk, Footer, Message, Metadata, 
 from mcap.stream_reader import StreamReader, breakup_chunk
 from mcap.writer import CompressionType, Writer
 
-from gateway.capture.metadata import heavylift_version
+from heavylift.gateway.capture.metadata import heavylift_version
 
 log = logging.getLogger(__name__)
 

@@ -7,8 +7,8 @@ from dataclasses import dataclass, field
 
 import can
 
-from gateway.capture import topics
-from gateway.capture.reader import CaptureReader
+from heavylift.gateway.capture import topics
+from heavylift.gateway.capture.reader import CaptureReader
 
 
 @dataclass

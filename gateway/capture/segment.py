@@ -27,7 +27,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from gateway.capture.mcap_file import COMPRESSIONS, McapFileWriter
+from heavylift.gateway.capture.mcap_file import COMPRESSIONS, McapFileWriter
 
 
 @dataclass(frozen=True)

@@ -56,12 +56,12 @@ from pathlib import Path
 
 import can
 
-from gateway.capture import raw_frame, topics
-from gateway.capture.metadata import CONFIG_RECORD, PRODUCT_RECORD, RUN_RECORD, as_record, heavylift_version, product_record
-from gateway.capture.segment import (Attachment, ChannelSpec, Segment, next_rotated_index, rotated_path,
+from heavylift.gateway.capture import raw_frame, topics
+from heavylift.gateway.capture.metadata import CONFIG_RECORD, PRODUCT_RECORD, RUN_RECORD, as_record, heavylift_version, product_record
+from heavylift.gateway.capture.segment import (Attachment, ChannelSpec, Segment, next_rotated_index, rotated_path,
                                      set_aside)
-from gateway.capture.signal_schema import DecodedEncoder, message_schema, schema_bytes
-from gateway.capture.telemetry_schema import TelemetryEncoder, infer_schema
+from heavylift.gateway.capture.signal_schema import DecodedEncoder, message_schema, schema_bytes
+from heavylift.gateway.capture.telemetry_schema import TelemetryEncoder, infer_schema
 
 log = logging.getLogger(__name__)
 
@@ -182,7 +182,7 @@ class CaptureWriter:
             raise ValueError(f"rotate_seconds must be positive, not {rotate_seconds}")
         self.path = Path(path)
         if protocol is None:
-            from dbc import load_protocol
+            from heavylift.dbc import load_protocol
 
             protocol = load_protocol()
         self.protocol = protocol

@@ -58,8 +58,8 @@ def _interrupt(signum, frame):
 
 
 def _serve(args: argparse.Namespace) -> int:
-    from virtual_bus.faults import FaultInjector, parse_fault
-    from virtual_bus.server import BusServer
+    from heavylift.virtual_bus.faults import FaultInjector, parse_fault
+    from heavylift.virtual_bus.server import BusServer
 
     try:
         rules = [parse_fault(spec) for spec in args.fault]
@@ -96,7 +96,7 @@ def _serve(args: argparse.Namespace) -> int:
 
 
 def _stats(args: argparse.Namespace) -> int:
-    from virtual_bus.client import RemoteLink
+    from heavylift.virtual_bus.client import RemoteLink
 
     try:
         link = RemoteLink(args.channel, node="heavylift-bus-stats", receive=False)
@@ -112,7 +112,7 @@ def _stats(args: argparse.Namespace) -> int:
 
 
 def _list(args: argparse.Namespace) -> int:
-    from virtual_bus.server import running_channels
+    from heavylift.virtual_bus.server import running_channels
 
     channels = running_channels()
     if not channels:

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import json
 
-from dbc import load_protocol
-from dbc.busload import DESIGN_LIMIT, bus_loads, format_table
-from dbc.cycle_deadline import bus_deadlines, format_deadlines
+from heavylift.dbc import load_protocol
+from heavylift.dbc.busload import DESIGN_LIMIT, bus_loads, format_table
+from heavylift.dbc.cycle_deadline import bus_deadlines, format_deadlines
 
 
 def register(subparsers) -> None:

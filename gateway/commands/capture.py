@@ -9,7 +9,7 @@ import sys
 import threading
 from pathlib import Path
 
-from gateway.capture.bus_spec import parse_bus_arg
+from heavylift.gateway.capture.bus_spec import parse_bus_arg
 
 log = logging.getLogger("heavylift.capture")
 
@@ -54,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _recover(args: argparse.Namespace) -> int:
-    from gateway.capture.recover import recover_file
+    from heavylift.gateway.capture.recover import recover_file
 
     report = recover_file(args.recover, args.output)
     print(report.summary())
@@ -78,7 +78,7 @@ def _receive(name: str, bus, writer, stop: threading.Event, errors: list) -> Non
 def _capture(args: argparse.Namespace, names: list[str]) -> int:
     import can
 
-    from gateway.capture.writer import CaptureWriter
+    from heavylift.gateway.capture.writer import CaptureWriter
 
     stop = threading.Event()
     previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}

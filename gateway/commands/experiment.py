@@ -30,7 +30,7 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    from gateway.experiments.suite import run_experiments
+    from heavylift.gateway.experiments.suite import run_experiments
 
     out = args.out or Path("runs") / f"{time.strftime('%Y%m%d-%H%M%S')}-experiment-{args.which}"
     names = CHOICES[args.which]

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from gateway.capture.bus_spec import parse_mapping
+from heavylift.gateway.capture.bus_spec import parse_mapping
 
 
 def register(subparsers) -> None:
@@ -23,9 +23,9 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from gateway.capture.candump import LogStyle, METADATA_RECORD
-    from gateway.capture.candump_convert import export_candump
-    from gateway.capture.reader import CaptureReader
+    from heavylift.gateway.capture.candump import LogStyle, METADATA_RECORD
+    from heavylift.gateway.capture.candump_convert import export_candump
+    from heavylift.gateway.capture.reader import CaptureReader
 
     style = None
     if args.legacy_fd_flags:

@@ -25,9 +25,9 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     # the simulation stack loads only when the command runs: `heavylift --help` stays quick
-    from gateway.faults import report
-    from gateway.faults.campaign import Campaign
-    from gateway.faults.catalog import campaign
+    from heavylift.gateway.faults import report
+    from heavylift.gateway.faults.campaign import Campaign
+    from heavylift.gateway.faults.catalog import campaign
 
     out = args.out or Path("runs") / f"faults-{args.campaign}-{args.payload}-seed{args.seed}"
     faults = campaign(args.campaign, short=args.short, payload=args.payload)

@@ -11,11 +11,11 @@ import threading
 
 from typing import TYPE_CHECKING
 
-from gateway.config import ConfigError, GatewayConfig, load_config, override_capture, parse_bus_arguments
+from heavylift.gateway.config import ConfigError, GatewayConfig, load_config, override_capture, parse_bus_arguments
 
 if TYPE_CHECKING:  # imported inside run(): `heavylift --help` must not load the control stack
-    from gateway.cycle import GatewayCycle
-    from gateway.daemon import GatewayDaemon
+    from heavylift.gateway.cycle import GatewayCycle
+    from heavylift.gateway.daemon import GatewayDaemon
 
 log = logging.getLogger("heavylift.gateway")
 
@@ -53,8 +53,8 @@ def config_dict(config: GatewayConfig) -> dict:
 
 
 def build_controller(config: GatewayConfig):
-    from control.controller import Controller, ControllerConfig
-    from virtual_bus.plant.names import model_path
+    from heavylift.control.controller import Controller, ControllerConfig
+    from heavylift.virtual_bus.plant.names import model_path
 
     c = config.controller
     path = c.model or str(model_path(c.payload))
@@ -76,10 +76,10 @@ def run(args) -> int:
         print(f"{args.check_config}: ok (payload {config.controller.payload}, buses "
               + ", ".join(f"{k}={v}" for k, v in config.buses.items()) + f"{capture})")
         return 0
-    from dbc import load_protocol
-    from gateway.buses import close_buses, open_buses
-    from gateway.cycle import GatewayCycle
-    from gateway.daemon import GatewayDaemon
+    from heavylift.dbc import load_protocol
+    from heavylift.gateway.buses import close_buses, open_buses
+    from heavylift.gateway.cycle import GatewayCycle
+    from heavylift.gateway.daemon import GatewayDaemon
 
     try:
         config = build_config(args)
@@ -110,7 +110,7 @@ def run(args) -> int:
 def open_capture(config: GatewayConfig, protocol):
     """The capture of [capture] / --capture, rotating as configured; None without a path. It never replaces
     a file (so a restarted gateway keeps the run before it): see `gateway.capture.writer`."""
-    from gateway.capture import CaptureWriter
+    from heavylift.gateway.capture import CaptureWriter
 
     c = config.capture
     if not c.path:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from gateway.capture.bus_spec import parse_mapping
+from heavylift.gateway.capture.bus_spec import parse_mapping
 
 
 def register(subparsers) -> None:
@@ -21,8 +21,8 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from gateway.capture.candump import CandumpFormatError
-    from gateway.capture.candump_convert import import_candump
+    from heavylift.gateway.capture.candump import CandumpFormatError
+    from heavylift.gateway.capture.candump_convert import import_candump
 
     try:
         stats = import_candump(args.log, args.output, bus_map=parse_mapping(args.bus_map, "--bus-map"),

@@ -20,10 +20,10 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from dbc import load_protocol
+    from heavylift.dbc import load_protocol
 
-    from gateway.capture.inspect_summary import as_json, as_table, summarise
-    from gateway.capture.reader import CaptureReader, NotFinalisedError
+    from heavylift.gateway.capture.inspect_summary import as_json, as_table, summarise
+    from heavylift.gateway.capture.reader import CaptureReader, NotFinalisedError
 
     if args.window <= 0:
         print(f"heavylift inspect: --window must be positive seconds, not {args.window}", file=sys.stderr)

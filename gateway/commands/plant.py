@@ -6,9 +6,9 @@ import logging
 import signal
 import threading
 
-from gateway.commands.gateway import write_json
-from gateway.config import ConfigError, parse_bus_arguments
-from gateway.sim.cases import TASK_NAMES
+from heavylift.gateway.commands.gateway import write_json
+from heavylift.gateway.config import ConfigError, parse_bus_arguments
+from heavylift.gateway.sim.cases import TASK_NAMES
 
 log = logging.getLogger("heavylift.plant")
 PATROL = "patrol"  # virtual_bus.plant.tasks.Patrol: the payload's task waypoints there and back, for ever
@@ -38,7 +38,7 @@ def register(subparsers) -> None:
 
 def build_operator(task: str | None, payload: str, plant):
     """The operator of --task (None: nobody at the controls)."""
-    from virtual_bus.plant.tasks import TASKS, Patrol, RepresentativeTask
+    from heavylift.virtual_bus.plant.tasks import TASKS, Patrol, RepresentativeTask
 
     if task is None:
         return None
@@ -50,11 +50,11 @@ def build_operator(task: str | None, payload: str, plant):
 
 
 def run(args) -> int:
-    from dbc import load_protocol
-    from gateway.buses import close_buses, exact_id_filters, open_buses
-    from virtual_bus.plant.host import PlantHost
-    from virtual_bus.plant.physics import Plant
-    from virtual_bus.plant.process import PlantProcess
+    from heavylift.dbc import load_protocol
+    from heavylift.gateway.buses import close_buses, exact_id_filters, open_buses
+    from heavylift.virtual_bus.plant.host import PlantHost
+    from heavylift.virtual_bus.plant.physics import Plant
+    from heavylift.virtual_bus.plant.process import PlantProcess
 
     protocol = load_protocol()
     try:

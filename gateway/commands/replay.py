@@ -8,7 +8,7 @@ import sys
 import threading
 from pathlib import Path
 
-from gateway.capture.bus_spec import parse_bus_arg
+from heavylift.gateway.capture.bus_spec import parse_bus_arg
 
 
 def register(subparsers) -> None:
@@ -29,7 +29,7 @@ def register(subparsers) -> None:
 def run(args: argparse.Namespace) -> int:
     import can
 
-    from gateway.capture.replay import replay
+    from heavylift.gateway.capture.replay import replay
 
     unnamed = [b for b in args.bus if b.name is None]
     if len(unnamed) > 1:

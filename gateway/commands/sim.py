@@ -8,7 +8,7 @@ from pathlib import Path
 
 import dataclasses
 
-from gateway.sim.cases import FRICTION_CASES, TASK_NAMES
+from heavylift.gateway.sim.cases import FRICTION_CASES, TASK_NAMES
 
 log = logging.getLogger("heavylift.sim")
 
@@ -43,12 +43,12 @@ def _out_dir(args) -> Path:
 
 def run(args) -> int:
     # heavy imports (MuJoCo, Pinocchio, scipy) only when the command runs: `heavylift --help` stays quick
-    from dbc import load_protocol
-    from gateway.capture import CaptureWriter
-    from gateway.sim.report import TRACKING_SPEC_M, format_table, plot_tracking, write_summary
-    from gateway.sim.runner import BUSES, SimSetup, Simulation, maneuver_errors
-    from gateway.telemetry import SCHEMA, TOPIC, telemetry_values
-    from virtual_bus.plant.tasks import TASKS, RepresentativeTask
+    from heavylift.dbc import load_protocol
+    from heavylift.gateway.capture import CaptureWriter
+    from heavylift.gateway.sim.report import TRACKING_SPEC_M, format_table, plot_tracking, write_summary
+    from heavylift.gateway.sim.runner import BUSES, SimSetup, Simulation, maneuver_errors
+    from heavylift.gateway.telemetry import SCHEMA, TOPIC, telemetry_values
+    from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
 
     task_name = args.task or args.payload
     spec = TASKS[task_name]()

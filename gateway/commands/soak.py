@@ -41,7 +41,7 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    from gateway.faults.soak import soak_bus  # the bus stack loads only when the command runs
+    from heavylift.gateway.faults.soak import soak_bus  # the bus stack loads only when the command runs
 
     if not args.sim_seconds > 0:
         raise SystemExit(f"heavylift soak bus: --sim-seconds must be > 0, got {args.sim_seconds}")
@@ -89,9 +89,9 @@ def table(report, wall: float) -> str:
 
 
 def run_gateway(args) -> int:
-    from gateway.faults.gateway_soak import (BUS_SCHED, GATEWAY_SCHED, MIN_ROTATE_S, cpu_split, sched_prefix,
+    from heavylift.gateway.faults.gateway_soak import (BUS_SCHED, GATEWAY_SCHED, MIN_ROTATE_S, cpu_split, sched_prefix,
                                              soak_gateway)
-    from gateway.faults.gateway_soak_verdict import table
+    from heavylift.gateway.faults.gateway_soak_verdict import table
 
     if not args.wall_seconds > 0:
         raise SystemExit(f"heavylift soak gateway: --wall-seconds must be > 0, got {args.wall_seconds}")

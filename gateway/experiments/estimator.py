@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from control.controller import default_observer_gains
+from heavylift.control.controller import default_observer_gains
 
 from .output import md_table, pyplot, save
 from .identification import sweep_scenario

@@ -21,8 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-from control.friction.fit import PARAM_NAMES, FitOptions, fit_direct_drive_friction, select_fit_points
-from control.friction.models import DirectDriveFrictionParams, direct_drive_friction_magnitude
+from heavylift.control.friction.fit import PARAM_NAMES, FitOptions, fit_direct_drive_friction, select_fit_points
+from heavylift.control.friction.models import DirectDriveFrictionParams, direct_drive_friction_magnitude
 
 from . import paper
 from .output import md_table, mark, pyplot, save

@@ -12,9 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from virtual_bus.plant.host import OperatorInput
-from virtual_bus.plant.physics import Plant
-from virtual_bus.plant.tasks import MODE_HOLD, MODE_POSITION
+from heavylift.virtual_bus.plant.host import OperatorInput
+from heavylift.virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.plant.tasks import MODE_HOLD, MODE_POSITION
 
 STARTUP_S = 0.5  # HOLD while the gateway comes up (as in the representative tasks)
 

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from control.friction.models import TABLE_I_ACTUAL
-from gateway.sim.report import TRACKING_SPEC_M
+from heavylift.control.friction.models import TABLE_I_ACTUAL
+from heavylift.gateway.sim.report import TRACKING_SPEC_M
 
 TABLE_I_IDENTIFIED = (10.19, 352.29, 0.182, -1.3e-6)
 FIT_MAX_PERCENT = 1.99

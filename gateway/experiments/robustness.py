@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from virtual_bus.plant.friction_drift import DriftConfig
+from heavylift.virtual_bus.plant.friction_drift import DriftConfig
 
 from .identification import fit_run, sweep_scenario
 from .output import md_table, mm

@@ -10,7 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 
 
-from virtual_bus.plant.tasks import TASKS
+from heavylift.virtual_bus.plant.tasks import TASKS
 
 from . import paper
 from .output import md_table, mark, mm, pyplot, save

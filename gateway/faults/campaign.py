@@ -26,9 +26,9 @@ from pathlib import Path
 
 import numpy as np
 
-from gateway.faults.monitor import Monitor
-from gateway.faults.rules import DRIVE_E2E, GATEWAY_E2E, RATE_HZ, Context, Fault
-from gateway.faults.verdict import FaultResult, judge
+from heavylift.gateway.faults.monitor import Monitor
+from heavylift.gateway.faults.rules import DRIVE_E2E, GATEWAY_E2E, RATE_HZ, Context, Fault
+from heavylift.gateway.faults.verdict import FaultResult, judge
 
 WARMUP_S = 0.8  # position mode from 0.5 s: the arm is moving when faults strike
 FAULT_TOPIC = "/faults"
@@ -75,9 +75,9 @@ class Campaign:
 
     # -- set-up --------------------------------------------------------------------------------
     def _build(self):
-        from gateway.faults.hooks import OperatorOverride
-        from gateway.sim.runner import SimSetup, Simulation
-        from virtual_bus.plant.tasks import TASKS, RepresentativeTask
+        from heavylift.gateway.faults.hooks import OperatorOverride
+        from heavylift.gateway.sim.runner import SimSetup, Simulation
+        from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
 
         sim = Simulation(SimSetup(payload=self.payload, friction="compensated", seed=self.seed), None,
                          frame_sink=ForwardSink())
@@ -87,9 +87,9 @@ class Campaign:
         return sim
 
     def _writer(self, fault: Fault):
-        from dbc import load_protocol
-        from gateway.capture import CaptureWriter
-        from gateway.sim.runner import BUSES
+        from heavylift.dbc import load_protocol
+        from heavylift.gateway.capture import CaptureWriter
+        from heavylift.gateway.sim.runner import BUSES
 
         self.out.mkdir(parents=True, exist_ok=True)
         return CaptureWriter(self.out / f"{fault.name}.mcap", BUSES, protocol=load_protocol(), decode=False,
@@ -209,7 +209,7 @@ def _frame_losses(sim, mon, ctx) -> tuple[int, int]:
 
 
 def _read_capture(path: Path) -> tuple[int, int]:
-    from gateway.capture.reader import CaptureReader
+    from heavylift.gateway.capture.reader import CaptureReader
 
     frames = records = 0
     with CaptureReader(path) as reader:

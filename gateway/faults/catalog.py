@@ -25,15 +25,15 @@ rule was corrected, the reason is written beside it.
 
 from __future__ import annotations
 
-from gateway.faults.families.bus import bus_faults
-from gateway.faults.families.comms import comms_faults
-from gateway.faults.families.contact import contact_faults
-from gateway.faults.families.drives import drive_faults
-from gateway.faults.families.estop import estop_faults
-from gateway.faults.families.integrity import integrity_faults
-from gateway.faults.families.restart import gateway_faults
-from gateway.faults.families.sensors import sensor_faults
-from gateway.faults.rules import Fault
+from heavylift.gateway.faults.families.bus import bus_faults
+from heavylift.gateway.faults.families.comms import comms_faults
+from heavylift.gateway.faults.families.contact import contact_faults
+from heavylift.gateway.faults.families.drives import drive_faults
+from heavylift.gateway.faults.families.estop import estop_faults
+from heavylift.gateway.faults.families.integrity import integrity_faults
+from heavylift.gateway.faults.families.restart import gateway_faults
+from heavylift.gateway.faults.families.sensors import sensor_faults
+from heavylift.gateway.faults.rules import Fault
 
 FAMILIES = {
     "comms": comms_faults, "drives": drive_faults, "sensors": sensor_faults, "bus": bus_faults,

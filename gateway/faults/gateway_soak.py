@@ -47,7 +47,7 @@ import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from gateway.capture.segment import rotated_files
+from heavylift.gateway.capture.segment import rotated_files
 
 BUSES = ("base", "end", "tool")
 GATEWAY_SCHED = "fifo:50"  # gateway/deploy/heavylift-gateway.service: CPUSchedulingPolicy=fifo, priority 50
@@ -65,7 +65,7 @@ MIN_ROTATE_S = 1.0  # the least the gateway accepts (gateway/config.py, capture.
 
 def default_rotate_seconds(wall_seconds: float) -> float:
     """ROTATE_S, or half the memory fit's warm-up when that is shorter (a run under 480 s)."""
-    from gateway.faults.gateway_soak_verdict import warmup_s
+    from heavylift.gateway.faults.gateway_soak_verdict import warmup_s
 
     return max(MIN_ROTATE_S, min(ROTATE_S, warmup_s(wall_seconds) / 2))
 
@@ -187,8 +187,8 @@ def benchmark_reference(payload: str, seconds: float) -> dict:
     cycle (decode, supervise, control, encode) in the lockstep simulation, after 0.6 s of start-up."""
     import logging
 
-    from gateway.sim.runner import SimSetup, Simulation
-    from virtual_bus.plant.tasks import TASKS, RepresentativeTask
+    from heavylift.gateway.sim.runner import SimSetup, Simulation
+    from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
 
     quiet = logging.getLogger("heavylift")  # the in-process gateway's phase changes are not the soak's
     level = quiet.level
@@ -240,7 +240,7 @@ class Harness:
         return time.monotonic() - self.t0
 
     def _cli(self, *args: str) -> list[str]:
-        return [sys.executable, "-m", "gateway.cli", *args]
+        return [sys.executable, "-m", "heavylift.gateway.cli", *args]
 
     def _bus_args(self) -> list[str]:
         return [a for b, ch in self.channels.items() for a in ("--bus", f"{b}=heavylift:{ch}")]
@@ -286,7 +286,7 @@ class Harness:
         proc.returncode = proc.popen.returncode
 
     def _bus_stats(self, bus: str) -> dict | None:
-        from virtual_bus.client import RemoteLink
+        from heavylift.virtual_bus.client import RemoteLink
 
         try:
             link = self.links.get(bus)
@@ -410,7 +410,7 @@ def soak_gateway(out: Path, *, payload: str = "heavy", wall_seconds: float = 600
                  rotate_seconds: float | None = None, gateway_cpus: str = GATEWAY_CPUS, progress=print) -> dict:
     """Run the soak and judge it; writes DIR/results.json and DIR/results.md; returns the results.
     `rotate_seconds`: the gateway's capture rotation (default `default_rotate_seconds(wall_seconds)`)."""
-    from gateway.faults.gateway_soak_verdict import judge, write_results
+    from heavylift.gateway.faults.gateway_soak_verdict import judge, write_results
 
     if sample_s is None:
         sample_s = min(5.0, max(0.5, wall_seconds / 20))

@@ -47,9 +47,9 @@ from pathlib import Path
 
 import numpy as np
 
-from gateway.capture.reader import NotFinalisedError
-from gateway.capture.segment import rotated_files, rotated_path
-from gateway.faults.gateway_soak import CAPTURE
+from heavylift.gateway.capture.reader import NotFinalisedError
+from heavylift.gateway.capture.segment import rotated_files, rotated_path
+from heavylift.gateway.faults.gateway_soak import CAPTURE
 
 OVERRUN_MARGIN = 0.05  # absolute: 5 % of the cycles more than the benchmark's fraction past the deadline
 P50_FACTOR = 1.5  # the median is the cycle's own cost: contention for caches and memory only
@@ -92,10 +92,10 @@ def read_capture(paths: list[Path], snapshots: dict[str, list[float]]) -> dict:
     sequence gaps (each bus numbered from 1, carried from file to file), the received frames up to
     each snapshot time (bus clock, s), telemetry records, the arm's motion and tracking error; and
     per file its segment number, counts and each bus's first and last sequence number."""
-    from gateway.capture import topics as capture_topics
-    from gateway.capture.metadata import PRODUCT_RECORD
-    from gateway.capture.raw_frame import sequence_step
-    from gateway.capture.reader import CaptureReader
+    from heavylift.gateway.capture import topics as capture_topics
+    from heavylift.gateway.capture.metadata import PRODUCT_RECORD
+    from heavylift.gateway.capture.raw_frame import sequence_step
+    from heavylift.gateway.capture.reader import CaptureReader
 
     buses: list[str] = []
     rx: dict[str, int] = {}

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import can
 import numpy as np
 
-from virtual_bus.plant.host import DRIVE_NAMES, OperatorInput
+from heavylift.virtual_bus.plant.host import DRIVE_NAMES, OperatorInput
 
 
 # -- sensors -----------------------------------------------------------------------------
@@ -120,7 +120,7 @@ def unmute_drive(sim, name: str) -> None:
 
 def trip_drive(sim, name: str, now: float) -> None:
     """An internal fault in the drive (reported like a sensor fault: FAULT, safe action)."""
-    from drives.state_machine import Event
+    from heavylift.drives.state_machine import Event
 
     sim.host.drives[name]._event(now, Event.SENSOR_FAULT)
 
@@ -175,13 +175,13 @@ def kill_gateway(sim) -> None:
 
 def restart_gateway(sim) -> None:
     """A fresh gateway process on the same buses: new controller, store, supervisor."""
-    from control.controller import Controller, ControllerConfig
-    from gateway.config import Controller as ControllerSection
-    from gateway.config import GatewayConfig
-    from gateway.cycle import GatewayCycle
-    from gateway.daemon import GatewayDaemon
-    from gateway.sim.cases import FRICTION_CASES
-    from virtual_bus.plant.names import model_path
+    from heavylift.control.controller import Controller, ControllerConfig
+    from heavylift.gateway.config import Controller as ControllerSection
+    from heavylift.gateway.config import GatewayConfig
+    from heavylift.gateway.cycle import GatewayCycle
+    from heavylift.gateway.daemon import GatewayDaemon
+    from heavylift.gateway.sim.cases import FRICTION_CASES
+    from heavylift.virtual_bus.plant.names import model_path
 
     setup = sim.setup
     compensation = FRICTION_CASES[setup.friction][1]

@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-from gateway.faults.rules import COLLISION, CONTACT, DRIVE, DRIVE_E2E, GATEWAY, GATEWAY_E2E, RATE_HZ, WATCHDOG
+from heavylift.gateway.faults.rules import COLLISION, CONTACT, DRIVE, DRIVE_E2E, GATEWAY, GATEWAY_E2E, RATE_HZ, WATCHDOG
 
 DRIVE_FAULT, DRIVE_TIMEOUT = 3, 4
 DEAD = "dead"  # phase shown while the gateway process is killed
@@ -76,7 +76,7 @@ class Monitor:
         if not tr.q_des:
             return None
         if self._x_des_of != len(tr.q_des):
-            from control.rigid_model import PAYLOAD_FRAME
+            from heavylift.control.rigid_model import PAYLOAD_FRAME
 
             self._x_des = self.sim.controller.model.frame_pose(tr.q_des[-1], PAYLOAD_FRAME)[0].copy()
             self._x_des_of = len(tr.q_des)

@@ -32,7 +32,7 @@ FLEX_MODE_HZ = {"light": 8.974, "heavy": 5.003}
 
 def dynamics_scale(payload: str, kind: str) -> float:
     """How much longer than the light payload's a dynamics-bound stated time is for `payload`."""
-    from control.tuning import PAYLOAD_BANDWIDTH_HZ
+    from heavylift.control.tuning import PAYLOAD_BANDWIDTH_HZ
 
     table = {"loop": PAYLOAD_BANDWIDTH_HZ, "flex": FLEX_MODE_HZ}.get(kind)
     if table is None:

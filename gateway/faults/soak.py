@@ -31,12 +31,12 @@ import os
 from collections import deque
 from dataclasses import asdict, dataclass, field
 
-from dbc import load_protocol
-from dbc.busload import bus_loads
-from dbc.frame_time import frame_seconds
-from virtual_bus.frame import frame_from_template, template_of
-from virtual_bus.medium import Medium
-from virtual_bus.port import Port
+from heavylift.dbc import load_protocol
+from heavylift.dbc.busload import bus_loads
+from heavylift.dbc.frame_time import frame_seconds
+from heavylift.virtual_bus.frame import frame_from_template, template_of
+from heavylift.virtual_bus.medium import Medium
+from heavylift.virtual_bus.port import Port
 
 FILLER_ID = 0x7FF  # above every DBC ID: the filler never delays the schedule by priority
 FILLER_LENGTH = 64
@@ -196,7 +196,7 @@ def soak_bus(sim_seconds: float, *, bus: str = "base", samples: int = 60, progre
              faults: list[str] | None = None, seed: int = 0) -> SoakReport:
     """faults: optional virtual_bus fault specs ("drop:ids=0x191:p=0.01"), to show the
     checker catching what it claims to (a soak must not pass a lossy bus)."""
-    from virtual_bus.faults import FaultInjector, parse_fault
+    from heavylift.virtual_bus.faults import FaultInjector, parse_fault
 
     protocol = load_protocol()
     loads = {b.bus: b for b in bus_loads(protocol, RATE_HZ)}

@@ -7,8 +7,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from gateway.faults.monitor import DEAD
-from gateway.faults.rules import DETECTORS, DRIVE, GATEWAY, TRACKING_SPEC_M, WATCHDOG
+from heavylift.gateway.faults.monitor import DEAD
+from heavylift.gateway.faults.rules import DETECTORS, DRIVE, GATEWAY, TRACKING_SPEC_M, WATCHDOG
 
 HOLDING = ("safe_hold", "disabled", "wait_nodes", "enabling", DEAD)  # phases in which nobody maneuvers
 

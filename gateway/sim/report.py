@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gateway.sim.runner import Trace
+from heavylift.gateway.sim.runner import Trace
 
 TRACKING_SPEC_M = 0.025  # paper: no more than 2.5 cm anywhere while maneuvering
 

@@ -21,20 +21,20 @@ from dataclasses import dataclass, field
 import can
 import numpy as np
 
-from control.controller import Controller, ControllerConfig
-from control.rigid_model import PAYLOAD_FRAME
-from dbc import Protocol, load_protocol
-from gateway.config import Controller as ControllerSection
-from gateway.config import GatewayConfig
-from gateway.cycle import CycleResult, GatewayCycle
-from gateway.daemon import GatewayDaemon
-from gateway.frames import _message
-from gateway.sim.cases import FRICTION_CASES
-from gateway.supervision import ControlMode
-from virtual_bus.network import Network
-from virtual_bus.plant.host import PlantHost
-from virtual_bus.plant.names import model_path
-from virtual_bus.plant.physics import Plant
+from heavylift.control.controller import Controller, ControllerConfig
+from heavylift.control.rigid_model import PAYLOAD_FRAME
+from heavylift.dbc import Protocol, load_protocol
+from heavylift.gateway.config import Controller as ControllerSection
+from heavylift.gateway.config import GatewayConfig
+from heavylift.gateway.cycle import CycleResult, GatewayCycle
+from heavylift.gateway.daemon import GatewayDaemon
+from heavylift.gateway.frames import _message
+from heavylift.gateway.sim.cases import FRICTION_CASES
+from heavylift.gateway.supervision import ControlMode
+from heavylift.virtual_bus.network import Network
+from heavylift.virtual_bus.plant.host import PlantHost
+from heavylift.virtual_bus.plant.names import model_path
+from heavylift.virtual_bus.plant.physics import Plant
 
 BUSES = ("base", "end", "tool")
 PLANT_REACTION_S = 20e-6  # drive and sensor firmware answer SYNC within 20 us

@@ -9,8 +9,8 @@ import can
 import pytest
 from can import Message
 
-from dbc.frame_time import error_frame_bits, frame_seconds
-from virtual_bus.error_confinement import (
+from heavylift.dbc.frame_time import error_frame_bits, frame_seconds
+from heavylift.virtual_bus.error_confinement import (
     BUS_OFF_RECOVERY_BITS,
     CAN_ERR_CNT,
     CAN_ERR_CRTL_ACTIVE,
@@ -23,10 +23,10 @@ from virtual_bus.error_confinement import (
     ErrorState,
     describe_error_frame,
 )
-from virtual_bus.faults import BIT_ERROR, ERROR, FaultInjector, FaultRule, IdSelector, parse_fault
-from virtual_bus.medium import Medium
-from virtual_bus.network import Network
-from virtual_bus.socketcan_frame import (
+from heavylift.virtual_bus.faults import BIT_ERROR, ERROR, FaultInjector, FaultRule, IdSelector, parse_fault
+from heavylift.virtual_bus.medium import Medium
+from heavylift.virtual_bus.network import Network
+from heavylift.virtual_bus.socketcan_frame import (
     CAN_ERR_ACK,
     CAN_ERR_BUSERROR,
     CAN_ERR_BUSOFF,

@@ -3,9 +3,9 @@ import math
 import pytest
 from can import Message
 
-from dbc.frame_time import error_frame_bits, frame_seconds
-from virtual_bus.faults import CORRUPT, DELAY, DROP, ERROR, FaultInjector, FaultRule, IdSelector, parse_fault
-from virtual_bus.medium import Medium, TransmitQueueFull
+from heavylift.dbc.frame_time import error_frame_bits, frame_seconds
+from heavylift.virtual_bus.faults import CORRUPT, DELAY, DROP, ERROR, FaultInjector, FaultRule, IdSelector, parse_fault
+from heavylift.virtual_bus.medium import Medium, TransmitQueueFull
 
 
 def std(ident, data=bytes(8), **kw):

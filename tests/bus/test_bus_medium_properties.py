@@ -4,8 +4,8 @@ from can import Message
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from virtual_bus.frame import priority_of
-from virtual_bus.medium import Medium
+from heavylift.virtual_bus.frame import priority_of
+from heavylift.virtual_bus.medium import Medium
 
 submission = st.tuples(
     st.integers(0, 3),  # node

@@ -2,10 +2,10 @@ import can
 import pytest
 from can import Message
 
-from dbc.frame_time import frame_seconds
-from virtual_bus.faults import FaultInjector, parse_fault
-from virtual_bus.interface import HeavyliftBus
-from virtual_bus.network import Network
+from heavylift.dbc.frame_time import frame_seconds
+from heavylift.virtual_bus.faults import FaultInjector, parse_fault
+from heavylift.virtual_bus.interface import HeavyliftBus
+from heavylift.virtual_bus.network import Network
 
 FRAME_8 = frame_seconds(8, bitrate=1e6)
 

@@ -14,11 +14,11 @@ import uuid
 import can
 import pytest
 
-from dbc.frame_time import frame_seconds
-from virtual_bus.client import RemoteLink
+from heavylift.dbc.frame_time import frame_seconds
+from heavylift.virtual_bus.client import RemoteLink
 
 PYTHON = sys.executable
-CLI = [PYTHON, "-m", "gateway.cli"]
+CLI = [PYTHON, "-m", "heavylift.gateway.cli"]
 ENV = {**os.environ, "PYTHONUNBUFFERED": "1"}
 
 
@@ -140,7 +140,7 @@ def test_python_can_logger_records_a_served_bus(request, tmp_path, shared_bus):
 
 
 def test_stats_and_list_commands(shared_bus, capsys):
-    from gateway.cli import main
+    from heavylift.gateway.cli import main
 
     channel = shared_bus
     with can.Bus(interface="heavylift", channel=channel, node="talker") as bus:
@@ -151,7 +151,7 @@ def test_stats_and_list_commands(shared_bus, capsys):
         assert main(["bus", "stats", "--channel", channel]) == 0
         out = capsys.readouterr().out
         assert "0x321" in out and "talker" in out and "load" in out
-        from virtual_bus.interface import HeavyliftBus
+        from heavylift.virtual_bus.interface import HeavyliftBus
 
         assert {"interface": "heavylift", "channel": channel} in HeavyliftBus._detect_available_configs()
     assert main(["bus", "stats", "--channel", unique_channel()]) == 1
@@ -159,14 +159,14 @@ def test_stats_and_list_commands(shared_bus, capsys):
 
 
 def test_a_second_server_for_the_same_channel_is_refused(shared_bus, capsys):
-    from gateway.cli import main
+    from heavylift.gateway.cli import main
 
     assert main(["bus", "serve", "--channel", shared_bus]) == 1
     assert "already running" in capsys.readouterr().err
 
 
 def test_bad_fault_spec_is_refused_with_the_choices(capsys):
-    from gateway.cli import main
+    from heavylift.gateway.cli import main
 
     assert main(["bus", "serve", "--channel", unique_channel(), "--fault", "melt:p=1"]) == 2
     assert "drop, delay, corrupt, error" in capsys.readouterr().err
@@ -225,7 +225,7 @@ def test_a_stalled_receiver_stops_holding_the_bus_back_and_its_drops_are_counted
     """Small limits, server in a thread: the stall rule is wall-clock based by nature."""
     import threading
 
-    from virtual_bus.server import BusServer
+    from heavylift.virtual_bus.server import BusServer
 
     channel = unique_channel()
     server = BusServer(channel, high_water=64 << 10, max_buffer=256 << 10, stall_seconds=0.2).open()
@@ -251,7 +251,7 @@ def test_a_stalled_receiver_stops_holding_the_bus_back_and_its_drops_are_counted
 
 
 def test_the_server_rejects_a_malformed_frame_and_says_why(shared_bus):
-    from virtual_bus import wire
+    from heavylift.virtual_bus import wire
 
     link = RemoteLink(shared_bus, node="sloppy")
     try:

@@ -5,8 +5,8 @@ from can import Message
 from hypothesis import given
 from hypothesis import strategies as st
 
-from dbc.frame_time import FD_LENGTHS
-from virtual_bus.socketcan_frame import (
+from heavylift.dbc.frame_time import FD_LENGTHS
+from heavylift.virtual_bus.socketcan_frame import (
     CAN_MTU,
     CANFD_MTU,
     FrameFormatError,

@@ -6,7 +6,7 @@ import time
 
 import can
 
-from gateway.capture import CaptureWriter
+from heavylift.gateway.capture import CaptureWriter
 
 path, chunk_size = sys.argv[1], int(sys.argv[2])
 writer = CaptureWriter(path, ["base"], decode=False, chunk_size=chunk_size, flush_interval=0.2)

@@ -1,6 +1,6 @@
 import pytest
 
-from dbc import load_protocol
+from heavylift.dbc import load_protocol
 
 
 @pytest.fixture(scope="session")

@@ -5,9 +5,9 @@ from pathlib import Path
 
 import pytest
 
-from gateway.capture import CaptureReader
-from gateway.capture.candump import CandumpFormatError, LogStyle, format_frame, parse_frame
-from gateway.capture.candump_convert import export_candump, import_candump
+from heavylift.gateway.capture import CaptureReader
+from heavylift.gateway.capture.candump import CandumpFormatError, LogStyle, format_frame, parse_frame
+from heavylift.gateway.capture.candump_convert import export_candump, import_candump
 
 GOLDEN = Path(__file__).with_name("data") / "golden_candump.log"
 

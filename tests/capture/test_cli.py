@@ -6,8 +6,8 @@ import time
 
 import can
 
-from gateway.capture import CaptureReader, CaptureWriter
-from gateway.cli import main
+from heavylift.gateway.capture import CaptureReader, CaptureWriter
+from heavylift.gateway.cli import main
 
 from capture_frames import edge_case_frames, frame_key, send_when_exists
 

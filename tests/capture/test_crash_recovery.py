@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from gateway.capture import CaptureReader, NotFinalisedError, recover_file
+from heavylift.gateway.capture import CaptureReader, NotFinalisedError, recover_file
 
 CHILD = Path(__file__).with_name("capture_child.py")
 
@@ -51,7 +51,7 @@ def test_sigkill_mid_run_loses_at_most_one_chunk(tmp_path):
 
 
 def test_recovering_a_finalised_file_copies_it(tmp_path, protocol):
-    from gateway.capture import CaptureWriter
+    from heavylift.gateway.capture import CaptureWriter
     from capture_frames import edge_case_frames
 
     path = tmp_path / "ok.mcap"

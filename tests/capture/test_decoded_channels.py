@@ -6,7 +6,7 @@ import can
 import jsonschema
 from mcap.reader import make_reader
 
-from gateway.capture import CaptureWriter
+from heavylift.gateway.capture import CaptureWriter
 
 
 def _frames(protocol, n_cycles: int):
@@ -51,7 +51,7 @@ def test_every_message_decodes_and_validates(tmp_path, protocol):
 
 
 def test_schema_carries_units_ranges_and_choices(protocol):
-    from gateway.capture.signal_schema import message_schema
+    from heavylift.gateway.capture.signal_schema import message_schema
 
     sch = message_schema(protocol.by_name("FB_LA_A"))
     pos = sch["properties"]["Position"]

@@ -3,9 +3,9 @@
 import can
 import pytest
 
-from dbc.frame_time import frame_seconds
-from gateway.capture import CaptureWriter
-from gateway.capture.inspect_summary import summarise
+from heavylift.dbc.frame_time import frame_seconds
+from heavylift.gateway.capture import CaptureWriter
+from heavylift.gateway.capture.inspect_summary import summarise
 
 
 def test_counter_gaps_crc_and_load(tmp_path, protocol):

@@ -17,12 +17,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from mcap.reader import make_reader
 
-from gateway.capture import CaptureReader, CaptureWriter
-from gateway.capture.candump_convert import export_candump
-from gateway.capture.inspect_summary import as_json, as_table, summarise
-from gateway.capture.mcap_file import McapFileWriter
-from gateway.capture.raw_frame import SCHEMA_NAME, timestamp_ns
-from gateway.capture.reader import RawRecord
+from heavylift.gateway.capture import CaptureReader, CaptureWriter
+from heavylift.gateway.capture.candump_convert import export_candump
+from heavylift.gateway.capture.inspect_summary import as_json, as_table, summarise
+from heavylift.gateway.capture.mcap_file import McapFileWriter
+from heavylift.gateway.capture.raw_frame import SCHEMA_NAME, timestamp_ns
+from heavylift.gateway.capture.reader import RawRecord
 
 from capture_frames import T0, edge_case_frames, frame_key
 

@@ -17,9 +17,9 @@ from hypothesis import strategies as st
 from mcap.reader import make_reader
 from mcap.writer import CompressionType, Writer
 
-from gateway.capture import CaptureReader, CaptureWriter
-from gateway.capture.mcap_file import McapFileWriter
-from gateway.capture.raw_frame import FD_LENGTHS, RAW_FRAME_SCHEMA_BYTES, SCHEMA_NAME, encode_frame, timestamp_ns
+from heavylift.gateway.capture import CaptureReader, CaptureWriter
+from heavylift.gateway.capture.mcap_file import McapFileWriter
+from heavylift.gateway.capture.raw_frame import FD_LENGTHS, RAW_FRAME_SCHEMA_BYTES, SCHEMA_NAME, encode_frame, timestamp_ns
 
 from capture_frames import NonSeekable, edge_case_frames, frame_key
 

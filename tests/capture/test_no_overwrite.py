@@ -13,12 +13,12 @@ from pathlib import Path
 import can
 import pytest
 
-from gateway.capture import CaptureReader, CaptureWriter
-from gateway.capture import writer as writer_module
-from gateway.capture.inspect_summary import summarise
-from gateway.capture.metadata import PRODUCT_RECORD
-from gateway.capture.segment import Segment, next_rotated_index, rotated_files, rotated_path, set_aside
-from gateway.cli import main
+from heavylift.gateway.capture import CaptureReader, CaptureWriter
+from heavylift.gateway.capture import writer as writer_module
+from heavylift.gateway.capture.inspect_summary import summarise
+from heavylift.gateway.capture.metadata import PRODUCT_RECORD
+from heavylift.gateway.capture.segment import Segment, next_rotated_index, rotated_files, rotated_path, set_aside
+from heavylift.gateway.cli import main
 
 from capture_frames import send_when_exists
 

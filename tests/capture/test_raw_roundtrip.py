@@ -5,8 +5,8 @@ import json
 import jsonschema
 from mcap.reader import make_reader
 
-from gateway.capture import CaptureReader, CaptureWriter
-from gateway.capture.raw_frame import RAW_FRAME_SCHEMA, SCHEMA_NAME, seconds_from_ns, timestamp_ns
+from heavylift.gateway.capture import CaptureReader, CaptureWriter
+from heavylift.gateway.capture.raw_frame import RAW_FRAME_SCHEMA, SCHEMA_NAME, seconds_from_ns, timestamp_ns
 
 from capture_frames import NonSeekable, edge_case_frames, frame_key
 

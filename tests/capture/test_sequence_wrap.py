@@ -10,10 +10,10 @@ import can
 import pytest
 from mcap.reader import make_reader
 
-from gateway.capture import CaptureReader, CaptureWriter
-from gateway.capture.inspect_summary import BusSummary, sequence_gaps, summarise
-from gateway.capture.mcap_file import McapFileWriter
-from gateway.capture.raw_frame import SCHEMA_NAME, sequence_step
+from heavylift.gateway.capture import CaptureReader, CaptureWriter
+from heavylift.gateway.capture.inspect_summary import BusSummary, sequence_gaps, summarise
+from heavylift.gateway.capture.mcap_file import McapFileWriter
+from heavylift.gateway.capture.raw_frame import SCHEMA_NAME, sequence_step
 
 from capture_frames import T0, edge_case_frames
 

@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import pytest
 
-from gateway.sim.runner import Simulation, SimSetup, maneuver_errors
-from virtual_bus.plant.tasks import RepresentativeTask, TaskSpec
+from heavylift.gateway.sim.runner import Simulation, SimSetup, maneuver_errors
+from heavylift.virtual_bus.plant.tasks import RepresentativeTask, TaskSpec
 
 
 @dataclass(frozen=True)

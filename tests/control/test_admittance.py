@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from control.admittance import Admittance, AdmittanceParams, contact_wrench, shift_wrench
+from heavylift.control.admittance import Admittance, AdmittanceParams, contact_wrench, shift_wrench
 
 PARAMS = AdmittanceParams(mass=[100.0] * 6, damping=[2000.0] * 6, force_deadband=0.0, torque_deadband=0.0,
                           max_linear_speed=1.0, max_angular_speed=1.0)

@@ -4,8 +4,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from control.controller import Commands, Controller, ControllerConfig, JoystickMode, Measurements, Mode
-from control.rigid_model import ACTIVE_JOINTS
+from heavylift.control.controller import Commands, Controller, ControllerConfig, JoystickMode, Measurements, Mode
+from heavylift.control.rigid_model import ACTIVE_JOINTS
 
 ACTUATORS = ("la_a", "la_b", "la_j3", "dd_j4", "dd_j5", "dd_j6")
 

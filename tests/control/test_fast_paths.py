@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-from control.actuators import BaseActuators
-from control.friction.feedforward import smooth_sign
-from control.resolved_rate import _rotation_exp, _rotation_log, damped_pseudo_inverse_solve, well_conditioned_solve
-from control.rigid_model import RigidModel
+from heavylift.control.actuators import BaseActuators
+from heavylift.control.friction.feedforward import smooth_sign
+from heavylift.control.resolved_rate import _rotation_exp, _rotation_log, damped_pseudo_inverse_solve, well_conditioned_solve
+from heavylift.control.rigid_model import RigidModel
 
 
 def _reference_exp(w):

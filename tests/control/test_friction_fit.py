@@ -2,9 +2,9 @@
 import numpy as np
 import pytest
 
-from control.friction.feedforward import FrictionFeedforward
-from control.friction.fit import FitOptions, FitRecorder, fit_direct_drive_friction, fit_from_recorder
-from control.friction.models import TABLE_I_ACTUAL, direct_drive_friction, direct_drive_friction_magnitude
+from heavylift.control.friction.feedforward import FrictionFeedforward
+from heavylift.control.friction.fit import FitOptions, FitRecorder, fit_direct_drive_friction, fit_from_recorder
+from heavylift.control.friction.models import TABLE_I_ACTUAL, direct_drive_friction, direct_drive_friction_magnitude
 
 
 def synthetic(noise=0.002, seed=3, duration=50.0):

@@ -4,8 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from control.friction.models import TABLE_I_ACTUAL, direct_drive_friction, direct_drive_friction_magnitude
-from control.friction.observer import FrictionObserver, ObserverGains
+from heavylift.control.friction.models import TABLE_I_ACTUAL, direct_drive_friction, direct_drive_friction_magnitude
+from heavylift.control.friction.observer import FrictionObserver, ObserverGains
 
 DT = 1e-3
 
@@ -106,7 +106,7 @@ def test_bad_inputs_rejected():
 
 
 def test_level_observer_settle_time_waits_out_each_start_and_reversal():
-    from control.friction.observer import LevelObserver
+    from heavylift.control.friction.observer import LevelObserver
 
     def run(settle, speeds, u=100.0):
         obs = LevelObserver(ObserverGains(k=50.0, v_cutoff=0.02, settle_time=settle))
@@ -133,7 +133,7 @@ def test_a_directional_level_observer_keeps_each_directions_level_across_reversa
     """A torque the model does not know (here a constant 20 N m pushing forward) reads as
     friction L - d sliding forward and L + d sliding back. One level carries the last
     direction's value into the next slide; per direction each starts from its own."""
-    from control.friction.observer import LevelObserver
+    from heavylift.control.friction.observer import LevelObserver
 
     level, push, inertia = 300.0, 20.0, 10.0
     forward, back = level - push, level + push  # u needed to slide at constant speed

@@ -12,9 +12,9 @@ import math
 import numpy as np
 import pytest
 
-from control.friction.models import DirectDriveFrictionParams
-from control.friction.observer import ObserverGains
-from control.friction.scheduler import FrictionScheduler, SchedulerConfig
+from heavylift.control.friction.models import DirectDriveFrictionParams
+from heavylift.control.friction.observer import ObserverGains
+from heavylift.control.friction.scheduler import FrictionScheduler, SchedulerConfig
 
 DT = 1e-3
 J = 100.0  # kg m^2

@@ -1,8 +1,8 @@
 import numpy as np
 import pytest
 
-from control.resolved_rate import ResolvedRate, ResolvedRateParams, damped_pseudo_inverse_solve
-from control.rigid_model import RigidModel
+from heavylift.control.resolved_rate import ResolvedRate, ResolvedRateParams, damped_pseudo_inverse_solve
+from heavylift.control.rigid_model import RigidModel
 
 
 @pytest.fixture(scope="module")

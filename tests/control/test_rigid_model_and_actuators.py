@@ -5,8 +5,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from control.actuators import ActuatorGeometryError, BaseActuators, ScrewTransmission
-from control.rigid_model import ACTIVE_JOINTS, RigidModel
+from heavylift.control.actuators import ActuatorGeometryError, BaseActuators, ScrewTransmission
+from heavylift.control.rigid_model import ACTIVE_JOINTS, RigidModel
 
 
 @pytest.fixture(scope="module")

@@ -2,8 +2,8 @@
 import numpy as np
 import pytest
 
-from control.pid import JointPid
-from control.tuning import closed_loop_bandwidth, design_for_payload, second_order_bandwidth_ratio
+from heavylift.control.pid import JointPid
+from heavylift.control.tuning import closed_loop_bandwidth, design_for_payload, second_order_bandwidth_ratio
 
 INERTIAS = np.array([48942.0, 2150.0, 161.9])  # j2, j3, j6 of the heavy model at nominal
 
@@ -64,7 +64,7 @@ def test_bandwidth_and_damping(payload, bandwidth):
     # time domain: the implemented discrete PID at 1 ms, one joint per test frequency
     for j, index in zip(INERTIAS[[0, 2]], (0, 2)):
         freq = bandwidth * np.array([0.9, 1.0, 1.1])
-        from control.pid import PidGains
+        from heavylift.control.pid import PidGains
 
         g = PidGains(
             kp=np.full(3, gains.kp[index]), ki=np.full(3, gains.ki[index]), kd=np.full(3, gains.kd[index]),

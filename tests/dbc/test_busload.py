@@ -2,9 +2,9 @@
 
 import pytest
 
-from dbc import load_protocol
-from dbc.busload import bus_loads
-from dbc.frame_time import frame_bits, frame_seconds
+from heavylift.dbc import load_protocol
+from heavylift.dbc.busload import bus_loads
+from heavylift.dbc.frame_time import frame_bits, frame_seconds
 
 
 def test_classic_frame_lengths_match_canframelen():

@@ -4,7 +4,7 @@ import random
 
 import pytest
 
-from dbc import DecodeStatus, EncodeError, load_protocol
+from heavylift.dbc import DecodeStatus, EncodeError, load_protocol
 
 
 @pytest.fixture(scope="module")

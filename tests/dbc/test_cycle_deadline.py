@@ -5,9 +5,9 @@ import dataclasses
 
 import pytest
 
-from dbc import load_protocol
-from dbc.cycle_deadline import bus_deadlines, compute_deadline_s, format_deadlines
-from dbc.frame_time import frame_seconds
+from heavylift.dbc import load_protocol
+from heavylift.dbc.cycle_deadline import bus_deadlines, compute_deadline_s, format_deadlines
+from heavylift.dbc.frame_time import frame_seconds
 
 
 def fd(length):  # the DBC's frames: CAN FD with bit-rate switching, 1 / 5 Mbit/s
@@ -66,7 +66,7 @@ def test_the_table_shows_each_term():
 
 
 def test_busload_prints_the_deadline_and_fails_a_rate_that_leaves_no_time(capsys):
-    from gateway.cli import main
+    from heavylift.gateway.cli import main
 
     assert main(["busload"]) == 0
     assert "= 634.4 us" in capsys.readouterr().out

@@ -1,4 +1,4 @@
-from dbc import AliveCounter, E2EReceiver, E2EStatus
+from heavylift.dbc import AliveCounter, E2EReceiver, E2EStatus
 
 
 def test_counter_sequence_and_gaps():

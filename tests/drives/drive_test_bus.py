@@ -2,19 +2,19 @@
 receives, with correct (or deliberately broken) counters and CRCs."""
 from __future__ import annotations
 
-from dbc import load_protocol
+from heavylift.dbc import load_protocol
 
-from drives.direct_drive_drive import DirectDriveConfig, DirectDriveDrive
-from drives.io import DirectDriveSensors, LinearActuatorSensors
-from drives.linear_actuator import LinearActuatorConfig, LinearActuatorDrive
-from drives.state_machine import Command, StateRequest
+from heavylift.drives.direct_drive_drive import DirectDriveConfig, DirectDriveDrive
+from heavylift.drives.io import DirectDriveSensors, LinearActuatorSensors
+from heavylift.drives.linear_actuator import LinearActuatorConfig, LinearActuatorDrive
+from heavylift.drives.state_machine import Command, StateRequest
 
 PROTOCOL = load_protocol()
 SYNC_PERIOD = 0.001
 
 
 def la_config(**node) -> LinearActuatorConfig:
-    from drives.node import NodeConfig
+    from heavylift.drives.node import NodeConfig
     return LinearActuatorConfig.from_numbers(0.02, 5.0, 150_000.0, reflected_mass=10_857.0, node=NodeConfig(**node))
 
 
@@ -23,7 +23,7 @@ def make_la(name="LA_A", **node) -> LinearActuatorDrive:
 
 
 def make_dd(name="DD_J4", **node) -> DirectDriveDrive:
-    from drives.node import NodeConfig
+    from heavylift.drives.node import NodeConfig
     return DirectDriveDrive(name, PROTOCOL, DirectDriveConfig.from_numbers(20_000.0, rotor_inertia=5.0,
                                                                            node=NodeConfig(**node)))
 

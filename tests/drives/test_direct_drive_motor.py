@@ -2,7 +2,7 @@ import math
 
 import pytest
 
-from drives.direct_drive import MotorModel, MotorModelConfig
+from heavylift.drives.direct_drive import MotorModel, MotorModelConfig
 
 
 def test_first_order_lag_independent_of_step():

@@ -2,8 +2,8 @@ from pathlib import Path
 
 import pytest
 
-from drives.direct_drive_drive import DirectDriveConfig
-from drives.linear_actuator import LinearActuatorConfig
+from heavylift.drives.direct_drive_drive import DirectDriveConfig
+from heavylift.drives.linear_actuator import LinearActuatorConfig
 
 MJCF = Path(__file__).parents[2] / "virtual_bus" / "plant" / "model" / "manipulator_heavy.xml"
 

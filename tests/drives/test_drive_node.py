@@ -3,11 +3,11 @@ import pytest
 
 from drive_test_bus import (DD_SENSORS, LA_SENSORS, SYNC_PERIOD, PROTOCOL, Sender, enabled_drive, feed, make_dd,
                             make_la)
-from drives.diagnostics import RejectReason
-from drives.io import LinearActuatorSensors
-from drives.safe_action import SafeAction
-from drives.state_machine import Command, DriveState, Event, StateRequest
-from drives.watchdog import WatchdogConfig
+from heavylift.drives.diagnostics import RejectReason
+from heavylift.drives.io import LinearActuatorSensors
+from heavylift.drives.safe_action import SafeAction
+from heavylift.drives.state_machine import Command, DriveState, Event, StateRequest
+from heavylift.drives.watchdog import WatchdogConfig
 
 
 def fb_values(frames):
@@ -264,7 +264,7 @@ def test_dd_hold_position_without_brake():
     for k in range(20):
         drive.control_step(now + 0.0005 * (k + 1), DD_SENSORS)
     feed(drive, now + 0.011, tx.cmd(Command.DISABLE))
-    from drives.io import DirectDriveSensors
+    from heavylift.drives.io import DirectDriveSensors
     cmd = drive.control_step(now + 0.0115, DirectDriveSensors(0.2, 0.0))
     assert not cmd.brake_engaged and cmd.motor_torque == pytest.approx(2_000.0, rel=0.01)
     for k in range(20):

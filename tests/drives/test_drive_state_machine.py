@@ -1,7 +1,7 @@
 """Every (state, event) pair of the drive state machine, table-driven."""
 import pytest
 
-from drives.state_machine import DriveState as S, DriveStateMachine, Event as E
+from heavylift.drives.state_machine import DriveState as S, DriveStateMachine, Event as E
 
 R = "refused"
 # expected next state for every state x event; R = refused (state unchanged, counted)

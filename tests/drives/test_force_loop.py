@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from la_test_plant import ActuatorLoadModel
-from drives.force_loop import ForceLoop, ForceLoopConfig
+from heavylift.drives.force_loop import ForceLoop, ForceLoopConfig
 
 DT = 1e-3  # the plant's physics step
 ACT_MASS, LOAD_MASS = 10_857.0, 40_000.0

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from drives.screw_friction import ScrewFriction, ScrewFrictionConfig
+from heavylift.drives.screw_friction import ScrewFriction, ScrewFrictionConfig
 from tests.drives.drive_test_bus import LA_SENSORS, SYNC_PERIOD, Sender, enabled_drive, feed, la_config
 
 DT = 1e-3
@@ -120,8 +120,8 @@ def test_the_drive_adds_the_feed_forward_to_its_force_loop_at_the_nut():
 def test_the_model_stores_what_the_drives_start_from():
     import mujoco
 
-    from drives.linear_actuator import LinearActuatorConfig
-    from virtual_bus.plant.names import model_path
+    from heavylift.drives.linear_actuator import LinearActuatorConfig
+    from heavylift.virtual_bus.plant.names import model_path
 
     for payload in ("light", "heavy", "none"):
         model = mujoco.MjModel.from_xml_path(str(model_path(payload)))

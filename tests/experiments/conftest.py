@@ -2,7 +2,7 @@
 
 import pytest
 
-from gateway.experiments.suite import EXPERIMENTS, run_experiments
+from heavylift.gateway.experiments.suite import EXPERIMENTS, run_experiments
 
 
 @pytest.fixture(scope="session")

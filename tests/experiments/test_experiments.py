@@ -5,12 +5,12 @@ import json
 import numpy as np
 import pytest
 
-from gateway.cli import build_parser
-from gateway.experiments import paper
-from gateway.experiments.operators import JointSweeps, RepeatedMoves
-from gateway.experiments.output import write_json
-from gateway.experiments.repeatability import spread
-from virtual_bus.plant.physics import Plant
+from heavylift.gateway.cli import build_parser
+from heavylift.gateway.experiments import paper
+from heavylift.gateway.experiments.operators import JointSweeps, RepeatedMoves
+from heavylift.gateway.experiments.output import write_json
+from heavylift.gateway.experiments.repeatability import spread
+from heavylift.virtual_bus.plant.physics import Plant
 
 
 def test_results_files_are_valid_and_name_existing_figures(quick_results):
@@ -103,7 +103,7 @@ def test_cli_registers_experiment():
 
 
 def test_cli_names_every_experiment_of_the_suite():
-    from gateway.commands.experiment import CHOICES
-    from gateway.experiments.suite import EXPERIMENTS
+    from heavylift.gateway.commands.experiment import CHOICES
+    from heavylift.gateway.experiments.suite import EXPERIMENTS
 
     assert CHOICES["all"] == tuple(EXPERIMENTS)

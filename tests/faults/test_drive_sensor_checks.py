@@ -7,13 +7,13 @@ import dataclasses
 
 import pytest
 
-from dbc import load_protocol
-from drives.direct_drive_drive import DirectDriveConfig, DirectDriveDrive
-from drives.encoder_check import EncoderCheck, EncoderCheckConfig
-from drives.io import DirectDriveSensors, LinearActuatorSensors
-from drives.linear_actuator import LinearActuatorConfig, LinearActuatorDrive
-from drives.state_machine import Command, DriveState, StateRequest
-from drives.stuck_signal import StuckSignal
+from heavylift.dbc import load_protocol
+from heavylift.drives.direct_drive_drive import DirectDriveConfig, DirectDriveDrive
+from heavylift.drives.encoder_check import EncoderCheck, EncoderCheckConfig
+from heavylift.drives.io import DirectDriveSensors, LinearActuatorSensors
+from heavylift.drives.linear_actuator import LinearActuatorConfig, LinearActuatorDrive
+from heavylift.drives.state_machine import Command, DriveState, StateRequest
+from heavylift.drives.stuck_signal import StuckSignal
 
 DT = 0.001
 PROTOCOL = load_protocol()
@@ -150,8 +150,8 @@ def test_actuator_latches_a_sensor_fault_on_a_stuck_load_cell(stuck):
 
 
 def test_the_simulated_plant_enables_the_stuck_check_only_for_noisy_load_cells():
-    from virtual_bus.plant.host import PlantHost
-    from virtual_bus.plant.physics import Plant
+    from heavylift.virtual_bus.plant.host import PlantHost
+    from heavylift.virtual_bus.plant.physics import Plant
 
     noisy = PlantHost(PROTOCOL, Plant("light", noise=True))
     quiet = PlantHost(PROTOCOL, Plant("light", noise=False))

@@ -10,8 +10,8 @@ MCAP capture is in the file together with a record of the fault.
 
 import pytest
 
-from gateway.faults.campaign import Campaign
-from gateway.faults.catalog import FAMILIES, campaign
+from heavylift.gateway.faults.campaign import Campaign
+from heavylift.gateway.faults.catalog import FAMILIES, campaign
 
 SEED = 0
 SHORT = [f for name in FAMILIES for f in campaign(name, short=True)]
@@ -61,7 +61,7 @@ def test_command_registers_without_the_simulation_stack():
 
     code = ("import argparse, sys; from gateway.commands import faults, soak; p = argparse.ArgumentParser(); "
             "s = p.add_subparsers(); faults.register(s); soak.register(s); "
-            "print('mujoco' in sys.modules, 'gateway.sim.runner' in sys.modules, 'virtual_bus.medium' in sys.modules)")
+            "print('mujoco' in sys.modules, 'heavylift.gateway.sim.runner' in sys.modules, 'heavylift.virtual_bus.medium' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.stdout.split() == ["False", "False", "False"], out.stderr
 

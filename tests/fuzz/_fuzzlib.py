@@ -26,7 +26,7 @@ FILE_SETTINGS = settings(FUZZ_SETTINGS, max_examples=60)  # examples that write 
 
 @lru_cache(maxsize=1)
 def protocol():
-    from dbc import load_protocol
+    from heavylift.dbc import load_protocol
 
     return load_protocol()
 
@@ -57,7 +57,7 @@ def pack_raw(codec, raws: dict[str, int]) -> bytes:
 
 
 def check_decode_frame(frame_id, data, extended, is_fd) -> None:
-    from dbc import Decoded, DecodeStatus
+    from heavylift.dbc import Decoded, DecodeStatus
 
     proto = protocol()
     d = proto.decode_frame(frame_id, data, extended=extended, is_fd=is_fd)  # must never raise
@@ -97,7 +97,7 @@ def check_decode(codec, data) -> None:
 
 def check_encode(codec, values) -> bytes | None:
     """codec.encode: bytes, or an EncodeError naming the message (and the signal if one is at fault)."""
-    from dbc import EncodeError
+    from heavylift.dbc import EncodeError
 
     try:
         data = codec.encode(values)
@@ -129,7 +129,7 @@ def check_unpack_frame(buf: bytes) -> None:
     """Any bytes: FrameFormatError or a Message that packs back and unpacks to itself."""
     from can import Message
 
-    from virtual_bus import socketcan_frame as sf
+    from heavylift.virtual_bus import socketcan_frame as sf
 
     for unpack, pack in ((sf.unpack_frame, sf.pack_frame), (sf.unpack_can_frame, sf.pack_can_frame),
                          (sf.unpack_canfd_frame, sf.pack_canfd_frame)):
@@ -149,7 +149,7 @@ def check_unpack_frame(buf: bytes) -> None:
 
 def check_pack_message(msg) -> None:
     """Any Message: FrameFormatError, or bytes that unpack to the same frame."""
-    from virtual_bus import socketcan_frame as sf
+    from heavylift.virtual_bus import socketcan_frame as sf
 
     for pack, unpack in ((sf.pack_frame, sf.unpack_frame), (sf.pack_can_frame, sf.unpack_can_frame),
                          (sf.pack_canfd_frame, sf.unpack_canfd_frame)):
@@ -173,7 +173,7 @@ _LINE_ERROR = re.compile(r"^line \d+: ")
 
 def check_parse_log(text: str) -> None:
     """Any text: CandumpFormatError naming the line, or frames that format and parse back identically."""
-    from gateway.capture import candump
+    from heavylift.gateway.capture import candump
 
     lines = text.split("\n")
     try:
@@ -193,7 +193,7 @@ def check_parse_log(text: str) -> None:
 
 
 def check_parse_frame(text: str) -> None:
-    from gateway.capture import candump
+    from heavylift.gateway.capture import candump
 
     try:
         fields = candump.parse_frame(text, "frame")
@@ -224,7 +224,7 @@ def write_base_capture(path: Path, compression: str = "zstd") -> list:
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "capture"))
     from capture_frames import edge_case_frames
 
-    from gateway.capture.writer import CaptureWriter
+    from heavylift.gateway.capture.writer import CaptureWriter
 
     w = CaptureWriter(path, ["base"], protocol=protocol(), chunk_size=512, compression=compression, durable=False)
     msgs = edge_case_frames() * 4
@@ -236,7 +236,7 @@ def write_base_capture(path: Path, compression: str = "zstd") -> list:
 
 def read_capture(path) -> list:
     """Everything a reader of a finalised file looks at; raises only NotFinalisedError."""
-    from gateway.capture.reader import CaptureReader
+    from heavylift.gateway.capture.reader import CaptureReader
 
     with CaptureReader(path) as r:
         r.metadata()
@@ -249,8 +249,8 @@ def read_capture(path) -> list:
 def check_capture_bytes(data: bytes, work: Path, original: list | None = None) -> None:
     """A possibly truncated/garbled capture: reading gives frames or NotFinalisedError;
     recovery always succeeds, and a pure truncation recovers a prefix of `original`."""
-    from gateway.capture.reader import NotFinalisedError
-    from gateway.capture.recover import recover_file
+    from heavylift.gateway.capture.reader import NotFinalisedError
+    from heavylift.gateway.capture.recover import recover_file
 
     src, out = work / "in.mcap", work / "out.mcap"
     src.write_bytes(data)
@@ -275,7 +275,7 @@ def check_capture_bytes(data: bytes, work: Path, original: list | None = None) -
 
 def check_parse_config(doc) -> None:
     """Any TOML-like document: a GatewayConfig within every declared range, or a ConfigError naming a key."""
-    from gateway.config import _RANGES, ConfigError, GatewayConfig, parse_config
+    from heavylift.gateway.config import _RANGES, ConfigError, GatewayConfig, parse_config
 
     try:
         cfg = parse_config(doc, source="fuzz.toml")
@@ -295,7 +295,7 @@ def check_parse_config(doc) -> None:
 
 
 def check_load_config(raw: bytes, work: Path) -> None:
-    from gateway.config import ConfigError, GatewayConfig, load_config
+    from heavylift.gateway.config import ConfigError, GatewayConfig, load_config
 
     path = work / "gw.toml"
     path.write_bytes(raw)
@@ -311,7 +311,7 @@ def check_load_config(raw: bytes, work: Path) -> None:
 
 def check_setpoints(force_limit: float, torque_limit: float, setpoints: dict, state_request: int) -> None:
     """Any float setpoint: a frame that decodes, within the limit and the DBC range."""
-    from gateway.frames import SETPOINT_SIGNAL, FrameBuilder
+    from heavylift.gateway.frames import SETPOINT_SIGNAL, FrameBuilder
 
     proto = protocol()
     builder = FrameBuilder(proto, force_limit_n=force_limit, torque_limit_nm=torque_limit)
@@ -336,7 +336,7 @@ def check_setpoints(force_limit: float, torque_limit: float, setpoints: dict, st
 
 def check_sensor_node(kind: str, values: list, flags: tuple = (0, False, False, False)) -> None:
     """Any float sensor sample: a frame that decodes with every value within the DBC range."""
-    from virtual_bus.plant import sensor_nodes as sn
+    from heavylift.virtual_bus.plant import sensor_nodes as sn
 
     proto = protocol()
     if kind == "imu":

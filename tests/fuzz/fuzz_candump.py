@@ -9,7 +9,7 @@ PREFIXES = ["(1436509052.249713) vcan0 ", "(0.000100)  vcan0 ", "(0000000001.250
 
 
 def load():
-    import gateway.capture.candump  # noqa: F401
+    import heavylift.gateway.capture.candump  # noqa: F401
 
 
 def TestOneInput(data: bytes) -> None:

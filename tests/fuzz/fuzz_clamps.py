@@ -13,8 +13,8 @@ KINDS = ["imu", "joystick", "ft", "handle"]
 def load():
     from _fuzzlib import protocol
 
-    import gateway.frames  # noqa: F401
-    import virtual_bus.plant.sensor_nodes  # noqa: F401
+    import heavylift.gateway.frames  # noqa: F401
+    import heavylift.virtual_bus.plant.sensor_nodes  # noqa: F401
 
     protocol()
 

@@ -22,7 +22,7 @@ def load():
     global WORK
     from _fuzzlib import tmp_dir
 
-    import gateway.config  # noqa: F401
+    import heavylift.gateway.config  # noqa: F401
 
     WORK = tmp_dir()
 

@@ -16,8 +16,8 @@ def load():
     global WORK
     from _fuzzlib import tmp_dir, write_base_capture
 
-    import gateway.capture.reader  # noqa: F401
-    import gateway.capture.recover  # noqa: F401
+    import heavylift.gateway.capture.reader  # noqa: F401
+    import heavylift.gateway.capture.recover  # noqa: F401
 
     WORK = tmp_dir()
     for comp in ("zstd", "none", "lz4"):

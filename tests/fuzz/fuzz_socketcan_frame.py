@@ -7,7 +7,7 @@ import _atheris_main  # noqa: F401
 
 
 def load():
-    import virtual_bus.socketcan_frame  # noqa: F401
+    import heavylift.virtual_bus.socketcan_frame  # noqa: F401
 
 
 def TestOneInput(data: bytes) -> None:

@@ -90,7 +90,7 @@ def test_encode_raises_only_encode_error_naming_the_signal(inputs):
 @given(st.sampled_from(CODECS), st.one_of(st.none(), st.lists(st.integers(), max_size=3), st.text(max_size=3),
                                           st.integers(), st.tuples(st.text(max_size=3))))
 def test_encode_of_a_non_mapping_is_an_encode_error(codec, values):
-    from dbc import EncodeError
+    from heavylift.dbc import EncodeError
 
     try:
         codec.encode(values)
@@ -107,7 +107,7 @@ E2E_CODECS = [c for c in CODECS if c.e2e]
 @given(st.sampled_from(E2E_CODECS), st.one_of(st.integers(), st.floats(), st.text(max_size=3), st.none()),
        st.data())
 def test_encode_e2e_counter_and_values(codec, counter, data):
-    from dbc import EncodeError
+    from heavylift.dbc import EncodeError
 
     values = {s.name: draw_in_range(data, s) for s in codec.signals if s.name not in ("Counter", "CRC")}
     try:

@@ -55,7 +55,7 @@ def test_parse_config_of_arbitrary_documents(doc):
 @FUZZ_SETTINGS
 @given(st.one_of(st.none(), st.lists(st.integers(), max_size=2), st.text(max_size=4), st.integers()))
 def test_parse_config_of_a_non_table(doc):
-    from gateway.config import ConfigError, parse_config
+    from heavylift.gateway.config import ConfigError, parse_config
 
     try:
         parse_config(doc)

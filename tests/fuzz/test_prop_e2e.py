@@ -5,7 +5,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from _fuzzlib import FUZZ_SETTINGS
-from dbc import AliveCounter, E2EReceiver, E2EStatus
+from heavylift.dbc import AliveCounter, E2EReceiver, E2EStatus
 
 
 @FUZZ_SETTINGS

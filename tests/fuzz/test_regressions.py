@@ -6,11 +6,11 @@ import pytest
 from can import Message
 
 from _fuzzlib import check_capture_bytes, protocol, tmp_dir, write_base_capture
-from dbc import EncodeError
-from gateway.capture import candump
-from gateway.capture.reader import CaptureReader, CorruptCaptureError, NotFinalisedError
-from gateway.config import ConfigError, load_config, parse_config
-from virtual_bus.socketcan_frame import FrameFormatError, pack_can_frame
+from heavylift.dbc import EncodeError
+from heavylift.gateway.capture import candump
+from heavylift.gateway.capture.reader import CaptureReader, CorruptCaptureError, NotFinalisedError
+from heavylift.gateway.config import ConfigError, load_config, parse_config
+from heavylift.virtual_bus.socketcan_frame import FrameFormatError, pack_can_frame
 
 SP = {"ForceSetpoint": 1.0, "StateRequest": 1, "StrokeVelocityRef": 0.0, "Counter": 0, "CRC": 0}
 
@@ -170,7 +170,7 @@ def test_regression_reader_garbled_file_is_not_finalised_error(captures, comp, t
 
 
 def test_regression_reader_garbled_payload_names_the_frame(tmp_path):
-    from gateway.capture.reader import RawRecord
+    from heavylift.gateway.capture.reader import RawRecord
 
     for payload in (b"\xff", b"[]", b'{"id": 1}', b'{"id":-1,"extended":false,"fd":true,"brs":false,"esi":false,'
                     b'"error":false,"remote":false,"dlc":99,"direction":"rx","data":""}'):

@@ -1,6 +1,6 @@
 import pytest
 
-from gateway.config import ConfigError, load_config, parse_bus_arguments, parse_config
+from heavylift.gateway.config import ConfigError, load_config, parse_bus_arguments, parse_config
 
 
 def test_defaults_are_valid():
@@ -72,7 +72,7 @@ def test_capture_rotation_keys():
 def _gateway_args(*argv):
     import argparse
 
-    from gateway.commands import gateway
+    from heavylift.gateway.commands import gateway
 
     parser = argparse.ArgumentParser()
     gateway.register(parser.add_subparsers())

@@ -11,9 +11,9 @@ import can
 import numpy as np
 import pytest
 
-from dbc import load_protocol
-from gateway.daemon import ComputeTimes, GatewayDaemon
-from gateway.supervision import Phase
+from heavylift.dbc import load_protocol
+from heavylift.gateway.daemon import ComputeTimes, GatewayDaemon
+from heavylift.gateway.supervision import Phase
 
 
 def test_compute_times_cover_the_whole_run_in_bounded_memory():
@@ -252,10 +252,10 @@ def test_the_shutdown_gives_up_when_the_sync_stops_or_at_its_limit(caplog):
 
 
 def test_the_gateway_capture_rotates_as_configured(tmp_path):
-    from dbc import load_protocol
-    from gateway.capture.reader import CaptureReader
-    from gateway.commands.gateway import open_capture
-    from gateway.config import parse_config
+    from heavylift.dbc import load_protocol
+    from heavylift.gateway.capture.reader import CaptureReader
+    from heavylift.gateway.commands.gateway import open_capture
+    from heavylift.gateway.config import parse_config
 
     config = parse_config({"capture": {"path": str(tmp_path / "g.mcap"), "max_size_mb": 1.0}})
     capture = open_capture(config, load_protocol())
@@ -278,10 +278,10 @@ def test_the_gateway_capture_rotates_as_configured(tmp_path):
 
 def test_a_restarted_gateway_keeps_the_capture_of_the_run_before(tmp_path):
     """systemd's Restart=on-failure: the new run's capture never replaces the old run's files."""
-    from dbc import load_protocol
-    from gateway.capture.reader import CaptureReader
-    from gateway.commands.gateway import open_capture
-    from gateway.config import parse_config
+    from heavylift.dbc import load_protocol
+    from heavylift.gateway.capture.reader import CaptureReader
+    from heavylift.gateway.commands.gateway import open_capture
+    from heavylift.gateway.config import parse_config
 
     protocol = load_protocol()
 

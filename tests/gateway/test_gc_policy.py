@@ -4,7 +4,7 @@ import gc
 
 import pytest
 
-from gateway.daemon import GcPolicy
+from heavylift.gateway.daemon import GcPolicy
 
 
 class _Node:

@@ -2,9 +2,9 @@
 
 import pytest
 
-from dbc import load_protocol
-from gateway.frames import FrameBuilder
-from gateway.inputs import InputStore
+from heavylift.dbc import load_protocol
+from heavylift.gateway.frames import FrameBuilder
+from heavylift.gateway.inputs import InputStore
 
 
 @pytest.fixture(scope="module")

@@ -2,7 +2,7 @@
 
 import pytest
 
-from gateway.joystick_interlock import NEUTRAL_BAND, ZeroPositionInterlock
+from heavylift.gateway.joystick_interlock import NEUTRAL_BAND, ZeroPositionInterlock
 
 DEFLECTED = (0.12, 0.0, -0.03, 0.0, 0.02, 0.0)  # mid-maneuver: m/s, rad/s
 NEUTRAL = (0.0,) * 6

@@ -2,7 +2,7 @@
 
 import pytest
 
-from gateway.supervision import (CMD_DISABLE, CMD_ENABLE, CMD_RESET_FAULT, DRIVE_DISABLED, DRIVE_ENABLED,
+from heavylift.gateway.supervision import (CMD_DISABLE, CMD_ENABLE, CMD_RESET_FAULT, DRIVE_DISABLED, DRIVE_ENABLED,
                                  DRIVE_TIMEOUT, DRIVES, MODE_INSERTION, MODE_NONE, MODE_POSITION, REQUEST_DISABLE,
                                  REQUEST_HOLD, REQUEST_OPERATE, ControlMode, Phase, Supervisor, SupervisorInputs)
 

@@ -29,7 +29,7 @@ def main(argv: list[str]) -> int:
         print("usage: launch.py [--start-when FILE] COMMAND [ARGS...]", file=sys.stderr)
         return 2
     command = argv[0]
-    module = importlib.import_module(f"gateway.commands.{command}")
+    module = importlib.import_module(f"heavylift.gateway.commands.{command}")
     parser = argparse.ArgumentParser(prog="heavylift")
     parser.add_argument("-v", "--verbose", action="count", default=0)
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")

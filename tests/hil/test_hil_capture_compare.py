@@ -23,7 +23,7 @@ GATEWAY_IDS = {0x111, 0x114}
 
 
 def _write(path, frames, *, drop=None, swap=False):
-    from gateway.capture import CaptureWriter
+    from heavylift.gateway.capture import CaptureWriter
 
     msgs = []
     for f in frames:
@@ -40,7 +40,7 @@ def _write(path, frames, *, drop=None, swap=False):
 
 
 def _records(path):
-    from gateway.capture import CaptureReader
+    from heavylift.gateway.capture import CaptureReader
 
     with CaptureReader(path) as r:
         return [(rec.bus, rec.fields()) for rec in r.iter_raw(log_time_order=False)]

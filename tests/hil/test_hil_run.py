@@ -93,7 +93,7 @@ def _split_injected(frames: list[Frame], injected: list[Injected]) -> list[Frame
 @pytest.fixture(scope="module")
 def run(tmp_path_factory) -> Run:
     check_setup()
-    from dbc import load_protocol
+    from heavylift.dbc import load_protocol
 
     protocol = load_protocol()
     work = tmp_path_factory.mktemp("hil-run")
@@ -153,7 +153,7 @@ def test_every_frame_decodes_with_valid_counter_and_crc(run):
     """candump reads our CAN FD frames; each decodes per the DBC, on a bus the DBC
     puts it on, FD with BRS as designed, and every alive counter advances by
     exactly one per (bus, ID): vcan loses nothing, so no gap is tolerated."""
-    from dbc import DecodeStatus, E2EReceiver, E2EStatus
+    from heavylift.dbc import DecodeStatus, E2EReceiver, E2EStatus
 
     p = run.protocol
     receivers: dict[tuple[str, int], E2EReceiver] = defaultdict(lambda: E2EReceiver(max_delta=1))
@@ -253,7 +253,7 @@ def test_capture_holds_the_same_frames_as_candump(run):
     if not run.capture.exists():
         pytest.xfail("gateway --capture wrote no file: the gateway is not wired to gateway/capture yet "
                      "(the comparison itself is exercised in test_hil_capture_compare.py)")
-    from gateway.capture import CaptureReader
+    from heavylift.gateway.capture import CaptureReader
 
     with CaptureReader(run.capture) as reader:
         records = [(rec.bus, rec.fields()) for rec in reader.iter_raw(log_time_order=False)]

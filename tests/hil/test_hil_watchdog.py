@@ -77,7 +77,7 @@ def _timed_out_everywhere(dump_path, protocol):
 
 def test_sigkill_gateway_drives_latch_timeout_within_watchdog(tmp_path):
     check_setup()
-    from dbc import load_protocol
+    from heavylift.dbc import load_protocol
 
     protocol = load_protocol()
     go = tmp_path / "go"

@@ -1,6 +1,6 @@
 import pytest
 
-from virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.plant.physics import Plant
 
 
 @pytest.fixture(scope="module")

@@ -1,9 +1,9 @@
 import numpy as np
 import pytest
 
-from virtual_bus.plant.base_motion import BaseMotion
-from virtual_bus.plant.operator import HumanOperator, PiecewiseLinear
-from virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.plant.base_motion import BaseMotion
+from heavylift.virtual_bus.plant.operator import HumanOperator, PiecewiseLinear
+from heavylift.virtual_bus.plant.physics import Plant
 
 
 def test_default_is_level_and_still():

@@ -3,7 +3,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.plant.physics import Plant
 
 
 @pytest.mark.parametrize("q12", [(0.0, 0.0), (0.3, 0.5), (-0.4, -0.2)])

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.plant.physics import Plant
 
 
 def test_heavy_payload_held_by_constant_gravity_torques():

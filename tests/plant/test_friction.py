@@ -4,11 +4,11 @@ import math
 import numpy as np
 import pytest
 
-from virtual_bus.plant.friction import (TABLE_I_J6, Eq1Params, FrictionConfig, default_eq1,
+from heavylift.virtual_bus.plant.friction import (TABLE_I_J6, Eq1Params, FrictionConfig, default_eq1,
                                         default_eq2, eq1_friction, eq2_friction,
                                         stribeck_friction)
-from virtual_bus.plant.friction_drift import DriftConfig, FrictionDrift
-from virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.plant.friction_drift import DriftConfig, FrictionDrift
+from heavylift.virtual_bus.plant.physics import Plant
 
 
 def test_eq2_table_i_sample_points():
@@ -202,9 +202,9 @@ def test_the_j3_actuators_breakaway_test_gives_the_ratio_its_drive_stores():
     eq. (1)'s shaping has settled)."""
     import mujoco
 
-    from drives.linear_actuator import LinearActuatorConfig
-    from virtual_bus.plant.friction import default_eq1
-    from virtual_bus.plant.names import model_path
+    from heavylift.drives.linear_actuator import LinearActuatorConfig
+    from heavylift.virtual_bus.plant.friction import default_eq1
+    from heavylift.virtual_bus.plant.names import model_path
 
     p = Plant("light", friction="paper", noise=False)
     tau0, fpt = p.hold_torques(), p.force_per_torque[2]

@@ -4,8 +4,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from virtual_bus.plant.names import ACTIVE_JOINTS, ACTUATORS, PAYLOADS, SITES, model_path
-from virtual_bus.plant.transmission import direct_drives, linear_transmissions
+from heavylift.virtual_bus.plant.names import ACTIVE_JOINTS, ACTUATORS, PAYLOADS, SITES, model_path
+from heavylift.virtual_bus.plant.transmission import direct_drives, linear_transmissions
 
 
 @pytest.mark.parametrize("payload", PAYLOADS)

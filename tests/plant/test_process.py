@@ -8,7 +8,7 @@ from types import SimpleNamespace
 import can
 import pytest
 
-from virtual_bus.plant.process import PlantProcess
+from heavylift.virtual_bus.plant.process import PlantProcess
 
 PERIOD = 1e-3
 
@@ -112,8 +112,8 @@ def test_an_on_time_plant_keeps_the_period():
 
 
 def test_the_patrol_goes_there_and_back():
-    from virtual_bus.plant.physics import Plant
-    from virtual_bus.plant.tasks import TASKS, Patrol
+    from heavylift.virtual_bus.plant.physics import Plant
+    from heavylift.virtual_bus.plant.tasks import TASKS, Patrol
 
     plant = Plant("light", seed=0)
     spec = TASKS["light"]()
@@ -129,7 +129,7 @@ def test_the_patrol_goes_there_and_back():
 def test_heavylift_plant_offers_the_patrol_and_writes_stats():
     import argparse
 
-    from gateway.commands import plant
+    from heavylift.gateway.commands import plant
 
     parser = argparse.ArgumentParser()
     plant.register(parser.add_subparsers())

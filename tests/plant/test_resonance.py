@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.plant.physics import Plant
 
 TARGET = {"heavy": 5.0, "light": 9.0}
 

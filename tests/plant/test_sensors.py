@@ -3,8 +3,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from virtual_bus.plant.base_motion import BaseMotion
-from virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.plant.base_motion import BaseMotion
+from heavylift.virtual_bus.plant.physics import Plant
 
 
 def test_load_cell_reads_rod_force_after_friction_and_inertia():

@@ -3,8 +3,8 @@
 import hashlib
 import struct
 
-from gateway.sim.runner import SimSetup, Simulation
-from virtual_bus.plant.tasks import TASKS, RepresentativeTask
+from heavylift.gateway.sim.runner import SimSetup, Simulation
+from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
 
 
 def run_digest(seed: int, seconds: float = 0.6) -> tuple[str, int]:

@@ -2,9 +2,9 @@
 
 from collections import Counter
 
-from dbc import E2EReceiver, E2EStatus, load_protocol
-from gateway.sim.runner import SimSetup, Simulation
-from virtual_bus.plant.tasks import TASKS, RepresentativeTask
+from heavylift.dbc import E2EReceiver, E2EStatus, load_protocol
+from heavylift.gateway.sim.runner import SimSetup, Simulation
+from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
 
 
 def test_every_frame_decodes_with_valid_crc_and_counter_on_its_bus():

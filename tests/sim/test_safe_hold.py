@@ -8,11 +8,11 @@ disable; the payload must not move beyond the 2.5 cm specification meanwhile.
 import numpy as np
 import pytest
 
-from gateway.sim.runner import SimSetup, Simulation
-from gateway.supervision import Phase
-from virtual_bus.faults import FaultInjector, parse_fault
-from virtual_bus.plant.host import OperatorInput
-from virtual_bus.plant.tasks import TASKS, RepresentativeTask
+from heavylift.gateway.sim.runner import SimSetup, Simulation
+from heavylift.gateway.supervision import Phase
+from heavylift.virtual_bus.faults import FaultInjector, parse_fault
+from heavylift.virtual_bus.plant.host import OperatorInput
+from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
 
 FAULT_AT_S = 1.5
 DRIVE_HOLD, DRIVE_FAULT = 2, 3
@@ -87,7 +87,7 @@ def test_emergency_stop_holds_the_arm_and_latches_the_drives():
 
 
 def test_after_a_drive_fault_the_system_recovers_without_a_jerk():
-    from drives.state_machine import Event
+    from heavylift.drives.state_machine import Event
 
     sim = start()
     sim.host.drives["LA_B"]._event(FAULT_AT_S, Event.SENSOR_FAULT)  # an internal fault latches FAULT

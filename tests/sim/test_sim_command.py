@@ -4,8 +4,8 @@ import hashlib
 import json
 import struct
 
-from gateway.capture import CaptureReader
-from gateway.cli import main
+from heavylift.gateway.capture import CaptureReader
+from heavylift.gateway.cli import main
 
 
 def test_sim_writes_summary_plot_and_a_complete_capture(tmp_path, capsys):
@@ -48,7 +48,7 @@ def test_capture_is_bit_identical_for_the_same_seed(tmp_path):
 
 
 def test_cli_case_names_match_the_tasks():
-    from gateway.sim.cases import TASK_NAMES
-    from virtual_bus.plant.tasks import TASKS
+    from heavylift.gateway.sim.cases import TASK_NAMES
+    from heavylift.virtual_bus.plant.tasks import TASKS
 
     assert set(TASK_NAMES) == set(TASKS)

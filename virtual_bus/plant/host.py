@@ -16,12 +16,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from dbc import Protocol
-from drives.direct_drive_drive import DirectDriveConfig, DirectDriveDrive
-from drives.io import DirectDriveSensors, Frame, LinearActuatorSensors
-from drives.linear_actuator import LinearActuatorConfig, LinearActuatorDrive
-from virtual_bus.plant.physics import Plant
-from virtual_bus.plant.sensor_nodes import AccelerometerNode, JoystickNode, SyncMaster, WrenchNode, rotate_to_frame
+from heavylift.dbc import Protocol
+from heavylift.drives.direct_drive_drive import DirectDriveConfig, DirectDriveDrive
+from heavylift.drives.io import DirectDriveSensors, Frame, LinearActuatorSensors
+from heavylift.drives.linear_actuator import LinearActuatorConfig, LinearActuatorDrive
+from heavylift.virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.plant.sensor_nodes import AccelerometerNode, JoystickNode, SyncMaster, WrenchNode, rotate_to_frame
 
 DRIVE_NAMES = ("LA_A", "LA_B", "LA_J3", "DD_J4", "DD_J5", "DD_J6")
 JOYSTICK_PERIOD_S = 0.01

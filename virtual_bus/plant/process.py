@@ -26,7 +26,7 @@ from dataclasses import asdict, dataclass
 
 import can
 
-from virtual_bus.plant.host import PlantHost
+from heavylift.virtual_bus.plant.host import PlantHost
 
 log = logging.getLogger("heavylift.plant")
 

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from dbc import AliveCounter, Protocol
-from drives.io import Frame
+from heavylift.dbc import AliveCounter, Protocol
+from heavylift.drives.io import Frame
 
 SENSOR_OK, SENSOR_DEGRADED, SENSOR_FAILED = 0, 1, 2
 NODE_OPERATIONAL = 5

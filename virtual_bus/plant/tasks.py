@@ -19,9 +19,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from virtual_bus.plant.host import OperatorInput
-from virtual_bus.plant.operator import HumanOperator, HumanParams
-from virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.plant.host import OperatorInput
+from heavylift.virtual_bus.plant.operator import HumanOperator, HumanParams
+from heavylift.virtual_bus.plant.physics import Plant
 
 MODE_NONE, MODE_POSITION, MODE_INSERTION, MODE_HOLD = range(4)
 

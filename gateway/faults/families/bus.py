@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from gateway.faults.families.common import GATEWAY_TX, STALE_S, bus_fault
-from gateway.faults.rules import GATEWAY, WATCHDOG, Fault, Rule
+from heavylift.gateway.faults.families.common import GATEWAY_TX, STALE_S, bus_fault
+from heavylift.gateway.faults.rules import GATEWAY, WATCHDOG, Fault, Rule
 
 
 def bus_faults(short: bool, payload: str = "light") -> list[Fault]:

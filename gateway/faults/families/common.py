@@ -11,7 +11,7 @@ NEXT_CYCLE_S = 0.003
 
 def bus_fault(specs: dict[str, list[str]]):
     """inject/clear installing seeded, strike-timed FaultInjectors on the named channels."""
-    from gateway.faults import injector
+    from heavylift.gateway.faults import injector
 
     return (lambda ctx: injector.install(ctx, specs)), (lambda ctx: injector.remove(ctx, specs))
 

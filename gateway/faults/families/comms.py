@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from gateway.faults.families.common import FB, SP, STALE_S, both, bus_fault
-from gateway.faults.rules import DRIVE_E2E, GATEWAY, GATEWAY_E2E, WATCHDOG, Fault, Rule
+from heavylift.gateway.faults.families.common import FB, SP, STALE_S, both, bus_fault
+from heavylift.gateway.faults.rules import DRIVE_E2E, GATEWAY, GATEWAY_E2E, WATCHDOG, Fault, Rule
 
 
 def comms_faults(short: bool, payload: str = "light") -> list[Fault]:

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from gateway.faults.rules import CONTACT, Fault, Rule, dynamics_scale
+from heavylift.gateway.faults.rules import CONTACT, Fault, Rule, dynamics_scale
 
 
 def contact_faults(short: bool, payload: str = "light") -> list[Fault]:
-    from gateway.faults.hooks import ContactForce
+    from heavylift.gateway.faults.hooks import ContactForce
 
     def inject(ctx):
         c = ContactForce(ctx.sim, (0.0, 0.0, 300.0))

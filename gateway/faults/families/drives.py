@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from gateway.faults.families.common import NEXT_CYCLE_S, STALE_S
-from gateway.faults.rules import DRIVE, GATEWAY, WATCHDOG, Fault, Rule
+from heavylift.gateway.faults.families.common import NEXT_CYCLE_S, STALE_S
+from heavylift.gateway.faults.rules import DRIVE, GATEWAY, WATCHDOG, Fault, Rule
 
 
 def drive_faults(short: bool, payload: str = "light") -> list[Fault]:
     del payload  # these stated times do not depend on the arm's dynamics
-    from gateway.faults.hooks import SensorTamper, mute_drive, trip_drive, unmute_drive
+    from heavylift.gateway.faults.hooks import SensorTamper, mute_drive, trip_drive, unmute_drive
 
     def tamper(drive_index, mode, **kw):
         def inject(ctx):

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from gateway.faults.rules import DRIVE, GATEWAY, Fault, Rule
+from heavylift.gateway.faults.rules import DRIVE, GATEWAY, Fault, Rule
 
 
 def estop_faults(short: bool, payload: str = "light") -> list[Fault]:

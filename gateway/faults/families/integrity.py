@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from gateway.faults.families.common import NEXT_CYCLE_S, bus_fault
-from gateway.faults.rules import COLLISION, DRIVE_E2E, GATEWAY_E2E, Fault, Rule
+from heavylift.gateway.faults.families.common import NEXT_CYCLE_S, bus_fault
+from heavylift.gateway.faults.rules import COLLISION, DRIVE_E2E, GATEWAY_E2E, Fault, Rule
 
 
 def integrity_faults(short: bool, payload: str = "light") -> list[Fault]:
     del payload  # these stated times do not depend on the arm's dynamics
-    from gateway.faults.hooks import RogueNode
+    from heavylift.gateway.faults.hooks import RogueNode
 
     def rogue(bus, message, **kw):
         def inject(ctx):
@@ -61,7 +61,7 @@ def integrity_faults(short: bool, payload: str = "light") -> list[Fault]:
 
 def _every_frame_rejected(drive: str, message: str):
     """Check: the drive rejected (CRC) every frame of `message` the bus corrupted: none was obeyed."""
-    from drives.diagnostics import RejectReason
+    from heavylift.drives.diagnostics import RejectReason
 
     def check(ctx) -> tuple[list[str], list[str]]:
         corrupted = sum(i.counts["corrupt"] for i in ctx.state.get("injectors", ()))

@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from gateway.faults.families.common import STALE_S
-from gateway.faults.rules import WATCHDOG, Fault, Rule
+from heavylift.gateway.faults.families.common import STALE_S
+from heavylift.gateway.faults.rules import WATCHDOG, Fault, Rule
 
 
 def gateway_faults(short: bool, payload: str = "light") -> list[Fault]:
     del payload  # these stated times do not depend on the arm's dynamics
-    from gateway.faults.hooks import kill_gateway, restart_gateway
+    from heavylift.gateway.faults.hooks import kill_gateway, restart_gateway
 
     return [Fault("gateway-restart", "gateway", lambda ctx: kill_gateway(ctx.sim),
                   clear=lambda ctx: restart_gateway(ctx.sim), duration_s=0.2, recovery_s=1.6,

@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-from gateway.faults.families.common import NEXT_CYCLE_S, STALE_S
-from gateway.faults.rules import DRIVE, GATEWAY, GATEWAY_E2E, Fault, Rule, dynamics_scale
+from heavylift.gateway.faults.families.common import NEXT_CYCLE_S, STALE_S
+from heavylift.gateway.faults.rules import DRIVE, GATEWAY, GATEWAY_E2E, Fault, Rule, dynamics_scale
 
 FROZEN_TRAVEL_RAD = 0.003  # the encoder check's 2 mrad tolerance plus what its leak forgets
 
 
 def sensor_faults(short: bool, payload: str = "light") -> list[Fault]:
-    from gateway.faults.hooks import FrozenFrames, SensorTamper
+    from heavylift.gateway.faults.hooks import FrozenFrames, SensorTamper
 
     def tamper(channel, index, mode, **kw):
         def inject(ctx):
@@ -69,7 +69,7 @@ def sensor_faults(short: bool, payload: str = "light") -> list[Fault]:
 
 def _frozen_encoder_travel(ctx) -> tuple[list[str], list[str]]:
     """How far the real joint was off the frozen reading when the drive caught it."""
-    from drives.state_machine import Event
+    from heavylift.drives.state_machine import Event
 
     tamper, drive = ctx.state["tamper"], ctx.sim.host.drives["DD_J5"]
     caught = [tr.time for tr in drive.diagnostics.transitions
