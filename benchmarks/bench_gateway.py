@@ -50,7 +50,7 @@ from heavylift.gateway.config import GatewayConfig  # noqa: E402
 from heavylift.gateway.cycle import GatewayCycle  # noqa: E402
 from heavylift.gateway.daemon import GatewayDaemon, GcPolicy  # noqa: E402
 from heavylift.gateway.frames import _message  # noqa: E402
-from heavylift.gateway.sim.runner import SimSetup, Simulation, maneuver_errors  # noqa: E402
+from heavylift.virtual_bus.rig.runner import SimSetup, Simulation, maneuver_errors  # noqa: E402
 from heavylift.dbc import load_protocol  # noqa: E402
 from heavylift.virtual_bus.plant.names import model_path  # noqa: E402
 from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask  # noqa: E402

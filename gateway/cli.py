@@ -1,15 +1,20 @@
-"""The `heavylift` command: discovers its subcommands in `gateway.commands`."""
+"""The `heavylift` command: its subcommands are the `heavylift.commands` entry points.
+
+Each entry point names a module with `register(subparsers)`, which adds the
+command's parser and sets `handler=` to a function of the parsed arguments that
+returns an exit code. The gateway's own commands and the simulated vessel's plug
+in the same way, so the daemon's package never imports the simulation.
+"""
 
 from __future__ import annotations
 
 import argparse
-import importlib
 import logging
-import pkgutil
 import sys
 from collections.abc import Sequence
+from importlib.metadata import entry_points
 
-from heavylift.gateway import commands
+COMMAND_GROUP = "heavylift.commands"
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -19,9 +24,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for info in sorted(pkgutil.iter_modules(commands.__path__), key=lambda m: m.name):
-        module = importlib.import_module(f"{commands.__name__}.{info.name}")
-        module.register(subparsers)
+    for entry in sorted(entry_points(group=COMMAND_GROUP), key=lambda e: e.name):
+        entry.load().register(subparsers)
     return parser
 
 

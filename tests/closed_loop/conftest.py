@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import pytest
 
-from heavylift.gateway.sim.runner import Simulation, SimSetup, maneuver_errors
+from heavylift.virtual_bus.rig.runner import Simulation, SimSetup, maneuver_errors
 from heavylift.virtual_bus.plant.tasks import RepresentativeTask, TaskSpec
 
 

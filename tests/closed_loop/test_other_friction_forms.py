@@ -9,8 +9,8 @@ s(v_ref) before the observer stopped learning from stick-slip rebounds against
 the reference).
 """
 
-from heavylift.gateway.experiments.paper import TRACKING_SPEC_M
-from heavylift.gateway.sim.runner import SimSetup, Simulation, maneuver_errors
+from heavylift.virtual_bus.rig.experiments.paper import TRACKING_SPEC_M
+from heavylift.virtual_bus.rig.runner import SimSetup, Simulation, maneuver_errors
 from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
 
 

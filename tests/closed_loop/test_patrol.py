@@ -10,7 +10,7 @@ soak 42 mm. The run covers the way to the third waypoint and the start back.
 
 import numpy as np
 
-from heavylift.gateway.sim.runner import SimSetup, Simulation
+from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 from heavylift.virtual_bus.plant.tasks import TASKS, Patrol
 
 

@@ -11,7 +11,7 @@ import math
 
 import pytest
 
-from heavylift.gateway.experiments.paper import TRACKING_SPEC_M
+from heavylift.virtual_bus.rig.experiments.paper import TRACKING_SPEC_M
 from heavylift.virtual_bus.plant.tasks import Segment, TaskSpec, heavy_task, light_task
 
 

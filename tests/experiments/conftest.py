@@ -2,7 +2,7 @@
 
 import pytest
 
-from heavylift.gateway.experiments.suite import EXPERIMENTS, run_experiments
+from heavylift.virtual_bus.rig.experiments.suite import EXPERIMENTS, run_experiments
 
 
 @pytest.fixture(scope="session")

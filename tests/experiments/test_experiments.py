@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from heavylift.gateway.cli import build_parser
-from heavylift.gateway.experiments import paper
-from heavylift.gateway.experiments.operators import JointSweeps, RepeatedMoves
-from heavylift.gateway.experiments.output import write_json
-from heavylift.gateway.experiments.repeatability import spread
+from heavylift.virtual_bus.rig.experiments import paper
+from heavylift.virtual_bus.rig.experiments.operators import JointSweeps, RepeatedMoves
+from heavylift.virtual_bus.rig.experiments.output import write_json
+from heavylift.virtual_bus.rig.experiments.repeatability import spread
 from heavylift.virtual_bus.plant.physics import Plant
 
 
@@ -103,7 +103,7 @@ def test_cli_registers_experiment():
 
 
 def test_cli_names_every_experiment_of_the_suite():
-    from heavylift.gateway.commands.experiment import CHOICES
-    from heavylift.gateway.experiments.suite import EXPERIMENTS
+    from heavylift.virtual_bus.commands.experiment import CHOICES
+    from heavylift.virtual_bus.rig.experiments.suite import EXPERIMENTS
 
     assert CHOICES["all"] == tuple(EXPERIMENTS)

@@ -3,7 +3,7 @@ plus a lowest-priority filler at 100 % load, checked frame by frame against the 
 
 import pytest
 
-from heavylift.gateway.faults.soak import FILLER_ID, soak_bus
+from heavylift.virtual_bus.rig.soak.bus_soak import FILLER_ID, soak_bus
 
 SIM_SECONDS = 3.0
 

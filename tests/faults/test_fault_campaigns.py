@@ -2,7 +2,7 @@
 
 Every fault runs on its own light-payload simulation, warmed up from power-on
 (0.8 s: enabled, maneuvering), so each costs about its warm-up plus its own
-0.5-2 s of simulated time. The rules (gateway/faults/rules.py): detected in
+0.5-2 s of simulated time. The rules (virtual_bus/rig/faults/rules.py): detected in
 time by an expected detector, no motion beyond 2.5 cm before detection or while
 held, back to normal operation after clearing, and every frame handed to the
 MCAP capture is in the file together with a record of the fault.
@@ -10,8 +10,8 @@ MCAP capture is in the file together with a record of the fault.
 
 import pytest
 
-from heavylift.gateway.faults.campaign import Campaign
-from heavylift.gateway.faults.catalog import FAMILIES, campaign
+from heavylift.virtual_bus.rig.faults.campaign import Campaign
+from heavylift.virtual_bus.rig.faults.catalog import FAMILIES, campaign
 
 SEED = 0
 SHORT = [f for name in FAMILIES for f in campaign(name, short=True)]
@@ -59,9 +59,9 @@ def test_command_registers_without_the_simulation_stack():
     import subprocess
     import sys
 
-    code = ("import argparse, sys; from gateway.commands import faults, soak; p = argparse.ArgumentParser(); "
+    code = ("import argparse, sys; from heavylift.virtual_bus.commands import faults, soak; p = argparse.ArgumentParser(); "
             "s = p.add_subparsers(); faults.register(s); soak.register(s); "
-            "print('mujoco' in sys.modules, 'heavylift.gateway.sim.runner' in sys.modules, 'heavylift.virtual_bus.medium' in sys.modules)")
+            "print('mujoco' in sys.modules, 'heavylift.virtual_bus.rig.runner' in sys.modules, 'heavylift.virtual_bus.medium' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.stdout.split() == ["False", "False", "False"], out.stderr
 

@@ -16,8 +16,8 @@ import pytest
 
 from heavylift.gateway.capture import CaptureWriter
 from heavylift.gateway.capture.segment import rotated_files
-from heavylift.gateway.faults.gateway_soak import ROTATE_S, default_rotate_seconds, soak_gateway
-from heavylift.gateway.faults.gateway_soak_verdict import interruptions, read_capture, warmup_s
+from heavylift.virtual_bus.rig.soak.gateway_soak import ROTATE_S, default_rotate_seconds, soak_gateway
+from heavylift.virtual_bus.rig.soak.gateway_soak_verdict import interruptions, read_capture, warmup_s
 
 WALL_SECONDS = 5.0
 ROTATE_SECONDS = 1.0
@@ -168,7 +168,7 @@ def test_interruptions_ignore_start_up_and_the_stop():
 
 
 def test_the_gateway_gets_a_cpu_of_its_own_and_the_others_the_rest(monkeypatch):
-    from heavylift.gateway.faults import gateway_soak
+    from heavylift.virtual_bus.rig.soak import gateway_soak
 
     monkeypatch.setattr(gateway_soak.os, "sched_getaffinity", lambda pid: {0, 1, 2, 3})
     assert gateway_soak.cpu_split("auto") == ("3", "0,1,2")

@@ -2,7 +2,7 @@
 
 `python tests/hil/launch.py gateway --bus ...` is `heavylift gateway --bus ...`
 with the same `register`/`run` code and the same logging setup as
-`gateway.cli.main`, minus importing every other subcommand (simulation,
+`heavylift.gateway.cli.main`, minus importing every other subcommand (simulation,
 experiments, plotting), which costs minutes inside the software-emulated
 guest. Set HIL_LAUNCH=cli to run the installed `heavylift` entry point instead.
 
@@ -14,11 +14,11 @@ processes overlaps, and the bus traffic still starts only when the test says so.
 from __future__ import annotations
 
 import argparse
-import importlib
 import logging
 import os
 import sys
 import time
+from importlib.metadata import entry_points
 
 
 def main(argv: list[str]) -> int:
@@ -29,7 +29,8 @@ def main(argv: list[str]) -> int:
         print("usage: launch.py [--start-when FILE] COMMAND [ARGS...]", file=sys.stderr)
         return 2
     command = argv[0]
-    module = importlib.import_module(f"heavylift.gateway.commands.{command}")
+    (entry,) = entry_points(group="heavylift.commands", name=command)
+    module = entry.load()
     parser = argparse.ArgumentParser(prog="heavylift")
     parser.add_argument("-v", "--verbose", action="count", default=0)
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")

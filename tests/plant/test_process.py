@@ -129,7 +129,7 @@ def test_the_patrol_goes_there_and_back():
 def test_heavylift_plant_offers_the_patrol_and_writes_stats():
     import argparse
 
-    from heavylift.gateway.commands import plant
+    from heavylift.virtual_bus.commands import plant
 
     parser = argparse.ArgumentParser()
     plant.register(parser.add_subparsers())

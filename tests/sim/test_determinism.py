@@ -3,7 +3,7 @@
 import hashlib
 import struct
 
-from heavylift.gateway.sim.runner import SimSetup, Simulation
+from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
 
 

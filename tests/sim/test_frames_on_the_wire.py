@@ -3,7 +3,7 @@
 from collections import Counter
 
 from heavylift.dbc import E2EReceiver, E2EStatus, load_protocol
-from heavylift.gateway.sim.runner import SimSetup, Simulation
+from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
 
 

@@ -8,7 +8,7 @@ disable; the payload must not move beyond the 2.5 cm specification meanwhile.
 import numpy as np
 import pytest
 
-from heavylift.gateway.sim.runner import SimSetup, Simulation
+from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 from heavylift.gateway.supervision import Phase
 from heavylift.virtual_bus.faults import FaultInjector, parse_fault
 from heavylift.virtual_bus.plant.host import OperatorInput

@@ -1,0 +1,1 @@
+"""The simulated vessel's `heavylift` subcommands, one module each (see `heavylift.gateway.cli`)."""

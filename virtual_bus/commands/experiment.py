@@ -1,0 +1,45 @@
+"""`heavylift experiment`: the paper's experiments (figures 7-11, Table I) and the friction-robustness study."""
+
+from __future__ import annotations
+
+import logging
+import os
+import time
+from pathlib import Path
+
+log = logging.getLogger("heavylift.experiment")
+
+# names only: the experiment suite (MuJoCo, Pinocchio, scipy) loads when the command runs;
+# tests/experiments keeps them equal to gateway.experiments.suite.EXPERIMENTS
+NAMES = ("tracking", "repeatability", "estimator", "fit", "robustness")
+CHOICES = {**{n: (n,) for n in NAMES}, "all": NAMES}
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("experiment", help="run the paper's experiments in simulation and compare with the paper")
+    p.add_argument("which", choices=tuple(CHOICES),
+                   help="tracking (fig. 7, 8), repeatability (fig. 9), estimator (fig. 10), fit (fig. 11, Table I), "
+                        "robustness (other friction forms, drift), all")
+    p.add_argument("--out", type=Path, default=None, help="output folder (default: a new folder under runs/)")
+    p.add_argument("--quick", action="store_true", help="reduced forms: shorter tasks, fewer repetitions")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
+                   help="closed-loop runs in parallel worker processes (default: up to 2)")
+    p.add_argument("--keep-runs", action="store_true", help="also save the runs (runs.pkl) for re-analysis")
+    p.set_defaults(handler=run)
+
+
+def run(args) -> int:
+    from heavylift.virtual_bus.rig.experiments.suite import run_experiments
+
+    out = args.out or Path("runs") / f"{time.strftime('%Y%m%d-%H%M%S')}-experiment-{args.which}"
+    names = CHOICES[args.which]
+
+    def progress(res):
+        log.info("%s: %.1f s simulated in %.1f s wall", res.scenario.key, res.sim_s, res.wall_s)
+
+    results = run_experiments(names, out, quick=args.quick, seed=args.seed, jobs=max(1, args.jobs), log=progress,
+                              keep_runs=args.keep_runs)
+    print((out / "results.md").read_text(), end="")
+    print(f"results in {out}/ ({results['wall_s']:.0f} s wall)")
+    return 0

@@ -1,0 +1,109 @@
+"""`heavylift sim`: a full simulated run, plant and gateway over the timed virtual bus."""
+
+from __future__ import annotations
+
+import logging
+import time
+from pathlib import Path
+
+import dataclasses
+
+from heavylift.virtual_bus.rig.cases import FRICTION_CASES, TASK_NAMES
+
+log = logging.getLogger("heavylift.sim")
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("sim", help="run the manipulator in simulation: plant + gateway over the virtual bus")
+    p.add_argument("--payload", choices=("heavy", "light"), default="heavy")
+    p.add_argument("--friction", choices=tuple(FRICTION_CASES), default="compensated",
+                   help="none: frictionless plant; uncompensated: paper friction, no compensation; "
+                        "compensated: paper friction and the full compensation architecture (default)")
+    p.add_argument("--task", choices=TASK_NAMES, default=None,
+                   help="representative task (default: the payload's own)")
+    p.add_argument("--seed", type=int, default=0, help="seeds sensor noise and friction drift (default 0)")
+    p.add_argument("--duration", type=float, default=None, metavar="S", help="stop after S simulated seconds")
+    p.add_argument("--out", type=Path, default=None, help="output folder (default: a new folder under runs/)")
+    p.add_argument("--no-plot", action="store_true", help="skip the tracking-error plot")
+    p.add_argument("--no-capture", action="store_true", help="do not write DIR/capture.mcap")
+    p.set_defaults(handler=run)
+
+
+def _out_dir(args) -> Path:
+    if args.out is not None:
+        return args.out
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    base = Path("runs") / f"{stamp}-{args.payload}-{args.friction}-seed{args.seed}"
+    path, n = base, 1
+    while path.exists():
+        n += 1
+        path = base.with_name(f"{base.name}-{n}")
+    return path
+
+
+def run(args) -> int:
+    # heavy imports (MuJoCo, Pinocchio, scipy) only when the command runs: `heavylift --help` stays quick
+    from heavylift.dbc import load_protocol
+    from heavylift.gateway.capture import CaptureWriter
+    from heavylift.virtual_bus.rig.report import TRACKING_SPEC_M, format_table, plot_tracking, write_summary
+    from heavylift.virtual_bus.rig.runner import BUSES, SimSetup, Simulation, maneuver_errors
+    from heavylift.gateway.telemetry import SCHEMA, TOPIC, telemetry_values
+    from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
+
+    task_name = args.task or args.payload
+    spec = TASKS[task_name]()
+    duration = spec.duration_s if args.duration is None else args.duration
+    if not duration > 0:
+        raise SystemExit(f"heavylift sim: --duration must be positive, got {duration}")
+    out = _out_dir(args)
+    out.mkdir(parents=True, exist_ok=True)
+    setup = SimSetup(payload=args.payload, friction=args.friction, seed=args.seed)
+    capture = None
+    if not args.no_capture:
+        capture = CaptureWriter(out / "capture.mcap", BUSES, protocol=load_protocol(),
+                                config=dataclasses.asdict(setup),
+                                run={"payload": args.payload, "friction": args.friction, "task": task_name,
+                                     "seed": args.seed, "duration_s": duration},
+                                sources={b: f"heavylift:{b} (in-process simulation)" for b in BUSES})
+    sim = Simulation(setup, operator=None,
+                     frame_sink=capture.write_frame if capture else None,
+                     on_cycle=(lambda result: capture.add_telemetry(
+                         TOPIC, round(sim.cycle.cycle * 1e9 / setup.rate_hz),
+                         telemetry_values(result, sim.cycle.cycle), SCHEMA)) if capture else None)
+    task = RepresentativeTask(spec, sim.plant)
+    sim.attach_operator(task)
+    log.info("running %s task, payload %s, friction %s, seed %d, %.1f s simulated -> %s",
+             task_name, args.payload, args.friction, args.seed, duration, out)
+    start = time.perf_counter()
+    sim.run(duration)
+    wall = time.perf_counter() - start
+    sim.close()
+    capture_stats = capture.close() if capture is not None else None
+    max_err, rms_err = maneuver_errors(sim.trace)
+    insertion = task.insertion_error(sim.plant)
+    summary = {
+        "payload": args.payload, "friction": args.friction, "task": task_name, "seed": args.seed,
+        "sim_seconds": duration, "wall_seconds": wall, "real_time_factor": duration / wall,
+        "max_tracking_error_m": max_err, "rms_tracking_error_m": rms_err,
+        "tracking_ok": bool(max_err <= TRACKING_SPEC_M),
+        "insertion_error_m": insertion["lateral_m"], "inserted": insertion["inserted"], "insertion": insertion,
+        "cycles": sim.cycle.stats.cycles, "missed_cycles": sim.cycle.stats.missed_cycles,
+        "not_computed": sim.cycle.stats.not_computed,
+        "load_peak": sim.load_peak, "gateway_dropped": dict(sim.cycle.store.dropped),
+        "gateway_compute": sim.gateway.compute.summary(),
+        "events": [f"{t:.3f} s {e}" for t, e in sim.cycle.stats.events],
+    }
+    if capture_stats is not None:
+        summary["capture"] = {"path": str(out / "capture.mcap"), "frames": capture_stats.frames,
+                              "dropped_frames": capture_stats.dropped_frames,
+                              "dropped_telemetry": capture_stats.dropped_telemetry,
+                              # malformed frames: not written (by reason), and written as received (by reason)
+                              "unwritable_frames": dict(capture_stats.unwritable_by_reason),
+                              "irregular_frames": dict(capture_stats.irregular_by_reason),
+                              "unwritable_telemetry": capture_stats.unwritable_telemetry}
+    write_summary(out, summary)
+    if not args.no_plot:
+        plot_tracking(out, sim.trace, f"{task_name} task, {args.payload} payload, friction {args.friction}")
+    print(format_table(summary), end="")
+    print(f"results in {out}/")
+    return 0

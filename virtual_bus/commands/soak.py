@@ -1,0 +1,113 @@
+"""`heavylift soak bus`: one virtual bus at 100 % load for a long simulated time, checked against the timing model.
+`heavylift soak gateway`: the gateway daemon in real time for ten wall minutes, as separate processes."""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+HOUR = 3600.0
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("soak", help="soak tests: the virtual bus at 100 %% load for a simulated hour, "
+                                           "the gateway in real time for ten wall minutes")
+    kinds = p.add_subparsers(dest="soak_kind", required=True)
+    b = kinds.add_parser("bus", help="the bus's DBC schedule plus a lowest-priority filler: no frame lost, "
+                                     "arbitration and latency as the timing model predicts, memory flat")
+    b.add_argument("--sim-seconds", type=float, default=HOUR, help="simulated seconds (default 3600)")
+    b.add_argument("--bus", default="base", help="which bus's schedule (default base)")
+    b.add_argument("--out", type=Path, default=None, help="write results.json here (default runs/soak-bus-<bus>)")
+    b.set_defaults(handler=run)
+    g = kinds.add_parser("gateway", help="buses, plant and gateway as separate processes in real time: overruns "
+                                         "against the benchmark, memory flat, capture complete")
+    g.add_argument("--wall-seconds", type=float, default=600.0, help="wall seconds of soak (default 600)")
+    g.add_argument("--payload", choices=("heavy", "light"), default="heavy")
+    g.add_argument("--out", type=Path, default=None, help="results, capture and logs here (default runs/soak-gateway)")
+    g.add_argument("--bench-seconds", type=float, default=5.0,
+                   help="simulated seconds of the benchmark's compute measurement first, the reference (0: skip)")
+    g.add_argument("--capture-rotate-seconds", type=float, default=None, metavar="S",
+                   help="the gateway's capture rotation, as deployed: a new capture file every S seconds (default 60, "
+                        "or half the memory fit's warm-up in a run under 480 s; at least 1)")
+    g.add_argument("--gateway-sched", default=None, metavar="fifo:N|rr:N|none",
+                   help="the gateway's scheduling (default fifo:50, as gateway/deploy/heavylift-gateway.service)")
+    g.add_argument("--bus-sched", default=None, metavar="fifo:N|rr:N|none",
+                   help="the bus servers' scheduling (default fifo:50: they stand for CAN hardware)")
+    g.add_argument("--gateway-cpus", default="auto", metavar="auto|none|LIST",
+                   help="the gateway's CPUs, the buses and the plant on the others (default auto: the last CPU, "
+                        "as the systemd unit's CPUAffinity; none: no pinning)")
+    g.set_defaults(handler=run_gateway)
+
+
+def run(args) -> int:
+    from heavylift.virtual_bus.rig.soak.bus_soak import soak_bus  # the bus stack loads only when the command runs
+
+    if not args.sim_seconds > 0:
+        raise SystemExit(f"heavylift soak bus: --sim-seconds must be > 0, got {args.sim_seconds}")
+    out = args.out or Path("runs") / f"soak-bus-{args.bus}"
+    start = time.perf_counter()
+
+    calls = {"n": 0}
+
+    def progress(t: float, load: float) -> None:  # called 60 times; print every tenth of the run
+        calls["n"] += 1
+        if calls["n"] % 6 == 0:
+            print(f"  {t:8.0f} s simulated, load {load:.1%}, {time.perf_counter() - start:6.0f} s wall", flush=True)
+
+    report = soak_bus(args.sim_seconds, bus=args.bus, progress=progress)
+    wall = time.perf_counter() - start
+    out.mkdir(parents=True, exist_ok=True)
+    data = report.as_dict() | {"wall_s": wall}
+    (out / "results.json").write_text(json.dumps(data, indent=2) + "\n")
+    print(table(report, wall))
+    print(f"results in {out}/")
+    return 0 if report.passed else 1
+
+
+def table(report, wall: float) -> str:
+    r = report
+    lines = [f"bus soak `{r.bus}`: {r.sim_seconds:.0f} s simulated in {wall:.0f} s wall: "
+             f"{'PASS' if r.passed else 'FAIL'}", "",
+             "| check | result |", "|---|---|",
+             f"| load (busy / elapsed) | {r.load:.4%} |",
+             f"| frames delivered (of them filler) | {r.frames} ({r.filler_frames}) |",
+             f"| lost / out of order / corrupted | {r.lost} / {r.out_of_order} / {r.corrupted} |",
+             f"| arbitration: a higher-priority frame was waiting | {r.arbitration_violations} |",
+             f"| frame times off the model / busy time vs model | {r.duration_mismatches} / "
+             f"{r.busy_time_s:.6f} s vs {r.model_busy_time_s:.6f} s |",
+             f"| latencies over their worst-case bound | {r.latency_over_bound} |",
+             f"| resident memory start / end, growth after the first tenth | {r.rss_mib[0]:.1f} / "
+             f"{r.rss_mib[-1]:.1f} MiB, {r.memory_growth_mib:+.2f} MiB |",
+             "| queue high water (limit) | " + ", ".join(f"{k} {v} ({r.queue_limits.get(k, '-')})"
+                                                       for k, v in r.queue_high_water.items()) + " |",
+             "", "| ID | message | frames | max queueing latency | worst-case bound |", "|---|---|---|---|---|"]
+    for i in r.ids:
+        bound = "-" if i.name == "FILLER" else f"{i.bound_s * 1e6:.1f} us"
+        lines.append(f"| 0x{i.frame_id:03X} | {i.name} | {i.frames} | {i.max_latency_s * 1e6:.1f} us | {bound} |")
+    return "\n".join(lines)
+
+
+def run_gateway(args) -> int:
+    from heavylift.virtual_bus.rig.soak.gateway_soak import (BUS_SCHED, GATEWAY_SCHED, MIN_ROTATE_S, cpu_split, sched_prefix,
+                                             soak_gateway)
+    from heavylift.virtual_bus.rig.soak.gateway_soak_verdict import table
+
+    if not args.wall_seconds > 0:
+        raise SystemExit(f"heavylift soak gateway: --wall-seconds must be > 0, got {args.wall_seconds}")
+    if args.capture_rotate_seconds is not None and not args.capture_rotate_seconds >= MIN_ROTATE_S:
+        raise SystemExit(f"heavylift soak gateway: --capture-rotate-seconds must be at least {MIN_ROTATE_S:g}, "
+                         f"got {args.capture_rotate_seconds}")
+    gateway_sched, bus_sched = args.gateway_sched or GATEWAY_SCHED, args.bus_sched or BUS_SCHED
+    try:
+        sched_prefix(gateway_sched), sched_prefix(bus_sched), cpu_split(args.gateway_cpus)
+    except ValueError as e:
+        raise SystemExit(f"heavylift soak gateway: {e}")
+    out = args.out or Path("runs") / "soak-gateway"
+    start = time.perf_counter()
+    results = soak_gateway(out, payload=args.payload, wall_seconds=args.wall_seconds, bench_seconds=args.bench_seconds,
+                           gateway_sched=gateway_sched, bus_sched=bus_sched, rotate_seconds=args.capture_rotate_seconds,
+                           gateway_cpus=args.gateway_cpus, progress=lambda line: print(line, flush=True))
+    print(table(results))
+    print(f"results in {out}/ ({time.perf_counter() - start:.0f} s wall in all)")
+    return 0 if results["passed"] else 1
