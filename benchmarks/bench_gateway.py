@@ -44,20 +44,21 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from heavylift.control.controller import Controller, ControllerConfig  # noqa: E402
+from heavylift.dbc import load_protocol  # noqa: E402
+from heavylift.dbc.machine import load_machine  # noqa: E402
 from heavylift.gateway.capture import CaptureWriter  # noqa: E402
 from heavylift.gateway.config import Controller as ControllerSection  # noqa: E402
 from heavylift.gateway.config import GatewayConfig  # noqa: E402
+from heavylift.gateway.controller_setup import build_controller  # noqa: E402
 from heavylift.gateway.cycle import GatewayCycle  # noqa: E402
 from heavylift.gateway.daemon import GatewayDaemon, GcPolicy  # noqa: E402
-from heavylift.gateway.frames import _message  # noqa: E402
-from heavylift.virtual_bus.rig.runner import SimSetup, Simulation, maneuver_errors  # noqa: E402
-from heavylift.dbc import load_protocol  # noqa: E402
-from heavylift.virtual_bus.plant.names import model_path  # noqa: E402
+from heavylift.gateway.frames import make_message  # noqa: E402
 from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask  # noqa: E402
+from heavylift.virtual_bus.rig.runner import SimSetup, Simulation, maneuver_errors  # noqa: E402
 
 
 def physics_only(payload: str, steps: int) -> float:
-    m = mujoco.MjModel.from_xml_path(str(model_path(payload)))
+    m = mujoco.MjModel.from_xml_path(str(load_machine().payload(payload).model))
     d = mujoco.MjData(m)
     start = time.perf_counter()
     for _ in range(steps):
@@ -199,9 +200,9 @@ def replay(payload: str, frames: list[tuple], policy: bool, capture_dir: str) ->
     """Replay into a fresh gateway with a capture; policy: the daemon's GcPolicy, else CPython's default."""
     protocol = load_protocol()
     config = GatewayConfig(controller=ControllerSection(payload=payload, rate_hz=1000.0, friction="compensated"))
-    controller = Controller(ControllerConfig(mjcf_path=str(model_path(payload)), payload=payload,
-                                             friction_compensation="compensated"))
-    cycle = GatewayCycle(protocol, config, controller)
+    machine = load_machine()
+    controller = build_controller(config, machine)
+    cycle = GatewayCycle(protocol, machine, config, controller)
     capture = CaptureWriter(Path(capture_dir) / f"gc-{policy}-{time.perf_counter_ns()}.mcap", ("base", "end", "tool"),
                             protocol=protocol)
     daemon = GatewayDaemon(cycle, {}, capture=capture)
@@ -228,7 +229,7 @@ def replay(payload: str, frames: list[tuple], policy: bool, capture_dir: str) ->
             ahead = (timestamp - t0) - (clock() - start)  # in real time, as the frames came: the capture keeps up
             if ahead > 2e-4:
                 sleep(ahead)
-            msg = _message(frame_id, data, False, fd, fd)
+            msg = make_message(frame_id, data, False, fd, fd)
             msg.timestamp = timestamp
             in_cycle[0] = 0.0
             if daemon.handle(bus, msg) is not None:

@@ -51,19 +51,22 @@ class ScrewTransmission:
 
 
 class BaseActuators:
-    """Geometry of la_a / la_b (J1, J2) and the j3 actuator."""
+    """Geometry of the base pair (J1, J2) and the j3 actuator.
 
-    SITES = (("la_a_base", "la_a_boom"), ("la_b_base", "la_b_boom"))
+    attachments: each base actuator's (base site, boom site), the pair's order;
+    joints: the two model joints the pair moves (yaw, pitch)."""
 
-    def __init__(self, model: RigidModel, max_condition: float = 1e3):
+    def __init__(self, model: RigidModel, attachments, joints, max_condition: float = 1e3):
+        if len(attachments) != 2 or len(joints) != 2:
+            raise ValueError(f"the base pair is two actuators on two joints, got {attachments} on {joints}")
         self.model = model
         self.max_condition = max_condition
         q0 = model.nominal_q
         # base sites are on the base body (fixed); pinocchio drops them, read the file
-        self._base_points = [read_fixed_site_pose(model.path, b)[0] for b, _ in self.SITES]
-        self._boom_names = [m for _, m in self.SITES]
+        self._base_points = [read_fixed_site_pose(model.path, b)[0] for b, _ in attachments]
+        self._boom_names = [m for _, m in attachments]
         self._boom_ids = [model.frame_id(m) for m in self._boom_names]
-        self._cols = [model.joint_names.index("j1_yaw"), model.joint_names.index("j2_pitch")]
+        self._cols = [model.joint_names.index(j) for j in joints]
 
     def lengths(self, q) -> np.ndarray:
         booms = self.model.frame_points(q, self._boom_names)

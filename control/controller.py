@@ -24,7 +24,8 @@ from dataclasses import dataclass, field
 from typing import Protocol
 
 import numpy as np
-import pinocchio as pin
+
+from heavylift.dbc.machine import Machine, Payload
 
 from .actuators import BaseActuators
 from .admittance import Admittance, AdmittanceParams, contact_wrench, rotate_wrench, shift_wrench
@@ -35,8 +36,8 @@ from .friction.scheduler import FrictionScheduler, SchedulerConfig
 from .gravity import DEFAULT_ACCEL_CUTOFF_HZ, GravityCompensation, LowPass
 from .pid import JointPid
 from .resolved_rate import ResolvedRate, ResolvedRateParams
-from .rigid_model import PAYLOAD_FRAME, RigidModel, read_fixed_site_pose
-from .tuning import PAYLOAD_BANDWIDTH_HZ, LoopDesign, design_for_payload
+from .rigid_model import RigidModel, read_fixed_site_pose
+from .tuning import LoopDesign, design_pid
 
 END_JOINTS = slice(3, 6)  # J4-J6, the direct drives
 
@@ -269,54 +270,35 @@ ADMITTANCE_POLE_FRACTION = 0.3
 ADMITTANCE_ROTATION_MASS_RATIO = 4.0
 
 
-# N, N m: the deadband of the contact estimate alone (control.admittance.Admittance.step).
-# Light: in free space on the way to the mouth the estimate reads a lateral bias of 2-4 N
-# (the 135 kg payload's weight and inertia against the model) in a scatter up to 37 N
-# (p99). 10 N takes the bias out: the light insertion ends 0.72 and 0.55 mm off axis on
-# seeds 0 and 2 (the code before it: not inserted on seed 2, 227 mm). Not more: the
-# contacts at the mouth guide the payload in, and at 20 N (or 30 N with 8 N m on the
-# torques) the frictionless light insertion stopped at the mouth, 1.4-7 mm off axis,
-# where at 10 N it inserts 0.15 mm off.
-# Heavy: 200 N, 100 N m. Its estimate scatters +-100 N while inserting (1350 kg of its
-# own inertia), and a slip of the J1/J2 screws reads as a jolt: their breakaway push
-# follows a vertical reference that wanders +-0.3 mm/s around zero in the slot, a slip at
-# 3-5 mm/s stops within a few ms, and the F/T read 0.6-1.8 kN and 130-330 N m of "contact".
-# Without a deadband the admittance turned that into a rotation, J4 broke away, and the
-# arm and the admittance fed each other up to 6 kN and 100 mrad on J4 (traced on seed 0
-# in a run with a narrower s(v_ref) zone, which changed J4's approach by 0.7 mrad: not
-# inserted, 7.8 mm off axis). On seed 1 this code without the deadband did not insert
-# either, 0.36 m deep, 6.9 mm off axis; with it 0.448 m, 2.3 mm (seed 3: 0.431 m, 1.8 mm
-# became 0.448 m, 0.6 mm; with the narrow zone on J4 as well, seeds 1 and 3 end 0.85 and
-# 1.17 mm off axis). A wall of the 10 mm slot pushes on the 1350 kg payload with
-# kilonewtons, far above 200 N.
-# "none" shares light's schedule.
-CONTACT_DEADBAND = {"heavy": (200.0, 100.0), "light": (10.0, 0.0), "none": (10.0, 0.0)}
-
-
-def default_admittance(payload: str) -> AdmittanceParams:
-    """Insertion admittance per payload. The damping sets the speed an operator's
-    push gives (v = F / D): ~200 N on the heavy handle and ~60 N on the light one
-    insert at 3-5 cm/s; the virtual mass puts the pole D/M at a fraction of the
-    position loop's bandwidth (PAYLOAD_BANDWIDTH_HZ), for the rotations a quarter
-    of that (ADMITTANCE_ROTATION_MASS_RATIO)."""
-    linear = {"heavy": 4000.0}.get(payload, 1500.0)
-    angular = 2000.0
-    pole = ADMITTANCE_POLE_FRACTION * 2.0 * np.pi * PAYLOAD_BANDWIDTH_HZ[payload]
+def default_admittance(payload: Payload) -> AdmittanceParams:
+    """Insertion admittance for a payload of the machine description. Its damping sets the
+    speed an operator's push gives (v = F / D); the virtual mass puts the pole D/M at a
+    fraction of the position loop's bandwidth (ADMITTANCE_POLE_FRACTION), for the rotations
+    a quarter of that (ADMITTANCE_ROTATION_MASS_RATIO); the contact estimate's own deadband
+    is the payload's."""
+    linear, angular = payload.admittance_damping
+    pole = ADMITTANCE_POLE_FRACTION * 2.0 * np.pi * payload.bandwidth_hz
     ratio = ADMITTANCE_ROTATION_MASS_RATIO
     return AdmittanceParams(mass=[linear / pole] * 3 + [ratio * angular / pole] * 3,
                             damping=[linear] * 3 + [angular] * 3,
-                            contact_force_deadband=CONTACT_DEADBAND[payload][0],
-                            contact_torque_deadband=CONTACT_DEADBAND[payload][1])
+                            contact_force_deadband=payload.contact_deadband[0],
+                            contact_torque_deadband=payload.contact_deadband[1])
 
 
 @dataclass(frozen=True)
 class ControllerConfig:
-    mjcf_path: str
-    payload: str = "heavy"  # gain schedule: heavy / light / none
+    machine: Machine  # joints, drives, sensors and payloads (heavylift.dbc.machine)
+    payload: str  # a payload of the machine: its robot model and its gain schedule
     friction_compensation: str = "compensated"  # or "none"
-    qd_max: tuple = (0.1, 0.1, 0.1, 0.3, 0.3, 0.3)  # rad/s (m/s for j3)
+    model_path: str | None = None  # the robot model (MJCF); None: the payload's
+    qd_max: tuple | None = None  # rad/s (m/s for j3), J1..J6; None: the machine's joint speeds
+    # the payload's speed and turn rate in Cartesian motion (m/s, rad/s); None: unbounded
+    cartesian_speed_max: float | None = None
+    cartesian_rate_max: float | None = None
+    bandwidth_hz: float | None = None  # joint loops; None: the payload's (a decade below its structural mode)
+    damping_ratio: float | None = None  # joint loops; None: the payload's
     accel_cutoff_hz: float = DEFAULT_ACCEL_CUTOFF_HZ
-    admittance: AdmittanceParams | None = None  # default: scheduled by payload, see default_admittance
+    admittance: AdmittanceParams | None = None  # default: the payload's, see default_admittance
     observer_gains: tuple = field(default_factory=default_observer_gains)
     scheduler: SchedulerConfig | None = None  # overrides observer_gains and friction_prior if given
     # nominal friction model per end joint (None: the paper's observer from a_hat = 0, a1 = 0)
@@ -349,27 +331,38 @@ class ControllerConfig:
 class Controller:
     def __init__(self, config: ControllerConfig):
         self.config = config
-        self.model = RigidModel(config.mjcf_path)
+        machine = config.machine
+        payload = machine.payload(config.payload)
+        self.model = RigidModel(config.model_path or payload.model, machine.model_joints, machine.model.payload_site,
+                                machine.model.flex_prefix)
         m = self.model
         custom = m.custom
-        self.force_limits = np.array(config.force_limits or [custom[f"{a}_max_force"][0] for a in ("la_a", "la_b", "la_j3")])
-        self.torque_limits = np.array(config.torque_limits or [custom[f"j{i}_max_torque"][0] for i in (4, 5, 6)])
+        linear = machine.drives_of_kind("linear_actuator")
+        direct = machine.drives_of_kind("direct_drive")
+        self.force_limits = np.array(config.force_limits or [custom[f"{d.model_actuator}_max_force"][0] for d in linear])
+        self.torque_limits = np.array(config.torque_limits or [custom[f"{d.model_actuator}_max_torque"][0]
+                                                               for d in direct])
         self.payload_mass = float(custom.get("payload_mass", [0.0])[0])
-        self.actuators = BaseActuators(m)
+        pair = [d for d in linear if d.model_attachments is not None]
+        joints = {j.name: j.model_joint for j in machine.joints}
+        self.actuators = BaseActuators(m, [d.model_attachments for d in pair], [joints[j] for j in pair[0].moves])
         # joint-space torque bounds for i_limit: j1/j2 from the actuator moment arms at nominal
         a_nom = np.abs(self.actuators.moment_arms(m.nominal_q))
         joint_limits = np.concatenate([a_nom.T @ self.force_limits[:2], [self.force_limits[2]], self.torque_limits])
-        gains, self.design = design_for_payload(
-            m.effective_inertia(m.nominal_q), config.payload, i_limit=config.integral_torque_fraction * joint_limits
-        )
+        gains, self.design = design_pid(
+            m.effective_inertia(m.nominal_q), config.bandwidth_hz or payload.bandwidth_hz,
+            config.damping_ratio or payload.damping_ratio, i_limit=config.integral_torque_fraction * joint_limits)
         self.pid = JointPid(dataclasses.replace(gains, velocity_weight=config.velocity_feedforward))
         self.accel = AccelerationEstimate(m.n, config.accel_feedforward_cutoff_hz)
-        self.gravity = GravityCompensation(m, config.accel_cutoff_hz, read_fixed_site_pose(m.path, "imu_site")[1])
+        self.gravity = GravityCompensation(m, config.accel_cutoff_hz,
+                                           read_fixed_site_pose(m.path, machine.sensor("IMU").model_site)[1])
+        qd_max = config.qd_max if config.qd_max is not None else tuple(j.max_speed for j in machine.joints)
         self.rate = ResolvedRate(
-            ResolvedRateParams(m.q_lower, m.q_upper, np.array(config.qd_max, dtype=float), clik_gain=config.clik_gain),
-            lambda q: m.kinematics(q, PAYLOAD_FRAME),
+            ResolvedRateParams(m.q_lower, m.q_upper, np.array(qd_max, dtype=float), clik_gain=config.clik_gain,
+                               speed_max=config.cartesian_speed_max, rate_max=config.cartesian_rate_max),
+            m.payload_kinematics,
         )
-        self.admittance = Admittance(config.admittance or default_admittance(config.payload))
+        self.admittance = Admittance(config.admittance or default_admittance(payload))
         if config.friction_compensation == "none":
             self.friction: FrictionCompensator = NoFriction()
         elif config.friction_compensation == "compensated":
@@ -380,7 +373,7 @@ class Controller:
                 moving_reference_smoothing=MOVING_REFERENCE_SMOOTHING))
         else:
             raise ValueError(f"friction_compensation must be 'none' or 'compensated', got {config.friction_compensation!r}")
-        self.payload_inertia = _body_diag_inertia(m.path, "payload")
+        self.payload_inertia = _body_diag_inertia(m.path, machine.model.payload_body)
         self.joint_accel = (AccelerationEstimate(m.n, config.payload_accel_cutoff_hz)
                             if config.payload_accel_cutoff_hz > 0 else None)
         self.contact_tare = LowPass(config.contact_tare_cutoff_hz) if config.contact_tare_cutoff_hz > 0 else None
@@ -393,7 +386,12 @@ class Controller:
         self._neg_force_limits, self._neg_torque_limits = -self.force_limits, -self.torque_limits
         g = self.pid.gains
         self._ref_gain = np.divide(g.kp, g.kd, out=np.zeros_like(g.kp), where=g.kd > 0)
-        self._contact_frames = tuple((n, m.frame_id(n)) for n in ("ft_site", "handle_site", PAYLOAD_FRAME))
+        # the F/T sensor's, the handle's and the payload's frames, in that order
+        self._ft_frame = machine.sensor("FTS").model_site
+        self._handle_frame = machine.sensor("HANDLE").model_site
+        self._payload_frame = m.payload_frame
+        self._contact_frames = tuple((n, m.frame_id(n)) for n in (self._ft_frame, self._handle_frame,
+                                                                  self._payload_frame))
 
     def restart(self, q) -> None:
         """Hold where the arm is, with nothing wound up: for every cycle the drives are
@@ -418,15 +416,15 @@ class Controller:
         for name, fid in self._contact_frames:
             oMf = m.frame_placement(fid)
             poses[name] = (oMf.translation.copy(), oMf.rotation.copy())
-        p_ft, r_ft = poses["ft_site"]
-        p_pl, _ = poses[PAYLOAD_FRAME]
+        p_ft, r_ft = poses[self._ft_frame]
+        p_pl, _ = poses[self._payload_frame]
         contact_ft = contact_wrench(rotate_wrench(r_ft, ft_wrench), self.payload_mass, p_pl, p_ft, g_base)
         return shift_wrench(contact_ft, p_ft, p_pl), poses
 
     def _payload_inertial_wrench(self, q, qdd, rotation):
         """(m a, I alpha) of the payload about its centre (payload_site), base frame,
         from J(q) qdd (the J-dot qd term is negligible at maneuver speeds)."""
-        acc = self.model.frame_jacobian(q, PAYLOAD_FRAME) @ qdd
+        acc = self.model.frame_jacobian(q) @ qdd
         inertia_world = (rotation * self.payload_inertia) @ rotation.T
         return np.concatenate([self.payload_mass * acc[:3], inertia_world @ acc[3:]])
 
@@ -439,10 +437,10 @@ class Controller:
         handle sits off the payload's axis (0.4 m aside, 0.35 m up, 0.7 m behind
         on the heavy fork): 120 N of push then yaws/pitches the payload by ~0.3
         rad over an insertion and it jams at the slot mouth."""
-        p_h, r_h = poses["handle_site"]
+        p_h, r_h = poses[self._handle_frame]
         handle = rotate_wrench(r_h, handle_wrench)
         if self.config.handle_lever_moment:
-            handle = shift_wrench(handle, p_h, poses[PAYLOAD_FRAME][0])
+            handle = shift_wrench(handle, p_h, poses[self._payload_frame][0])
         return handle
 
     def step(self, now: float, meas: Measurements) -> Commands:
@@ -469,7 +467,7 @@ class Controller:
         if self.joint_accel is not None:
             qdd = self.joint_accel.step(dt, qd) if self.config.payload_accel_source == "measured" else self.accel.qdd
             if not first:
-                contact = contact + self._payload_inertial_wrench(q, qdd, poses[PAYLOAD_FRAME][1])
+                contact = contact + self._payload_inertial_wrench(q, qdd, poses[self._payload_frame][1])
         # The quasi-static contact estimate is off by the payload's weight times the
         # model's orientation error at the F/T sensor (boom flex, deck tilt filter):
         # 3 mrad on the heavy payload is ~40 N and ~25 N m, far above the admittance
@@ -537,7 +535,7 @@ class Controller:
         forces, tau, saturated = self._limit(q, tau_request, arms)
         self._saturated = saturated
 
-        x_des = self.model.frame_position(q_des, PAYLOAD_FRAME)
+        x_des = self.model.frame_position(q_des)
         return Commands(
             mode=self.mode,
             q_des=q_des,
@@ -553,7 +551,7 @@ class Controller:
             a_hat=self.friction.a_hat,
             saturated=saturated,
             joint_error=q_des - q,
-            tracking_error=_norm3(x_des - poses[PAYLOAD_FRAME][0]),
+            tracking_error=_norm3(x_des - poses[self._payload_frame][0]),
             contact_wrench=contact,
             in_contact=bool(getattr(self.friction, "in_contact", False)),
             measured_torque_j13=self.actuators.joint_torques(q, meas.load_cells, arms),

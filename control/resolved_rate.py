@@ -15,6 +15,8 @@ LOCAL_WORLD_ALIGNED Jacobian of the rigid model.
   the O(dt) drift of pure integration does not accumulate (straight lines stay
   straight). The stored error is capped at max_drift so an unreachable
   reference (singularity, limit) cannot cause a lurch later.
+* Cartesian limits: a commanded payload speed above speed_max, or a turn rate
+  above rate_max, is scaled down to it, keeping its direction.
 * Limits: a joint whose next step would cross its position limit is driven
   exactly onto the limit and removed from the solve (the other joints take over
   the task as well as they can); then all rates are scaled by one common factor
@@ -46,6 +48,8 @@ class ResolvedRateParams:
     singular_threshold: float = 0.05  # eps on the smallest singular value
     clik_gain: float = 5.0  # 1/s, 0 disables the pose feedback
     max_drift: float = 0.02  # m (and rad) cap on stored reference error
+    speed_max: float | None = None  # m/s of the commanded twist's linear part; None: unbounded
+    rate_max: float | None = None  # rad/s of its angular part; None: unbounded
 
     def __post_init__(self):
         lo, hi, vm = (np.asarray(getattr(self, k), dtype=float) for k in ("q_lower", "q_upper", "qd_max"))
@@ -57,6 +61,10 @@ class ResolvedRateParams:
             raise ValueError(f"qd_max must be > 0, got {vm}")
         if self.damping_max <= 0 or self.singular_threshold <= 0:
             raise ValueError("damping_max and singular_threshold must be > 0")
+        for name in ("speed_max", "rate_max"):
+            value = getattr(self, name)
+            if value is not None and not value > 0:
+                raise ValueError(f"{name} must be > 0 or None, got {value}")
         object.__setattr__(self, "q_lower", lo)
         object.__setattr__(self, "q_upper", hi)
         object.__setattr__(self, "qd_max", vm)
@@ -214,6 +222,7 @@ class ResolvedRate:
         v = np.asarray(twist, dtype=float)
         if v.shape != (6,):
             raise ValueError(f"twist must have shape (6,) [v, w], got {v.shape}")
+        v = _bounded_twist(v, p.speed_max, p.rate_max)
         pos, rot, jac = self._kinematics(self._q_des)
         if self._ref_pos is None:
             self._ref_pos, self._ref_rot = np.array(pos, dtype=float), np.array(rot, dtype=float)
@@ -316,6 +325,21 @@ class ResolvedRate:
         # = np.clip(..., q_lower, q_upper) without clip's Python-level dispatch
         self._q_des = np.minimum(np.maximum(self._q_des + qd * dt, self.params.q_lower), self.params.q_upper)
         return self._q_des.copy()
+
+
+def _bounded_twist(twist: np.ndarray, speed_max: float | None, rate_max: float | None) -> np.ndarray:
+    """The twist with its linear part scaled to at most speed_max and its angular part to rate_max."""
+    out = twist
+    for part, limit in ((slice(0, 3), speed_max), (slice(3, 6), rate_max)):
+        if limit is None:
+            continue
+        w = twist[part]
+        norm = math.sqrt(w.dot(w))
+        if norm > limit:
+            if out is twist:
+                out = twist.copy()
+            out[part] = w * (limit / norm)
+    return out
 
 
 def _common_scale(qd, qd_max) -> float:

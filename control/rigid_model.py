@@ -1,9 +1,9 @@
 """The controller's own rigid-body model of the manipulator (pinocchio).
 
-Built from the same MJCF as the plant, with every passive ``flex_*`` joint locked
-at 0 (the plant's flex springref makes 0 the loaded static shape at the nominal
-pose) and no friction. The base frame is pinocchio's world frame (the base is
-fixed to the vehicle). Joint order is ``ACTIVE_JOINTS`` whatever the MJCF order.
+Built from the robot model (MJCF) with every passive flex joint locked at 0 (the
+model's flex springref makes 0 the loaded static shape at the nominal pose) and no
+friction. The base frame is pinocchio's world frame (the base is fixed to the
+vehicle). Joint order is the ``active_joints`` given, whatever the MJCF order.
 
 Frames: every Jacobian here is LOCAL_WORLD_ALIGNED: the linear part is the
 velocity of the frame's origin and the angular part the angular velocity, both
@@ -26,8 +26,6 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-ACTIVE_JOINTS = ("j1_yaw", "j2_pitch", "j3_extend", "j4_pitch", "j5_yaw", "j6_roll")
-PAYLOAD_FRAME = "payload_site"
 LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 
 
@@ -83,7 +81,11 @@ def read_fixed_site_pose(mjcf_path, site: str):
 
 
 class RigidModel:
-    def __init__(self, mjcf_path, active_joints=ACTIVE_JOINTS, j1_j3_inertia_behind_force_loop: bool = True):
+    """active_joints: the model joints the controller drives, in its order; payload_frame: the
+    site tracked (the default frame of the queries below); flex_prefix: passive joints, locked."""
+
+    def __init__(self, mjcf_path, active_joints, payload_frame: str, flex_prefix: str = "flex_",
+                 j1_j3_inertia_behind_force_loop: bool = True):
         path = Path(mjcf_path)
         if not path.is_file():
             raise FileNotFoundError(f"MJCF model not found: {path}")
@@ -94,14 +96,14 @@ class RigidModel:
         if missing:
             raise ValueError(f"MJCF {path.name} lacks active joints {missing}; it has {names}")
         lock_ids = [full.getJointId(n) for n in names if n not in active_joints]
-        unexpected = [n for n in names if n not in active_joints and not n.startswith("flex_")]
+        unexpected = [n for n in names if n not in active_joints and not n.startswith(flex_prefix)]
         if unexpected:
-            raise ValueError(f"MJCF {path.name} has joints {unexpected} that are neither active nor flex_*")
+            raise ValueError(f"MJCF {path.name} has joints {unexpected} that are neither active nor {flex_prefix}*")
         q_lock = pin.neutral(full)  # flex joints are hinges: neutral = 0
         self.model = pin.buildReducedModel(full, lock_ids, q_lock) if lock_ids else full
         self.data = self.model.createData()
         self.joint_names = tuple(active_joints)
-        # index maps between our (ACTIVE_JOINTS) order and pinocchio's q/v order
+        # index maps between our (active_joints) order and pinocchio's q/v order
         reduced = list(self.model.names)[1:]
         if any(self.model.joints[self.model.getJointId(n)].nq != 1 for n in reduced):
             raise ValueError("every active joint must be 1-DOF (hinge or slide)")
@@ -121,7 +123,8 @@ class RigidModel:
         self._frame_ids: dict[str, int] = {}
         self._q = np.zeros(self.model.nq)
         self._jac = np.zeros((6, self.model.nv))
-        self._payload_id = self.frame_id(PAYLOAD_FRAME)
+        self.payload_frame = payload_frame
+        self._payload_id = self.frame_id(payload_frame)
         # strict lower triangle: mass_matrix mirrors crba's upper triangle into it
         # by index (np.triu(m) + np.triu(m, 1).T gives the same bits at ~5x the cost)
         self._lower = np.tril_indices(self.model.nv, -1)
@@ -172,16 +175,16 @@ class RigidModel:
         return self._from_pin(np.diag(self.data.M))
 
     # --- kinematics --------------------------------------------------------
-    def frame_pose(self, q, name: str = PAYLOAD_FRAME):
-        """(position (3,), rotation (3,3)) of a frame in the base frame."""
-        fid = self.frame_id(name)
+    def frame_pose(self, q, name: str | None = None):
+        """(position (3,), rotation (3,3)) of a frame (default: the payload's) in the base frame."""
+        fid = self.frame_id(name or self.payload_frame)
         pin.forwardKinematics(self.model, self.data, self._pin_q(q))
         oMf = pin.updateFramePlacement(self.model, self.data, fid)
         return oMf.translation.copy(), oMf.rotation.copy()
 
-    def frame_position(self, q, name: str = PAYLOAD_FRAME) -> np.ndarray:
+    def frame_position(self, q, name: str | None = None) -> np.ndarray:
         """frame_pose(q, name)[0] without copying the rotation."""
-        fid = self.frame_id(name)
+        fid = self.frame_id(name or self.payload_frame)
         pin.forwardKinematics(self.model, self.data, self._pin_q(q))
         return pin.updateFramePlacement(self.model, self.data, fid).translation.copy()
 
@@ -189,14 +192,15 @@ class RigidModel:
         """Joint placements at q into self.data (then pin.updateFramePlacement per frame)."""
         pin.forwardKinematics(self.model, self.data, self._pin_q(q))
 
-    def frame_jacobian(self, q, name: str = PAYLOAD_FRAME) -> np.ndarray:
+    def frame_jacobian(self, q, name: str | None = None) -> np.ndarray:
         """6 x n LOCAL_WORLD_ALIGNED Jacobian [v; w] of a frame (columns in our joint order)."""
-        jac = pin.computeFrameJacobian(self.model, self.data, self._pin_q(q), self.frame_id(name), LWA)
+        jac = pin.computeFrameJacobian(self.model, self.data, self._pin_q(q), self.frame_id(name or self.payload_frame),
+                                       LWA)
         return jac.copy() if self._identity_order else jac[:, self._to_pin]
 
-    def kinematics(self, q, name: str = PAYLOAD_FRAME):
+    def kinematics(self, q, name: str | None = None):
         """(position, rotation, 6xn LWA Jacobian) of a frame in one pass."""
-        fid = self.frame_id(name)
+        fid = self.frame_id(name or self.payload_frame)
         jac = pin.computeFrameJacobian(self.model, self.data, self._pin_q(q), fid, LWA)
         oMf = pin.updateFramePlacement(self.model, self.data, fid)
         jac = jac.copy() if self._identity_order else jac[:, self._to_pin]
@@ -234,4 +238,4 @@ class RigidModel:
         return out
 
     def payload_kinematics(self, q):
-        return self.kinematics(q, PAYLOAD_FRAME)
+        return self.kinematics(q, self.payload_frame)

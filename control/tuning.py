@@ -1,7 +1,8 @@
-"""PID gains from a closed-loop bandwidth and damping ratio, per payload.
+"""PID gains from a closed-loop bandwidth and damping ratio.
 
-The paper sets the joint loops a decade below the structural resonance:
-0.5 Hz (heavy payload, 5 Hz resonance) and 0.9 Hz (light, 9 Hz), damping 0.7.
+The paper sets the joint loops a decade below the structural resonance: 0.5 Hz
+(heavy payload, 5 Hz resonance) and 0.9 Hz (light, 9 Hz), damping 0.7; the
+payloads' schedule is in the machine description (heavylift.dbc.machine).
 
 Design model per joint: a rigid inertia ``J s^2`` (J = effective joint inertia
 M_ii of the rigid model at a nominal pose; gravity is cancelled by feed-forward,
@@ -34,11 +35,6 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .pid import PidGains
-
-# Closed-loop bandwidth per payload, from the paper (a decade below resonance).
-PAYLOAD_BANDWIDTH_HZ = {"heavy": 0.5, "light": 0.9, "none": 0.9}
-DAMPING_RATIO = 0.7
-
 
 def second_order_bandwidth_ratio(zeta: float) -> float:
     """-3 dB bandwidth / wn of wn^2/(s^2 + 2 zeta wn s + wn^2)."""
@@ -90,7 +86,7 @@ def _gains_for(inertia: float, wn: float, zeta: float, integral_ratio: float):
 def design_pid(
     inertia,
     bandwidth_hz: float,
-    damping_ratio: float = DAMPING_RATIO,
+    damping_ratio: float,
     integral_ratio: float = 0.1,
     i_limit=np.inf,
     d_cutoff_hz: float | None = None,
@@ -123,12 +119,3 @@ def design_pid(
         d_cutoff_hz=20.0 * bandwidth_hz if d_cutoff_hz is None else d_cutoff_hz,
     )
     return gains, LoopDesign(bandwidth_hz, damping_ratio, np.full(inertia.shape, wn), inertia, integral_ratio)
-
-
-def design_for_payload(inertia, payload: str, **kwargs) -> tuple[PidGains, LoopDesign]:
-    """Gain schedule by payload name: 'heavy' (0.5 Hz), 'light' / 'none' (0.9 Hz)."""
-    try:
-        bandwidth = PAYLOAD_BANDWIDTH_HZ[payload]
-    except KeyError:
-        raise ValueError(f"unknown payload {payload!r}, expected one of {sorted(PAYLOAD_BANDWIDTH_HZ)}") from None
-    return design_pid(inertia, bandwidth, DAMPING_RATIO, **kwargs)

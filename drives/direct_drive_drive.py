@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from heavylift.dbc import Protocol
+from heavylift.dbc.machine import Drive
 from heavylift.drives.direct_drive import MotorModel, MotorModelConfig
 from heavylift.drives.encoder_check import EncoderCheck, EncoderCheckConfig
 from heavylift.drives.io import ActuatorCommand, DirectDriveSensors
@@ -18,8 +19,6 @@ from heavylift.drives.model_numbers import numbers_from_model
 from heavylift.drives.node import DriveNode, NodeConfig
 from heavylift.drives.safe_action import PositionHoldConfig
 from heavylift.drives.state_machine import Event
-
-DIRECT_DRIVES = ("DD_J4", "DD_J5", "DD_J6")
 
 
 @dataclass(frozen=True)
@@ -40,22 +39,20 @@ class DirectDriveConfig:
         return cls(MotorModelConfig(max_torque=max_torque, **motor), rotor_inertia, load_inertia, node or NodeConfig())
 
     @classmethod
-    def from_mujoco(cls, model, name: str, **overrides) -> "DirectDriveConfig":
-        """Read `jN_max_torque`, `jN_rotor_inertia` (N from DD_JN) from a mujoco.MjModel."""
+    def from_mujoco(cls, model, prefix: str, **overrides) -> "DirectDriveConfig":
+        """Read `<prefix>_max_torque`, `_rotor_inertia` from a mujoco.MjModel's custom numerics
+        (prefix: the drive's model actuator, e.g. dd_j4)."""
         keys = {"max_torque": "max_torque", "rotor_inertia": "rotor_inertia"}
-        return cls.from_numbers(**numbers_from_model(model, name.split("_")[-1].lower(), keys, overrides, name))
+        return cls.from_numbers(**numbers_from_model(model, prefix, keys, overrides))
 
 
 class DirectDriveDrive(DriveNode):
-    SETPOINT_SIGNAL = "TorqueSetpoint"
-    EFFORT_SIGNAL = "MotorTorque"
+    KIND = "direct_drive"
 
-    def __init__(self, name: str, protocol: Protocol, config: DirectDriveConfig):
-        if name not in DIRECT_DRIVES:
-            raise ValueError(f"{name!r} is not a direct drive; those are {DIRECT_DRIVES}")
+    def __init__(self, drive: Drive, protocol: Protocol, config: DirectDriveConfig):
         inertia = config.rotor_inertia + (config.load_inertia or 0.0)
         hold = config.node.hold or PositionHoldConfig.for_inertia(inertia, frequency_hz=5.0)
-        super().__init__(name, protocol, config.node, hold)
+        super().__init__(drive, protocol, config.node, hold)
         self.config = config
         self.motor = MotorModel(config.motor)
         self.encoder_check = EncoderCheck(config.encoder_check)

@@ -8,18 +8,9 @@ no E2E (it is its own liveness check); HeartbeatCounter counts +1 per heartbeat.
 """
 from __future__ import annotations
 
-import enum
-
 from heavylift.dbc import MessageCodec
+from heavylift.dbc.enums import DriveState, NodeState
 from heavylift.drives.io import Frame
-from heavylift.drives.state_machine import DriveState
-
-
-class NodeState(enum.IntEnum):
-    BOOTUP = 0
-    STOPPED = 4
-    OPERATIONAL = 5
-    PRE_OPERATIONAL = 127
 
 
 def node_state(state: DriveState) -> NodeState:

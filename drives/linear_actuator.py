@@ -5,7 +5,7 @@ encoder and the load-cell force, and each physics step turns the applied setpoin
 into a motor torque through the PI force loop (`force_loop`). In every state but
 ENABLED it takes the safe action (default: brake on, zero torque).
 
-Transmission numbers come from the plant's MJCF custom numerics (`la_a_lead`,
+Transmission numbers come from the robot model's custom numerics (`la_a_lead`,
 `la_a_gear_ratio`, `la_a_max_force`, `la_a_reflected_mass`, ...) through
 `LinearActuatorConfig.from_mujoco`, or are passed directly to `from_numbers`.
 """
@@ -15,6 +15,7 @@ import dataclasses
 from dataclasses import dataclass, field
 
 from heavylift.dbc import Protocol
+from heavylift.dbc.machine import Drive
 from heavylift.drives.force_loop import ForceLoop, ForceLoopConfig
 from heavylift.drives.io import ActuatorCommand, LinearActuatorSensors
 from heavylift.drives.model_numbers import numbers_from_model
@@ -23,8 +24,6 @@ from heavylift.drives.safe_action import PositionHoldConfig
 from heavylift.drives.screw_friction import ScrewFriction, ScrewFrictionConfig
 from heavylift.drives.state_machine import Event
 from heavylift.drives.stuck_signal import StuckSignal
-
-LINEAR_ACTUATORS = ("LA_A", "LA_B", "LA_J3")
 
 
 @dataclass(frozen=True)
@@ -54,34 +53,30 @@ class LinearActuatorConfig:
         return cls(force_loop=loop, reflected_mass=reflected_mass, node=node or NodeConfig())
 
     @classmethod
-    def from_mujoco(cls, model, name: str, *, screw_friction: bool = False, **overrides) -> "LinearActuatorConfig":
+    def from_mujoco(cls, model, prefix: str, *, screw_friction: bool = False, **overrides) -> "LinearActuatorConfig":
         """Read `<prefix>_lead`, `_gear_ratio`, `_max_force`, `_reflected_mass` from
-        a mujoco.MjModel's custom numerics (prefix = name.lower(), e.g. la_a).
+        a mujoco.MjModel's custom numerics (prefix: the drive's model actuator, e.g. la_a).
         screw_friction: also enable the screw's friction feed-forward, starting from the
         drive's stored `_screw_coulomb`, `_screw_load_slope`, `_screw_viscous` and
         `_screw_breakaway_ratio`. Missing numerics raise KeyError naming them; keyword
         overrides win."""
         keys = {"lead": "lead_m", "gear_ratio": "gear_ratio", "max_force": "max_force",
                 "reflected_mass": "reflected_mass"}
-        config = cls.from_numbers(**numbers_from_model(model, name.lower(), keys, overrides, name))
+        config = cls.from_numbers(**numbers_from_model(model, prefix, keys, overrides))
         if not screw_friction:
             return config
-        stored = numbers_from_model(model, name.lower(), {
+        stored = numbers_from_model(model, prefix, {
             "screw_coulomb": "coulomb_n", "screw_load_slope": "load_slope", "screw_viscous": "viscous_ns_per_m",
-            "screw_breakaway_ratio": "breakaway_ratio"}, {}, name)
+            "screw_breakaway_ratio": "breakaway_ratio"}, {})
         return dataclasses.replace(config, screw_friction=ScrewFrictionConfig(**stored))
 
 
 class LinearActuatorDrive(DriveNode):
-    SETPOINT_SIGNAL = "ForceSetpoint"
-    REFERENCE_SIGNAL = "StrokeVelocityRef"
-    EFFORT_SIGNAL = "LoadCellForce"
+    KIND = "linear_actuator"
 
-    def __init__(self, name: str, protocol: Protocol, config: LinearActuatorConfig):
-        if name not in LINEAR_ACTUATORS:
-            raise ValueError(f"{name!r} is not a linear actuator; those are {LINEAR_ACTUATORS}")
+    def __init__(self, drive: Drive, protocol: Protocol, config: LinearActuatorConfig):
         hold = config.node.hold or PositionHoldConfig.for_inertia(config.reflected_mass, frequency_hz=5.0)
-        super().__init__(name, protocol, config.node, hold)
+        super().__init__(drive, protocol, config.node, hold)
         self.config = config
         self.loop = ForceLoop(config.force_loop)
         n = config.stuck_load_cell_samples

@@ -1,13 +1,13 @@
-"""Drive parameters read from the plant model's `<custom><numeric>` entries.
+"""Drive parameters read from the robot model's `<custom><numeric>` entries.
 
-The MJCF is the one description of the machine: drive configs read their
-transmission numbers from it instead of keeping copies.
+The robot model holds the drives' transmission numbers: drive configs read them
+from it instead of keeping copies.
 """
 
 from __future__ import annotations
 
 
-def numbers_from_model(model, prefix: str, keys: dict[str, str], overrides: dict, drive: str) -> dict:
+def numbers_from_model(model, prefix: str, keys: dict[str, str], overrides: dict) -> dict:
     """{argument: value} for each `<prefix>_<key>` numeric; keyword overrides win.
 
     keys maps the numeric's suffix to the config argument it fills. A missing
@@ -20,6 +20,6 @@ def numbers_from_model(model, prefix: str, keys: dict[str, str], overrides: dict
         try:
             numbers[arg] = float(model.numeric(f"{prefix}_{key}").data[0])
         except KeyError:
-            raise KeyError(f"MJCF has no <numeric name=\"{prefix}_{key}\"> for drive {drive}") from None
+            raise KeyError(f"the robot model has no <numeric name=\"{prefix}_{key}\">") from None
     numbers.update(overrides)
     return numbers

@@ -27,13 +27,14 @@ import math
 from dataclasses import dataclass, field
 
 from heavylift.dbc import Protocol
+from heavylift.dbc.enums import Command, DriveState, StateRequest
+from heavylift.dbc.machine import Drive
 from heavylift.drives.diagnostics import DriveDiagnostics
 from heavylift.drives.heartbeat import Heartbeat
 from heavylift.drives.io import Frame
 from heavylift.drives.reception import FrameGate, Received
 from heavylift.drives.safe_action import PositionHold, PositionHoldConfig, SafeAction
-from heavylift.drives.state_machine import (COMMAND_EVENTS, REQUEST_EVENTS, Command, DriveState, DriveStateMachine, Event,
-                                  StateRequest, Transition)
+from heavylift.drives.state_machine import COMMAND_EVENTS, REQUEST_EVENTS, DriveStateMachine, Event, Transition
 from heavylift.drives.watchdog import SetpointWatchdog, WatchdogConfig
 
 _FAULT_BITS = ("FaultWatchdog", "FaultE2E", "FaultOverload", "FaultRateLimit", "FaultSensor", "FaultEStop",
@@ -54,29 +55,35 @@ class NodeConfig:
 
 
 class DriveNode:
-    """Base of LinearActuatorDrive and DirectDriveDrive; subclasses supply the
-    effort signal names and the control law."""
+    """Base of LinearActuatorDrive and DirectDriveDrive; subclasses supply the control law.
 
-    SETPOINT_SIGNAL: str  # e.g. "ForceSetpoint"
-    REFERENCE_SIGNAL: str | None = None  # a motion reference sent beside the setpoint, applied with it
-    EFFORT_SIGNAL: str  # FB signal of the measured effort, e.g. "LoadCellForce"
+    `drive` is the machine description's entry: the node's name, its frames and the
+    signals it takes (setpoint, and a motion reference applied with it where its kind
+    has one) and reports (its measured effort)."""
 
-    def __init__(self, name: str, protocol: Protocol, node: NodeConfig, hold: PositionHoldConfig):
-        self.name = name
+    KIND: str  # the machine description's drive kind a subclass implements
+
+    def __init__(self, drive: Drive, protocol: Protocol, node: NodeConfig, hold: PositionHoldConfig):
+        if drive.kind != self.KIND:
+            raise ValueError(f"{drive.name} is a {drive.kind} drive, not a {self.KIND}")
+        name = self.name = drive.name
+        self.setpoint_signal = drive.setpoint_signal
+        self.reference_signal = drive.reference_signal
+        self.effort_signal = drive.effort_signal
         self.node_config = node
         self.diagnostics = DriveDiagnostics()
         self.diagnostics.transitions = type(self.diagnostics.transitions)(maxlen=node.event_log_size)
         self.machine = DriveStateMachine()
         self.watchdog = SetpointWatchdog(node.watchdog)
-        self._gate = FrameGate(protocol, name, self.diagnostics, node.e2e_max_delta)
-        self._fb = protocol.by_name(f"FB_{name}")
+        self._gate = FrameGate(protocol, drive, self.diagnostics, node.e2e_max_delta)
+        self._fb = protocol.by_name(drive.feedback)
         self._fb_range = {x.name: (x.minimum, x.maximum) for x in self._fb.signals}  # for _clamped, per SYNC
         self._fb_counter = 0
         self._heartbeat = Heartbeat(protocol.by_name(f"HB_{name}"), node.heartbeat_period_s)
         self._hold = PositionHold(hold)
         self.pending_setpoint: float | None = None  # accepted, applied at next SYNC
         self.setpoint: float | None = None  # applied; None = nothing to follow yet
-        self.pending_reference = 0.0  # REFERENCE_SIGNAL of the pending setpoint's frame
+        self.pending_reference = 0.0  # reference_signal of the pending setpoint's frame
         self.reference = 0.0  # ... of the applied one
         self.sync_cycle: int | None = None
         self._sensors = None  # latest sample from control_step
@@ -148,9 +155,9 @@ class DriveNode:
             self._event(now, COMMAND_EVENTS[Command(v["Command"])])
         elif rx.kind == "SP":
             self.watchdog.setpoint_valid(now)
-            self.pending_setpoint = float(v[self.SETPOINT_SIGNAL])
-            if self.REFERENCE_SIGNAL is not None:
-                self.pending_reference = float(v[self.REFERENCE_SIGNAL])
+            self.pending_setpoint = float(v[self.setpoint_signal])
+            if self.reference_signal is not None:
+                self.pending_reference = float(v[self.reference_signal])
             request = StateRequest(v["StateRequest"])
             if request is not StateRequest.OPERATE or self.state is DriveState.HOLD:
                 self._event(now, REQUEST_EVENTS[request])
@@ -185,7 +192,7 @@ class DriveNode:
         s = self._sensors
         self._clamped(values, "Position", s.position if s is not None else 0.0)
         self._clamped(values, "Velocity", s.velocity if s is not None else 0.0)
-        self._clamped(values, self.EFFORT_SIGNAL, self.measured_effort())
+        self._clamped(values, self.effort_signal, self.measured_effort())
         values["DriveState"] = int(self.state)
         m = self.machine
         # the _FAULT_BITS, in that order, without a dict of flags to copy from

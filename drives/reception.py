@@ -18,8 +18,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from heavylift.dbc import DecodeStatus, E2EReceiver, E2EStatus, Protocol
+from heavylift.dbc.enums import Command, StateRequest
+from heavylift.dbc.machine import Drive
 from heavylift.drives.diagnostics import DriveDiagnostics, RejectReason
-from heavylift.drives.state_machine import Command, StateRequest
 
 _DECODE_REASONS = {DecodeStatus.WRONG_LENGTH: RejectReason.WRONG_LENGTH,
                    DecodeStatus.WRONG_FORMAT: RejectReason.WRONG_FORMAT,
@@ -35,10 +36,10 @@ class Received:
 
 
 class FrameGate:
-    def __init__(self, protocol: Protocol, node: str, diagnostics: DriveDiagnostics, max_delta: int = 3):
+    def __init__(self, protocol: Protocol, drive: Drive, diagnostics: DriveDiagnostics, max_delta: int = 3):
         self._protocol = protocol
         self._diag = diagnostics
-        sp, cmd = protocol.by_name(f"SP_{node}"), protocol.by_name(f"DRIVE_CMD_{node}")
+        sp, cmd = protocol.by_name(drive.setpoint), protocol.by_name(drive.command)
         estop, sync = protocol.by_name("ESTOP"), protocol.by_name("SYNC")
         self._kinds = {sync.frame_id: "SYNC", estop.frame_id: "ESTOP", sp.frame_id: "SP", cmd.frame_id: "CMD"}
         self._codecs = {c.frame_id: c for c in (sync, estop, sp, cmd) if not c.is_extended}

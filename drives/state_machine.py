@@ -18,31 +18,7 @@ from __future__ import annotations
 import enum
 from dataclasses import dataclass
 
-
-class DriveState(enum.IntEnum):
-    """Values of the DBC DriveState signal."""
-
-    DISABLED = 0
-    ENABLED = 1
-    HOLD = 2
-    FAULT = 3
-    TIMEOUT = 4
-
-
-class Command(enum.IntEnum):
-    """Values of the DBC DRIVE_CMD Command signal."""
-
-    ENABLE = 1
-    DISABLE = 2
-    RESET_FAULT = 3
-
-
-class StateRequest(enum.IntEnum):
-    """Values of the DBC SP StateRequest signal."""
-
-    DISABLE = 0
-    OPERATE = 1
-    HOLD = 2
+from heavylift.dbc.enums import Command, DriveState, StateRequest
 
 
 class Event(enum.Enum):

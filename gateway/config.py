@@ -15,7 +15,6 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
-PAYLOADS = ("heavy", "light", "none")
 FRICTION_MODES = ("none", "compensated")
 LOGICAL_BUSES = ("base", "end", "tool")
 
@@ -40,11 +39,11 @@ def _r(value: Any, limit: int = 200) -> str:
 
 @dataclass(frozen=True)
 class Limits:
-    joint_speed: tuple[float, ...] = (0.15, 0.15, 0.15, 0.3, 0.3, 0.4)  # rad/s (m/s for J3)
-    cartesian_speed_m_s: float = 0.25
-    cartesian_rate_rad_s: float = 0.3
-    force_setpoint_n: float = 250_000.0
-    torque_setpoint_nm: float = 40_000.0
+    joint_speed: tuple[float, ...] | None = None  # rad/s (m/s for J3), J1..J6; None: the machine's
+    cartesian_speed_m_s: float = 0.25  # the payload's speed in Cartesian motion and insertion
+    cartesian_rate_rad_s: float = 0.3  # ... and its turn rate
+    force_setpoint_n: float = 250_000.0  # the linear actuators' setpoints are clamped to this
+    torque_setpoint_nm: float = 40_000.0  # the direct drives' setpoints are clamped to this
 
 
 @dataclass(frozen=True)
@@ -52,18 +51,17 @@ class Supervision:
     heartbeat_timeout_s: float = 0.35  # 3.5 heartbeat periods of 100 ms
     feedback_stale_cycles: int = 5
     hold_before_disable_s: float = 0.5
-    startup_timeout_s: float = 10.0
-    max_e2e_errors_per_s: float = 50.0
+    startup_timeout_s: float = 10.0  # the start-up says what it still waits for after this long
 
 
 @dataclass(frozen=True)
 class Controller:
-    payload: str = "heavy"
+    payload: str = "heavy"  # a payload of the machine description: its robot model and gain schedule
     rate_hz: float = 1000.0
     friction: str = "compensated"
-    bandwidth_hz: float | None = None  # None: scheduled from the payload (0.5 / 0.9 Hz)
-    damping_ratio: float = 0.7
-    model: str | None = None  # MJCF path; None: the packaged model for the payload
+    bandwidth_hz: float | None = None  # joint loops; None: the payload's (a decade below its structural mode)
+    damping_ratio: float | None = None  # joint loops; None: the payload's
+    model: str | None = None  # robot model (MJCF) path; None: the payload's
 
 
 @dataclass(frozen=True)
@@ -101,22 +99,32 @@ _RANGES: dict[str, tuple[float, float]] = {
     "supervision.feedback_stale_cycles": (1, 1000),
     "supervision.hold_before_disable_s": (0.0, 60.0),
     "supervision.startup_timeout_s": (0.1, 600.0),
-    "supervision.max_e2e_errors_per_s": (0.0, 1e6),
     # the capture writer needs at least four 128 KiB chunks per file; a week is the longest sensible file
     "capture.max_size_mb": (1.0, 1e6),
     "capture.rotate_seconds": (1.0, 7 * 24 * 3600.0),
 }
 # keys whose default is None: the type a given value must have
-_OPTIONAL = {"controller.bandwidth_hz": float, "controller.model": str, "capture.path": str,
-             "capture.max_size_mb": float, "capture.rotate_seconds": float}
-_CHOICES = {"controller.payload": PAYLOADS, "controller.friction": FRICTION_MODES}
+_OPTIONAL = {"controller.bandwidth_hz": float, "controller.damping_ratio": float, "controller.model": str,
+             "capture.path": str, "capture.max_size_mb": float, "capture.rotate_seconds": float,
+             "limits.joint_speed": tuple}
+_LIST_LENGTH = {"limits.joint_speed": 6}
+_CHOICES = {"controller.friction": FRICTION_MODES}
+
+
+def _choices(key: str) -> tuple[str, ...] | None:
+    if key == "controller.payload":
+        from heavylift.dbc.machine import load_machine
+
+        return tuple(load_machine().payloads)
+    return _CHOICES.get(key)
 
 
 def _check_value(key: str, value: Any, default: Any, source: str | None) -> Any:
     expected = type(default) if default is not None else _OPTIONAL.get(key)
-    if isinstance(default, tuple):
-        if not isinstance(value, list) or len(value) != len(default):
-            raise ConfigError(key, f"expected a list of {len(default)} numbers, got {_r(value)}", source)
+    if expected is tuple:
+        n = _LIST_LENGTH[key]
+        if not isinstance(value, list) or len(value) != n:
+            raise ConfigError(key, f"expected a list of {n} numbers, got {_r(value)}", source)
         out = []
         for i, v in enumerate(value):
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 < v < math.inf:
@@ -139,8 +147,9 @@ def _check_value(key: str, value: Any, default: Any, source: str | None) -> Any:
     elif expected is str:
         if not isinstance(value, str):
             raise ConfigError(key, f"expected a string, got {_r(value)}", source)
-    if key in _CHOICES and value not in _CHOICES[key]:
-        raise ConfigError(key, f"expected one of {list(_CHOICES[key])}, got {_r(value)}", source)
+    choices = _choices(key)
+    if choices is not None and value not in choices:
+        raise ConfigError(key, f"expected one of {list(choices)}, got {_r(value)}", source)
     if key in _RANGES:
         lo, hi = _RANGES[key]
         if not lo <= value <= hi:

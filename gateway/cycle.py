@@ -18,23 +18,22 @@ import numpy as np
 
 from heavylift.control.controller import Commands, Controller, JoystickMode, Measurements, Mode
 from heavylift.dbc import Protocol
+from heavylift.dbc.enums import FrictionMode, ModeRequest, NodeState
+from heavylift.dbc.enums import Mode as StatusMode
+from heavylift.dbc.machine import Machine
 from heavylift.gateway.config import GatewayConfig
 from heavylift.gateway.frames import FrameBuilder
 from heavylift.gateway.inputs import InputStore
 from heavylift.gateway.joystick_interlock import ZeroPositionInterlock
-from heavylift.gateway.supervision import (DRIVES, MODE_NONE, ControlMode, Phase, Supervisor, SupervisorInputs,
-                                 SupervisorOutputs)
+from heavylift.gateway.supervision import ControlMode, Phase, Supervisor, SupervisorInputs, SupervisorOutputs
 
 log = logging.getLogger("heavylift.gateway")
 
-JOINT_FEEDBACK = ("FB_LA_A", "FB_LA_B", "FB_LA_J3", "FB_DD_J4", "FB_DD_J5", "FB_DD_J6")  # J1..J6 encoders
-SENSOR_NODES = ("IMU", "JOYSTICK", "HANDLE", "FTS")
 STATUS_EVERY = 10  # cycles: CTRL_STATUS at 100 Hz with a 1 kHz cycle
 HEARTBEAT_EVERY = 100  # cycles: 10 Hz heartbeats
-NODE_OPERATIONAL = 5
-GATEWAY_NODE_ID = 0x01
-MODE_CODE = {ControlMode.POSITION: 1, ControlMode.INSERTION: 2, ControlMode.HOLD: 3}
-FRICTION_CODE = {"none": 0, "observer": 1, "feedforward": 2}
+STATUS_MODE = {ControlMode.POSITION: StatusMode.POSITION, ControlMode.INSERTION: StatusMode.INSERTION,
+               ControlMode.HOLD: StatusMode.HOLD}
+FRICTION_MODE = {"none": FrictionMode.NONE, "observer": FrictionMode.OBSERVER, "feedforward": FrictionMode.FEEDFORWARD}
 _CONTROL_MODE = {ControlMode.HOLD: Mode.HOLD, ControlMode.POSITION: Mode.POSITION, ControlMode.INSERTION: Mode.INSERTION}
 
 
@@ -55,22 +54,27 @@ class CycleResult:
 
 
 class GatewayCycle:
-    def __init__(self, protocol: Protocol, config: GatewayConfig, controller: Controller):
+    def __init__(self, protocol: Protocol, machine: Machine, config: GatewayConfig, controller: Controller):
+        machine.check_protocol(protocol)
         self.protocol = protocol
+        self.machine = machine
         self.config = config
         self.controller = controller
         self.rate_hz = config.controller.rate_hz
         sup = config.supervision
         self.store = InputStore(protocol)
-        self.supervisor = Supervisor(hold_before_disable_s=sup.hold_before_disable_s)
-        self.frames = FrameBuilder(protocol, force_limit_n=config.limits.force_setpoint_n,
+        self.supervisor = Supervisor({d.name: d.bus for d in machine.drives},
+                                     hold_before_disable_s=sup.hold_before_disable_s,
+                                     startup_timeout_s=sup.startup_timeout_s)
+        self.frames = FrameBuilder(protocol, machine, force_limit_n=config.limits.force_setpoint_n,
                                    torque_limit_nm=config.limits.torque_setpoint_nm)
         self.stats = CycleStats()
         self.cycle: int | None = None
         self.stop_requested = False
         self._heartbeat_cycles = max(1, round(sup.heartbeat_timeout_s * self.rate_hz))
         self._stale_cycles = sup.feedback_stale_cycles
-        self._nodes = tuple(n for n in protocol.nodes if n not in ("GATEWAY",))
+        self._gateway_node_id = protocol.nodes["GATEWAY"]
+        self._nodes = tuple(n for n in protocol.nodes if n != "GATEWAY")
         self._estop_frame = False
         self._estop_relayed = False
         self._estop_sent_at = 0
@@ -79,9 +83,16 @@ class GatewayCycle:
         self.interlock = ZeroPositionInterlock()
         # stream names per cycle input, spelled once (no f-strings in the 1 kHz path)
         self._heartbeat_streams = tuple((n, f"HB_{n}") for n in self._nodes)
-        self._feedback_streams = tuple((d, f"FB_{d}") for d in DRIVES)
+        # each drive's state, and the joints' encoders: J1..J6 in the order the controller takes them
+        self._drive_streams = tuple((d.name, d.feedback) for d in machine.drives)
+        self._encoder_streams = machine.encoder_feedback
+        self._effort_streams = tuple((d.feedback, d.effort_signal) for d in machine.drives)
+        self._zero_setpoints = (0.0,) * len(machine.drives)
+        if len(self._encoder_streams) != 6:
+            raise ValueError(f"the controller takes six joints; {machine.source.name} has {machine.joint_names}")
+        self._imu_stream, self._joystick_stream, self._handle_stream, self._ft_stream = (
+            machine.sensor(n).message for n in ("IMU", "JOYSTICK", "HANDLE", "FTS"))
         self._joystick_max_age = max(self._stale_cycles, round(0.05 * self.rate_hz))
-        assert tuple(f for _, f in self._feedback_streams) == JOINT_FEEDBACK  # J1..J6 = drive order
 
     # -- input -----------------------------------------------------------------
     def on_frame(self, bus: str, msg: can.Message) -> CycleResult | None:
@@ -108,27 +119,27 @@ class GatewayCycle:
         latest = self.store.latest
         get = latest.get
         stale = self._stale_cycles
-        joy = get("JOYSTICK")
+        joy = get(self._joystick_stream)
         joystick = joy.values if joy is not None and number - joy.cycle <= self._joystick_max_age else None
         pressed = bool(joystick and joystick["EStopButton"])
         hb = self._heartbeat_cycles
         nodes_alive = {n: (x := get(k)) is not None and number - x.cycle <= hb for n, k in self._heartbeat_streams}
-        feedback = [get(k) for _, k in self._feedback_streams]
+        feedback = [get(k) for _, k in self._drive_streams]
         drive_states, feedback_fresh = {}, {}
-        for (d, _), x in zip(self._feedback_streams, feedback):
+        for (d, _), x in zip(self._drive_streams, feedback):
             if x is None:
                 drive_states[d], feedback_fresh[d] = None, False
             else:
                 drive_states[d], feedback_fresh[d] = x.values["DriveState"], number - x.cycle <= stale
-        imu = get("IMU_ACCEL")
+        imu = get(self._imu_stream)
         inputs = SupervisorInputs(
             now=now,
             nodes_alive=nodes_alive,
             drive_states=drive_states,
             feedback_fresh=feedback_fresh,
             estop=self._estop_frame or pressed,
-            mode_request=joystick["ModeRequest"] if joystick else MODE_NONE,
-            sensors_fresh={"IMU_ACCEL": imu is not None and number - imu.cycle <= stale},
+            mode_request=joystick["ModeRequest"] if joystick else ModeRequest.NONE,
+            sensors_fresh={self._imu_stream: imu is not None and number - imu.cycle <= stale},
             id_collision=self._collision_recent(number),
         )
         if self.stop_requested:
@@ -137,9 +148,11 @@ class GatewayCycle:
         for event in sup.events:
             self.stats.events.append((now, event))
             log.info("cycle %d: %s", number, event)
+        for warning in sup.warnings:
+            self.stats.events.append((now, warning))
+            log.warning("cycle %d: %s", number, warning)
 
-        meas = None if imu is None or None in feedback else self._build_measurements(number, sup, joystick, feedback,
-                                                                                      imu)
+        meas = None if imu is None or None in feedback else self._build_measurements(number, sup, joystick, imu)
         commands = None
         if meas is not None:
             if sup.phase is not Phase.RUNNING:
@@ -150,7 +163,7 @@ class GatewayCycle:
                 commands.actuator_velocity_refs.tolist())
         else:
             self.stats.not_computed += 1
-            frames = self.frames.setpoint_frames(_ZERO_SETPOINTS, sup.state_request)
+            frames = self.frames.setpoint_frames(self._zero_setpoints, sup.state_request)
 
         if pressed or self._estop_relayed:
             frames += self._relay_estop(number, pressed)
@@ -159,7 +172,7 @@ class GatewayCycle:
         if number % STATUS_EVERY == 0:
             frames += self.frames.status(self._status_values(number, sup, commands))
         if number % HEARTBEAT_EVERY == 0:
-            frames += self.frames.heartbeats(NODE_OPERATIONAL)
+            frames += self.frames.heartbeats(NodeState.OPERATIONAL)
         return CycleResult(frames, sup, commands, meas)
 
     def _relay_estop(self, number: int, pressed: bool) -> list:
@@ -173,22 +186,13 @@ class GatewayCycle:
             if not due:
                 return []
             self._estop_relayed, self._estop_sent_at = True, number
-            return self.frames.estop(True, GATEWAY_NODE_ID)
+            return self.frames.estop(True, self._gateway_node_id)
         if self._estop_relayed:
             self._estop_relayed = False
-            return self.frames.estop(False, GATEWAY_NODE_ID)
+            return self.frames.estop(False, self._gateway_node_id)
         return []
 
     # -- helpers -------------------------------------------------------------------
-    def _fresh(self, name: str, number: int, max_age: int) -> dict | None:
-        latest = self.store.get(name)
-        if latest is None or number - latest.cycle > max_age:
-            return None
-        return latest.values
-
-    def _alive(self, node: str, number: int) -> bool:
-        return self._fresh(f"HB_{node}", number, self._heartbeat_cycles) is not None
-
     def _collision_recent(self, number: int) -> bool:
         """An ID collision heard within the last second (the intruder may still be there)."""
         total = self.store.collisions.total()
@@ -197,36 +201,26 @@ class GatewayCycle:
         return self._collision_cycle is not None and number - self._collision_cycle < self.rate_hz
 
     def drive_states(self) -> dict[str, int | None]:
-        return {d: self._drive_state(d) for d in DRIVES}
+        """Each drive's last reported DriveState (None: no feedback yet)."""
+        get = self.store.get
+        return {d: (None if (x := get(k)) is None else x.values["DriveState"]) for d, k in self._drive_streams}
 
-    def _drive_state(self, drive: str) -> int | None:
-        latest = self.store.get(f"FB_{drive}")
-        return None if latest is None else latest.values["DriveState"]
-
-    def _measurements(self, number: int, sup: SupervisorOutputs, joystick: dict | None) -> Measurements | None:
-        fb = [self.store.get(n) for n in JOINT_FEEDBACK]
-        imu = self.store.get("IMU_ACCEL")
-        if any(f is None for f in fb) or imu is None:
-            return None
-        return self._build_measurements(number, sup, joystick, fb, imu)
-
-    def _build_measurements(self, number: int, sup: SupervisorOutputs, joystick: dict | None, fb: list,
-                            imu) -> Measurements:
-        """fb: the latest FB_* of J1..J6 (all present), imu: the latest IMU_ACCEL."""
+    def _build_measurements(self, number: int, sup: SupervisorOutputs, joystick: dict | None, imu) -> Measurements:
+        """From the latest feedback of every drive (all present) and imu, the latest IMU_ACCEL."""
         get = self.store.latest.get
         stale = self._stale_cycles
-        ft = get("FT_WRENCH")
+        ft = get(self._ft_stream)
         ft = ft.values if ft is not None and number - ft.cycle <= stale else None
-        handle = get("HANDLE_WRENCH")
+        handle = get(self._handle_stream)
         handle = handle.values if handle is not None and number - handle.cycle <= stale else None
-        v0, v1, v2, v3, v4, v5 = (f.values for f in fb)
+        encoders = [get(k).values for k in self._encoder_streams]
         a = imu.values
-        # every vector in one array (one conversion), the fields are views of it
-        flat = [v0["Position"], v1["Position"], v2["Position"], v3["Position"], v4["Position"], v5["Position"],
-                v0["Velocity"], v1["Velocity"], v2["Velocity"], v3["Velocity"], v4["Velocity"], v5["Velocity"],
-                v0["LoadCellForce"], v1["LoadCellForce"], v2["LoadCellForce"],
-                v3["MotorTorque"], v4["MotorTorque"], v5["MotorTorque"],
-                a["AccelX"], a["AccelY"], a["AccelZ"]]
+        # every vector in one array (one conversion), the fields are views of it: positions and
+        # velocities J1..J6, then each drive's effort (load cells J1-J3, motor torques J4-J6)
+        flat = [v["Position"] for v in encoders]
+        flat += [v["Velocity"] for v in encoders]
+        flat += [get(k).values[signal] for k, signal in self._effort_streams]
+        flat += [a["AccelX"], a["AccelY"], a["AccelZ"]]
         flat += _ZERO6 if ft is None else _wrench_list(ft)
         flat += _ZERO6 if handle is None else _wrench_list(handle)
         space = JoystickMode.CARTESIAN
@@ -275,13 +269,13 @@ class GatewayCycle:
 
     def _status_values(self, number: int, sup: SupervisorOutputs, commands: Commands | None) -> dict:
         if sup.phase is Phase.WAIT_NODES or sup.phase is Phase.ENABLING:
-            mode = 0
+            mode = StatusMode.STARTUP
         elif sup.phase is Phase.DISABLED:
-            mode = 4
+            mode = StatusMode.DISABLED
         elif sup.phase is Phase.SAFE_HOLD:
-            mode = 5
+            mode = StatusMode.FAULT
         else:
-            mode = MODE_CODE[sup.mode]
+            mode = STATUS_MODE[sup.mode]
         f = sup.faults
         source = commands.friction_source[-1] if commands is not None and commands.friction_source else "none"
         tracking = min(commands.tracking_error, 6.5535) if commands is not None else 0.0
@@ -292,22 +286,14 @@ class GatewayCycle:
             "FaultDrive": int("drive" in f), "FaultOverrun": 0,
             "FaultLimit": int(commands is not None and bool(np.any(commands.saturated))),
             "FaultContact": int(commands is not None and commands.in_contact),
-            "FrictionMode": FRICTION_CODE.get(str(source), 0),
+            "FrictionMode": FRICTION_MODE.get(str(source), FrictionMode.NONE),
             "TrackingError": tracking,
         }
 
 
-_ZERO_SETPOINTS = (0.0,) * len(DRIVES)
 _ZERO6 = (0.0,) * 6
 
 
 def _wrench_list(values: dict) -> tuple:
     return (values["ForceX"], values["ForceY"], values["ForceZ"],
             values["TorqueX"], values["TorqueY"], values["TorqueZ"])
-
-
-def _wrench(values: dict | None) -> np.ndarray:
-    if values is None:
-        return np.zeros(6)
-    return np.array([values["ForceX"], values["ForceY"], values["ForceZ"],
-                     values["TorqueX"], values["TorqueY"], values["TorqueZ"]])

@@ -36,7 +36,7 @@ import can
 import numpy as np
 
 from heavylift.dbc.cycle_deadline import compute_deadline_s
-from heavylift.drives.state_machine import DriveState
+from heavylift.dbc.enums import DriveState
 from heavylift.gateway.cycle import CycleResult, GatewayCycle
 from heavylift.gateway.supervision import Phase
 from heavylift.gateway.telemetry import SCHEMA, TOPIC, telemetry_values

@@ -13,47 +13,48 @@ from collections import Counter
 import can
 
 from heavylift.dbc import AliveCounter, Protocol
+from heavylift.dbc.machine import Machine
 
-_new_message = can.Message.__new__  # _message fills the slots directly: a third of Message(...)'s cost
-
-SETPOINT_SIGNAL = {"LA_A": "ForceSetpoint", "LA_B": "ForceSetpoint", "LA_J3": "ForceSetpoint",
-                   "DD_J4": "TorqueSetpoint", "DD_J5": "TorqueSetpoint", "DD_J6": "TorqueSetpoint"}
-# the motion reference beside a setpoint: the actuators' drives take their friction
-# feed-forward's breakaway direction from it (drives/screw_friction.py)
-REFERENCE_SIGNAL = {"LA_A": "StrokeVelocityRef", "LA_B": "StrokeVelocityRef", "LA_J3": "StrokeVelocityRef"}
-REFERENCE_DRIVES = tuple(REFERENCE_SIGNAL)
-_NO_REFERENCES = (0.0,) * len(REFERENCE_DRIVES)
+_new_message = can.Message.__new__  # make_message fills the slots directly: a third of Message(...)'s cost
 
 
 class FrameBuilder:
-    def __init__(self, protocol: Protocol, *, force_limit_n: float, torque_limit_nm: float):
+    """force_limit_n bounds the linear actuators' setpoints, torque_limit_nm the direct drives'."""
+
+    def __init__(self, protocol: Protocol, machine: Machine, *, force_limit_n: float, torque_limit_nm: float):
         self.protocol = protocol
         self._counters: dict[tuple[str, str], AliveCounter] = {}
+        own_limit = {"linear_actuator": force_limit_n, "direct_drive": torque_limit_nm}
         self._limits = {}
-        for drive, signal in SETPOINT_SIGNAL.items():
-            spec = protocol.by_name(f"SP_{drive}").signal(signal)
-            own = force_limit_n if signal == "ForceSetpoint" else torque_limit_nm
-            self._limits[drive] = min(own, spec.maximum, -spec.minimum)
+        for d in machine.drives:
+            spec = protocol.by_name(d.setpoint).signal(d.setpoint_signal)
+            self._limits[d.name] = min(own_limit[d.kind], spec.maximum, -spec.minimum)
+        # the motion reference beside a setpoint, for the drives that take one: the actuators'
+        # drives take their friction feed-forward's breakaway direction from it
+        self.reference_drives = tuple(d.name for d in machine.drives if d.reference_signal is not None)
+        self._no_references = (0.0,) * len(self.reference_drives)
         self._reference_limits = {}
-        for drive, signal in REFERENCE_SIGNAL.items():
-            spec = protocol.by_name(f"SP_{drive}").signal(signal)
-            self._reference_limits[drive] = (f"{drive}.{signal}", min(spec.maximum, -spec.minimum))
+        for d in machine.drives:
+            if d.reference_signal is not None:
+                spec = protocol.by_name(d.setpoint).signal(d.reference_signal)
+                self._reference_limits[d.name] = (f"{d.name}.{d.reference_signal}", min(spec.maximum, -spec.minimum))
         self.clamped: Counter[str] = Counter()
         self._heartbeat_counter = 0
-        # per-drive (codec, signal, bus) of SP_<drive>: no name lookups in the 1 kHz path
-        self._setpoint_codecs = {drive: (protocol.by_name(f"SP_{drive}"), signal)
-                                 for drive, signal in SETPOINT_SIGNAL.items()}
+        # per drive (codec, setpoint signal, reference signal) of its setpoint message: no name
+        # lookups in the 1 kHz path
+        self._setpoint_codecs = {d.name: (protocol.by_name(d.setpoint), d.setpoint_signal, d.reference_signal)
+                                 for d in machine.drives}
+        self._command_messages = {d.name: d.command for d in machine.drives}
         self._codecs: dict[str, object] = {}
-        # the 1 kHz path, per drive in SETPOINT_SIGNAL order: what setpoint_frames needs,
+        # the 1 kHz path, per drive in the machine's order: what setpoint_frames needs,
         # with a straight-line encoder and the same alive counter as _message uses
         self._setpoint_plan = []
-        for drive, (codec, signal) in self._setpoint_codecs.items():
+        for drive, (codec, signal, reference) in self._setpoint_codecs.items():
             bus = codec.buses[0]
             counter = self._counters.setdefault((codec.name, bus), AliveCounter())
-            reference = REFERENCE_SIGNAL.get(drive)
             names = (signal, "StateRequest") if reference is None else (signal, reference, "StateRequest")
             # (index into the references, clamp-counter name, limit), or None
-            ref = None if reference is None else (REFERENCE_DRIVES.index(drive), *self._reference_limits[drive])
+            ref = None if reference is None else (self.reference_drives.index(drive), *self._reference_limits[drive])
             self._setpoint_plan.append((drive, self._limits[drive], codec.encoder(names), counter,
                                         codec.frame_id, codec.is_extended, codec.is_fd, codec.brs, bus, ref))
 
@@ -75,7 +76,7 @@ class FrameBuilder:
             data = codec.encode_e2e(values, counter.next())
         else:
             data = codec.encode(values)
-        return bus, _message(codec.frame_id, data, codec.is_extended, codec.is_fd, codec.brs)
+        return bus, make_message(codec.frame_id, data, codec.is_extended, codec.is_fd, codec.brs)
 
     def setpoints(self, setpoints: dict[str, float], state_request: int,
                   references: dict[str, float] | None = None) -> list[tuple[str, can.Message]]:
@@ -86,18 +87,20 @@ class FrameBuilder:
         references = references or {}
         for drive, value in setpoints.items():
             value = self._clamp(drive, value, self._limits[drive])
-            codec, signal = self._setpoint_codecs[drive]
+            codec, signal, reference = self._setpoint_codecs[drive]
             values = {signal: value, "StateRequest": state_request}
-            reference = REFERENCE_SIGNAL.get(drive)
             if reference is not None:
                 name, limit = self._reference_limits[drive]
                 values[reference] = self._clamp(name, references.get(drive, 0.0), limit)
             frames.append(self._message(codec.name, values, codec.buses[0]))
         return frames
 
-    def setpoint_frames(self, values, state_request: int, references=_NO_REFERENCES) -> list[tuple[str, can.Message]]:
-        """setpoints() for every drive, values (floats) in SETPOINT_SIGNAL order and references
-        in REFERENCE_DRIVES order: the same frames, clamps and counters, without the mappings."""
+    def setpoint_frames(self, values, state_request: int, references=None) -> list[tuple[str, can.Message]]:
+        """setpoints() for every drive, values (floats) in the machine's drive order and references
+        in `reference_drives` order (None: all 0): the same frames, clamps and counters, without
+        the mappings."""
+        if references is None:
+            references = self._no_references
         frames = []
         append = frames.append
         clamp = self._clamp
@@ -113,11 +116,11 @@ class FrameBuilder:
                 if not -ref_limit <= reference <= ref_limit:
                     reference = clamp(name, reference, ref_limit)
                 data = encode(counter.next(), value, reference, state_request)
-            append((bus, _message(frame_id, data, extended, fd, brs)))
+            append((bus, make_message(frame_id, data, extended, fd, brs)))
         return frames
 
     def drive_command(self, drive: str, command: int) -> tuple[str, can.Message]:
-        codec = self.protocol.by_name(f"DRIVE_CMD_{drive}")
+        codec = self.protocol.by_name(self._command_messages[drive])
         return self._message(codec.name, {"Command": command}, codec.buses[0])
 
     def heartbeats(self, node_state: int) -> list[tuple[str, can.Message]]:
@@ -137,7 +140,7 @@ class FrameBuilder:
                 for bus in codec.buses]
 
 
-def _message(frame_id: int, data, extended: bool, fd: bool, brs: bool) -> can.Message:
+def make_message(frame_id: int, data, extended: bool, fd: bool, brs: bool) -> can.Message:
     """can.Message(arbitration_id=frame_id, data=data, is_extended_id=extended, is_fd=fd,
     bitrate_switch=brs, check=False), slot by slot (same attribute values)."""
     msg = _new_message(can.Message)

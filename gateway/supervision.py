@@ -12,6 +12,10 @@ management commands to send, and the control mode; it never touches a bus.
       (recovery_s doubles, up to 16x, for a fault that returns within stable_s)
       (after an emergency stop only once it is released AND the operator asks
        for a mode again: a ship's crane never restarts by itself after an e-stop)
+
+A start-up (WAIT_NODES, ENABLING) that has not finished after startup_timeout_s
+says what it still waits for, and again every startup_timeout_s: the nodes not
+heard, the drives without fresh feedback or not enabled. It keeps waiting.
 """
 
 from __future__ import annotations
@@ -19,14 +23,7 @@ from __future__ import annotations
 import enum
 from dataclasses import dataclass, field
 
-DRIVES = ("LA_A", "LA_B", "LA_J3", "DD_J4", "DD_J5", "DD_J6")
-DRIVE_BUS = {"LA_A": "base", "LA_B": "base", "LA_J3": "base", "DD_J4": "end", "DD_J5": "end", "DD_J6": "end"}
-
-# DBC choices (dbc/heavylift.dbc), named here once for readability
-DRIVE_DISABLED, DRIVE_ENABLED, DRIVE_HOLD, DRIVE_FAULT, DRIVE_TIMEOUT = range(5)
-REQUEST_DISABLE, REQUEST_OPERATE, REQUEST_HOLD = range(3)
-CMD_ENABLE, CMD_DISABLE, CMD_RESET_FAULT = 1, 2, 3
-MODE_NONE, MODE_POSITION, MODE_INSERTION, MODE_HOLD = range(4)
+from heavylift.dbc.enums import Command, DriveState, ModeRequest, StateRequest
 
 
 class Phase(enum.Enum):
@@ -50,7 +47,7 @@ class SupervisorInputs:
     drive_states: dict[str, int | None]
     feedback_fresh: dict[str, bool]
     estop: bool
-    mode_request: int = MODE_NONE
+    mode_request: int = ModeRequest.NONE
     sensors_fresh: dict[str, bool] = field(default_factory=dict)  # streams the control law needs (IMU)
     id_collision: bool = False  # another node sends with the gateway's IDs: drives may obey it
 
@@ -63,11 +60,14 @@ class SupervisorOutputs:
     drive_commands: tuple[tuple[str, int], ...]
     faults: frozenset[str]
     events: tuple[str, ...] = ()
+    warnings: tuple[str, ...] = ()  # what an operator must see (a start-up that does not finish)
 
 
 @dataclass
 class Supervisor:
+    drive_buses: dict[str, str]  # every drive the gateway enables, and the bus it is on
     hold_before_disable_s: float = 0.5
+    startup_timeout_s: float = 10.0
     recovery_s: float = 0.5
     command_retry_s: float = 0.05
     phase: Phase = Phase.WAIT_NODES
@@ -84,6 +84,7 @@ class Supervisor:
     _operator_asked: bool = False
     shutting_down: bool = False
     _pending_events: list[str] = field(default_factory=list)  # from force_safe_hold, for the next step's outputs
+    _startup_reported: int = 0  # start-up timeouts reported since entering the phase
 
     def force_safe_hold(self, now: float) -> None:
         """Shutdown: hold, then disable, and never recover. Its transition is reported by the next `step`."""
@@ -99,7 +100,7 @@ class Supervisor:
             self.estop_latched = True
             self._operator_asked = False
             events.append("emergency stop")
-        if self.estop_latched and not inp.estop and inp.mode_request != MODE_NONE:
+        if self.estop_latched and not inp.estop and inp.mode_request != ModeRequest.NONE:
             self._operator_asked = True
         if self.estop_latched:
             faults = faults | {"estop"}
@@ -117,7 +118,7 @@ class Supervisor:
         elif self.phase is Phase.ENABLING:
             if faults - {"drive"}:
                 self._enter(Phase.SAFE_HOLD, inp.now, events, faults)
-            elif all(inp.drive_states.get(d) == DRIVE_ENABLED for d in DRIVES):
+            elif all(inp.drive_states.get(d) == DriveState.ENABLED for d in self.drive_buses):
                 self._enter(Phase.RUNNING, inp.now, events)
                 self.mode = ControlMode.HOLD
             else:
@@ -137,15 +138,31 @@ class Supervisor:
             if self._may_recover(inp):
                 self._enter(Phase.ENABLING, inp.now, events)
 
+        warnings = self._startup_warning(inp)
         request = {
-            Phase.WAIT_NODES: REQUEST_DISABLE,
-            Phase.ENABLING: REQUEST_OPERATE,
-            Phase.RUNNING: REQUEST_OPERATE,
-            Phase.SAFE_HOLD: REQUEST_HOLD,
-            Phase.DISABLED: REQUEST_DISABLE,
+            Phase.WAIT_NODES: StateRequest.DISABLE,
+            Phase.ENABLING: StateRequest.OPERATE,
+            Phase.RUNNING: StateRequest.OPERATE,
+            Phase.SAFE_HOLD: StateRequest.HOLD,
+            Phase.DISABLED: StateRequest.DISABLE,
         }[self.phase]
         mode = self.mode if self.phase is Phase.RUNNING else ControlMode.HOLD
-        return SupervisorOutputs(self.phase, mode, request, tuple(commands), frozenset(faults), tuple(events))
+        return SupervisorOutputs(self.phase, mode, request, tuple(commands), frozenset(faults), tuple(events), warnings)
+
+    def _startup_warning(self, inp: SupervisorInputs) -> tuple[str, ...]:
+        if self.phase not in (Phase.WAIT_NODES, Phase.ENABLING):
+            return ()
+        waited = inp.now - self._since
+        if waited < (self._startup_reported + 1) * self.startup_timeout_s:
+            return ()
+        self._startup_reported += 1
+        missing = [n for n, alive in inp.nodes_alive.items() if not alive]
+        missing += [f"{d} feedback" for d, fresh in inp.feedback_fresh.items() if not fresh]
+        missing += [s for s, fresh in inp.sensors_fresh.items() if not fresh]
+        if self.phase is Phase.ENABLING:
+            missing += [f"{d} enabled" for d in self.drive_buses if inp.drive_states.get(d) != DriveState.ENABLED]
+        return (f"start-up ({self.phase.value}) not finished after {waited:.1f} s, waiting for "
+                f"{', '.join(missing) or 'nothing it can name'}",)
 
     # -------------------------------------------------------------------------
     def _faults(self, inp: SupervisorInputs) -> set[str]:
@@ -156,7 +173,7 @@ class Supervisor:
             faults.add("stale_feedback")
         if not all(inp.nodes_alive.values()):
             faults.add("heartbeat")
-        if any(inp.drive_states.get(d) in (DRIVE_FAULT, DRIVE_TIMEOUT) for d in DRIVES):
+        if any(inp.drive_states.get(d) in (DriveState.FAULT, DriveState.TIMEOUT) for d in self.drive_buses):
             faults.add("drive")
         if inp.estop:
             faults.add("estop")
@@ -182,6 +199,7 @@ class Supervisor:
             self._running_since = now
         self.phase = phase
         self._since = now
+        self._startup_reported = 0
         self._last_command.clear()
         if phase is Phase.ENABLING:
             self.estop_latched = False
@@ -199,8 +217,8 @@ class Supervisor:
         return self._comms_ok_since is not None and inp.now - self._comms_ok_since >= wait
 
     def _follow_operator(self, request: int, events: list[str]) -> None:
-        wanted = {MODE_POSITION: ControlMode.POSITION, MODE_INSERTION: ControlMode.INSERTION,
-                  MODE_HOLD: ControlMode.HOLD}.get(request)
+        wanted = {ModeRequest.POSITION: ControlMode.POSITION, ModeRequest.INSERTION: ControlMode.INSERTION,
+                  ModeRequest.HOLD: ControlMode.HOLD}.get(request)
         if wanted is not None and wanted is not self.mode:
             events.append(f"mode {self.mode.value} -> {wanted.value}")
             self.mode = wanted
@@ -209,7 +227,7 @@ class Supervisor:
         # one management frame per bus per cycle: the bus budget reserves exactly one
         commands, used = [], set()
         for drive, command in wanted.items():
-            bus = DRIVE_BUS[drive]
+            bus = self.drive_buses[drive]
             if bus in used or now - self._last_command.get(drive, -1e9) < self.command_retry_s:
                 continue
             used.add(bus)
@@ -219,14 +237,14 @@ class Supervisor:
 
     def _enable_commands(self, inp: SupervisorInputs) -> list[tuple[str, int]]:
         wanted = {}
-        for d in DRIVES:
+        for d in self.drive_buses:
             state = inp.drive_states.get(d)
-            if state in (DRIVE_FAULT, DRIVE_TIMEOUT):
-                wanted[d] = CMD_RESET_FAULT
-            elif state in (DRIVE_DISABLED, DRIVE_HOLD):
-                wanted[d] = CMD_ENABLE
+            if state in (DriveState.FAULT, DriveState.TIMEOUT):
+                wanted[d] = Command.RESET_FAULT
+            elif state in (DriveState.DISABLED, DriveState.HOLD):
+                wanted[d] = Command.ENABLE
         return self._send_once_per_bus(inp.now, wanted)
 
     def _disable_commands(self, inp: SupervisorInputs) -> list[tuple[str, int]]:
-        wanted = {d: CMD_DISABLE for d in DRIVES if inp.drive_states.get(d) in (DRIVE_ENABLED, DRIVE_HOLD)}
+        wanted = {d: Command.DISABLE for d in self.drive_buses if inp.drive_states.get(d) in (DriveState.ENABLED, DriveState.HOLD)}
         return self._send_once_per_bus(inp.now, wanted)

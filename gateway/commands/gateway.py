@@ -52,16 +52,6 @@ def config_dict(config: GatewayConfig) -> dict:
     return dataclasses.asdict(config)
 
 
-def build_controller(config: GatewayConfig):
-    from heavylift.control.controller import Controller, ControllerConfig
-    from heavylift.virtual_bus.plant.names import model_path
-
-    c = config.controller
-    path = c.model or str(model_path(c.payload))
-    return Controller(ControllerConfig(mjcf_path=path, payload=c.payload, friction_compensation=c.friction,
-                                       qd_max=config.limits.joint_speed))
-
-
 def run(args) -> int:
     if args.check_config:
         try:
@@ -77,18 +67,21 @@ def run(args) -> int:
               + ", ".join(f"{k}={v}" for k, v in config.buses.items()) + f"{capture})")
         return 0
     from heavylift.dbc import load_protocol
+    from heavylift.dbc.machine import load_machine
     from heavylift.gateway.buses import close_buses, open_buses
+    from heavylift.gateway.controller_setup import build_controller
     from heavylift.gateway.cycle import GatewayCycle
     from heavylift.gateway.daemon import GatewayDaemon
 
+    machine = load_machine()
     try:
         config = build_config(args)
-        controller = build_controller(config)
+        controller = build_controller(config, machine)
         buses = open_buses(config.buses)
     except ConfigError as e:
         raise SystemExit(f"heavylift gateway: {e}")
     protocol = load_protocol()
-    cycle = GatewayCycle(protocol, config, controller)
+    cycle = GatewayCycle(protocol, machine, config, controller)
     capture = open_capture(config, protocol)
     daemon = GatewayDaemon(cycle, buses, capture=capture)
     stop = threading.Event()

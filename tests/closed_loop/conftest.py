@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import pytest
 
-from heavylift.virtual_bus.rig.runner import Simulation, SimSetup, maneuver_errors
 from heavylift.virtual_bus.plant.tasks import RepresentativeTask, TaskSpec
+from heavylift.virtual_bus.rig.runner import Simulation, SimSetup, maneuver_errors
 
 
 @dataclass(frozen=True)

@@ -8,8 +8,8 @@ control.controller.CONTACT_DEADBAND's 200 N / 100 N m: inserted 0.448 m, 2.3 mm 
 axis (0.85 mm since the narrow zone of s(v_ref) on J4). The reduced tests insert
 frictionless on seed 0 only, where this never showed.
 """
-from heavylift.virtual_bus.rig.experiments.paper import TRACKING_SPEC_M
 from heavylift.virtual_bus.plant.tasks import TASKS
+from heavylift.virtual_bus.rig.experiments.paper import TRACKING_SPEC_M
 
 
 def test_heavy_compensated_insertion_on_seed_1_is_within_tolerance(closed_loop):

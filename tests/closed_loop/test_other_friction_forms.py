@@ -9,9 +9,9 @@ s(v_ref) before the observer stopped learning from stick-slip rebounds against
 the reference).
 """
 
+from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
 from heavylift.virtual_bus.rig.experiments.paper import TRACKING_SPEC_M
 from heavylift.virtual_bus.rig.runner import SimSetup, Simulation, maneuver_errors
-from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
 
 
 def test_light_maneuver_on_a_lugre_plant_stays_inside_the_specification():

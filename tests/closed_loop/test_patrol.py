@@ -10,8 +10,8 @@ soak 42 mm. The run covers the way to the third waypoint and the start back.
 
 import numpy as np
 
-from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 from heavylift.virtual_bus.plant.tasks import TASKS, Patrol
+from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 
 
 def test_heavy_patrol_tracks_within_a_centimetre_through_the_third_waypoint():

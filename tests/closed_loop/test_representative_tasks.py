@@ -11,8 +11,8 @@ import math
 
 import pytest
 
-from heavylift.virtual_bus.rig.experiments.paper import TRACKING_SPEC_M
 from heavylift.virtual_bus.plant.tasks import Segment, TaskSpec, heavy_task, light_task
+from heavylift.virtual_bus.rig.experiments.paper import TRACKING_SPEC_M
 
 
 def reduced_light() -> TaskSpec:

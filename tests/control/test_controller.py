@@ -5,9 +5,11 @@ import numpy as np
 import pytest
 
 from heavylift.control.controller import Commands, Controller, ControllerConfig, JoystickMode, Measurements, Mode
-from heavylift.control.rigid_model import ACTIVE_JOINTS
+from heavylift.dbc.machine import load_machine
 
-ACTUATORS = ("la_a", "la_b", "la_j3", "dd_j4", "dd_j5", "dd_j6")
+MACHINE = load_machine()
+ACTIVE_JOINTS = MACHINE.model_joints
+ACTUATORS = tuple(d.model_actuator for d in MACHINE.drives)
 
 
 class Plant:
@@ -36,7 +38,7 @@ class Plant:
 def test_hold_move_hold_tracks_within_spec(heavy_path, friction):
     # this bare plant has no friction: a friction prior (a model of the real drives)
     # would describe another machine, so the observer starts from 0 as in the paper
-    ctl = Controller(ControllerConfig(heavy_path, payload="heavy", friction_compensation=friction,
+    ctl = Controller(ControllerConfig(MACHINE, "heavy", friction_compensation=friction,
                                       friction_prior=None))
     plant = Plant(heavy_path, ctl.model.nominal_q)
     now, dt = 0.0, 1e-3
@@ -68,7 +70,7 @@ def test_hold_move_hold_tracks_within_spec(heavy_path, friction):
 
 
 def test_insertion_mode_moves_with_handle_force_and_contact_freezes_observer(heavy_path):
-    ctl = Controller(ControllerConfig(heavy_path, payload="heavy", friction_prior=None))  # frictionless plant
+    ctl = Controller(ControllerConfig(MACHINE, "heavy", friction_prior=None))  # frictionless plant
     plant = Plant(heavy_path, ctl.model.nominal_q)
     now = 0.0
     # 2 s: two admittance time constants M/D (~1 s: its pole sits at 0.3 x the 0.5 Hz loop)
@@ -89,11 +91,11 @@ def test_insertion_mode_moves_with_handle_force_and_contact_freezes_observer(hea
 
 
 def test_bad_measurements_are_named(heavy_path):
-    ctl = Controller(ControllerConfig(heavy_path))
+    ctl = Controller(ControllerConfig(MACHINE, "heavy"))
     with pytest.raises(ValueError, match="shape"):
         ctl.step(0.0, Measurements(q=np.zeros(5), qd=np.zeros(6)))
     with pytest.raises(ValueError, match="friction_compensation"):
-        Controller(ControllerConfig(heavy_path, friction_compensation="magic"))
+        Controller(ControllerConfig(MACHINE, "heavy", friction_compensation="magic"))
 
 
 def _levels(ctl):
@@ -108,7 +110,7 @@ def test_friction_is_learned_in_position_mode_only(heavy_path, mode):
     torque acts: read as friction, that deceleration took J5's level from 0.5 to 4.3 kN m in the
     real-time soak (then 370 mm on the next move). The same frames in position mode are learned
     from (the control case: they carry what the observer would read)."""
-    ctl = Controller(ControllerConfig(heavy_path, payload="heavy"))
+    ctl = Controller(ControllerConfig(MACHINE, "heavy"))
     contact = ctl.friction.scheduler.contact
     contact.on = contact.off = np.inf  # no F/T reading here (it would read the payload's weight as contact)
     q = ctl.model.nominal_q.copy()

@@ -5,7 +5,6 @@ import pytest
 from heavylift.control.actuators import BaseActuators
 from heavylift.control.friction.feedforward import smooth_sign
 from heavylift.control.resolved_rate import _rotation_exp, _rotation_log, damped_pseudo_inverse_solve, well_conditioned_solve
-from heavylift.control.rigid_model import RigidModel
 
 
 def _reference_exp(w):
@@ -57,13 +56,13 @@ def test_smooth_sign_is_the_clipped_ratio():
 
 
 @pytest.fixture(scope="module")
-def model(heavy_path):
-    return RigidModel(heavy_path)
+def model(rigid_model):
+    return rigid_model
 
 
 def test_mass_matrix_and_actuator_solve_are_bit_identical_to_the_array_forms(model):
     import pinocchio as pin
-    act = BaseActuators(model)
+    act = BaseActuators(model, (("la_a_base", "la_a_boom"), ("la_b_base", "la_b_boom")), ("j1_yaw", "j2_pitch"))
     rng = np.random.default_rng(2)
     for _ in range(50):
         q = np.clip(model.nominal_q + rng.normal(size=6) * 0.2, model.q_lower, model.q_upper)

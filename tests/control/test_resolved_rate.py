@@ -2,12 +2,11 @@ import numpy as np
 import pytest
 
 from heavylift.control.resolved_rate import ResolvedRate, ResolvedRateParams, damped_pseudo_inverse_solve
-from heavylift.control.rigid_model import RigidModel
 
 
 @pytest.fixture(scope="module")
-def model(heavy_path):
-    return RigidModel(heavy_path)
+def model(rigid_model):
+    return rigid_model
 
 
 def make_rr(model, qd_max=1.0, clik=5.0):
@@ -76,3 +75,21 @@ def test_direct_joint_mode_clamps(model):
         q = rr.step_joint(1e-3, [0.5, 0, 0, 0, 0, -0.05])
     assert q[0] == pytest.approx(model.q_upper[0])
     assert q[5] == pytest.approx(-0.05 * 12.0 * 0.2)  # scaled by the common factor 0.1/0.5
+
+
+def test_the_cartesian_speed_and_turn_rate_are_bounded_keeping_the_direction(model):
+    params = ResolvedRateParams(model.q_lower, model.q_upper, np.full(6, 10.0), clik_gain=0.0,
+                                speed_max=0.1, rate_max=0.05)
+    rr = ResolvedRate(params, model.payload_kinematics)
+    rr.seed(model.nominal_q)
+    q0 = model.nominal_q.copy()
+    twist = np.array([0.3, -0.4, 0.0, 0.0, 0.0, 0.2])  # 0.5 m/s, 0.2 rad/s
+    rr.step_twist(0.001, twist)
+    achieved = model.frame_jacobian(q0) @ rr.qd_des
+    assert achieved[:3] == pytest.approx([0.06, -0.08, 0.0], abs=1e-9)  # 0.1 m/s along the same line
+    assert achieved[3:] == pytest.approx([0.0, 0.0, 0.05], abs=1e-9)
+    within = ResolvedRate(params, model.payload_kinematics)
+    within.seed(q0)
+    slow = np.array([0.05, 0.0, 0.02, 0.0, 0.01, 0.0])
+    within.step_twist(0.001, slow)
+    assert model.frame_jacobian(q0) @ within.qd_des == pytest.approx(slow, abs=1e-9)

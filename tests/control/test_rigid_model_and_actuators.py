@@ -6,12 +6,15 @@ import numpy as np
 import pytest
 
 from heavylift.control.actuators import ActuatorGeometryError, BaseActuators, ScrewTransmission
-from heavylift.control.rigid_model import ACTIVE_JOINTS, RigidModel
+from heavylift.dbc.machine import load_machine
+
+ACTIVE_JOINTS = load_machine().model_joints
+PAIR = (("la_a_base", "la_a_boom"), ("la_b_base", "la_b_boom")), ("j1_yaw", "j2_pitch")
 
 
 @pytest.fixture(scope="module")
-def setup(heavy_path):
-    rm = RigidModel(heavy_path)
+def setup(rigid_model, heavy_path):
+    rm = rigid_model
     mm = mujoco.MjModel.from_xml_path(heavy_path)
     return rm, mm, mujoco.MjData(mm)
 
@@ -82,7 +85,7 @@ def test_per_call_cost(setup):
 
 def test_moment_arms_hand_computation_and_finite_differences(setup):
     rm, *_ = setup
-    act = BaseActuators(rm)
+    act = BaseActuators(rm, *PAIR)
     q = np.zeros(6)
     # hand computation at q = 0: pivot (0,0,1.5), boom site a at pivot + (0.9, 0.35, -0.4), base site (0.9, 0.85, 0.3)
     boom, base = np.array([0.9, 0.35, 1.1]), np.array([0.9, 0.85, 0.3])
@@ -111,7 +114,7 @@ def test_moment_arms_hand_computation_and_finite_differences(setup):
 
 def test_singular_actuator_geometry_is_an_error(setup):
     rm, *_ = setup
-    act = BaseActuators(rm, max_condition=1.0 + 1e-9)  # only a perfectly isotropic A would pass
+    act = BaseActuators(rm, *PAIR, max_condition=1.0 + 1e-9)  # only a perfectly isotropic A would pass
     with pytest.raises(ActuatorGeometryError, match="condition"):
         act.forces_from_torques(rm.nominal_q, [1.0, 1.0])
 

@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 from heavylift.control.pid import JointPid
-from heavylift.control.tuning import closed_loop_bandwidth, design_for_payload, second_order_bandwidth_ratio
+from heavylift.control.tuning import closed_loop_bandwidth, design_pid, second_order_bandwidth_ratio
+from heavylift.dbc.machine import load_machine
 
 INERTIAS = np.array([48942.0, 2150.0, 161.9])  # j2, j3, j6 of the heavy model at nominal
 
@@ -48,7 +49,10 @@ def _amplitude_ratio(gains, inertia, freq, dt=1e-3, periods=14):
 
 @pytest.mark.parametrize("payload,bandwidth", [("heavy", 0.5), ("light", 0.9)])
 def test_bandwidth_and_damping(payload, bandwidth):
-    gains, design = design_for_payload(INERTIAS, payload)
+    """The machine's schedule: a decade below the payload's structural mode, damping 0.7."""
+    schedule = load_machine().payload(payload)
+    assert (schedule.bandwidth_hz, schedule.damping_ratio) == (bandwidth, 0.7)
+    gains, design = design_pid(INERTIAS, schedule.bandwidth_hz, schedule.damping_ratio)
     # frequency domain on the continuous design model
     for j, kp, ki, kd in zip(INERTIAS, gains.kp, gains.ki, gains.kd):
         assert closed_loop_bandwidth(j, kp, ki, kd) / (2 * np.pi) == pytest.approx(bandwidth, rel=0.01)
@@ -77,19 +81,19 @@ def test_bandwidth_and_damping(payload, bandwidth):
 
 
 def test_gains_formula_and_errors():
-    gains, design = design_for_payload([1.0], "heavy", integral_ratio=0.0)
+    gains, design = design_pid([1.0], 0.5, 0.7, integral_ratio=0.0)
     wn = 2 * np.pi * 0.5 / second_order_bandwidth_ratio(0.7)
     assert gains.kp[0] == pytest.approx(wn**2)
     assert gains.kd[0] == pytest.approx(2 * 0.7 * wn)
     assert gains.ki[0] == 0.0
-    with pytest.raises(ValueError, match="unknown payload"):
-        design_for_payload([1.0], "medium")
+    with pytest.raises(ValueError, match="bandwidth_hz"):
+        design_pid([1.0], 0.0, 0.7)
     with pytest.raises(ValueError, match="inertias"):
-        design_for_payload([0.0], "heavy")
+        design_pid([0.0], 0.5, 0.7)
 
 
 def test_anti_windup_stops_integrating_into_saturation():
-    gains, _ = design_for_payload([10.0], "light", i_limit=5.0)
+    gains, _ = design_pid([10.0], 0.9, 0.7, i_limit=5.0)
     pid = JointPid(gains)
     for _ in range(1000):
         pid.step(1e-3, [1.0], [0.0], [0.0], saturated=[1.0])

@@ -3,13 +3,14 @@ receives, with correct (or deliberately broken) counters and CRCs."""
 from __future__ import annotations
 
 from heavylift.dbc import load_protocol
-
+from heavylift.dbc.enums import Command, StateRequest
+from heavylift.dbc.machine import load_machine
 from heavylift.drives.direct_drive_drive import DirectDriveConfig, DirectDriveDrive
 from heavylift.drives.io import DirectDriveSensors, LinearActuatorSensors
 from heavylift.drives.linear_actuator import LinearActuatorConfig, LinearActuatorDrive
-from heavylift.drives.state_machine import Command, StateRequest
 
 PROTOCOL = load_protocol()
+MACHINE = load_machine()
 SYNC_PERIOD = 0.001
 
 
@@ -19,12 +20,12 @@ def la_config(**node) -> LinearActuatorConfig:
 
 
 def make_la(name="LA_A", **node) -> LinearActuatorDrive:
-    return LinearActuatorDrive(name, PROTOCOL, la_config(**node))
+    return LinearActuatorDrive(MACHINE.drive(name), PROTOCOL, la_config(**node))
 
 
 def make_dd(name="DD_J4", **node) -> DirectDriveDrive:
     from heavylift.drives.node import NodeConfig
-    return DirectDriveDrive(name, PROTOCOL, DirectDriveConfig.from_numbers(20_000.0, rotor_inertia=5.0,
+    return DirectDriveDrive(MACHINE.drive(name), PROTOCOL, DirectDriveConfig.from_numbers(20_000.0, rotor_inertia=5.0,
                                                                            node=NodeConfig(**node)))
 
 

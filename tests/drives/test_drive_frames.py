@@ -5,9 +5,8 @@ import cantools
 import pytest
 
 from drive_test_bus import DD_SENSORS, LA_SENSORS, SYNC_PERIOD, Sender, enabled_drive, feed, make_la
-from heavylift.drives.heartbeat import NodeState
+from heavylift.dbc.enums import Command, DriveState, NodeState
 from heavylift.drives.io import LinearActuatorSensors
-from heavylift.drives.state_machine import Command, DriveState
 
 DB = cantools.database.load_file(str(Path(__file__).parents[2] / "dbc" / "heavylift.dbc"))
 

@@ -3,10 +3,11 @@ import pytest
 
 from drive_test_bus import (DD_SENSORS, LA_SENSORS, SYNC_PERIOD, PROTOCOL, Sender, enabled_drive, feed, make_dd,
                             make_la)
+from heavylift.dbc.enums import Command, DriveState, StateRequest
 from heavylift.drives.diagnostics import RejectReason
 from heavylift.drives.io import LinearActuatorSensors
 from heavylift.drives.safe_action import SafeAction
-from heavylift.drives.state_machine import Command, DriveState, Event, StateRequest
+from heavylift.drives.state_machine import Event
 from heavylift.drives.watchdog import WatchdogConfig
 
 

@@ -1,7 +1,8 @@
 """Every (state, event) pair of the drive state machine, table-driven."""
 import pytest
 
-from heavylift.drives.state_machine import DriveState as S, DriveStateMachine, Event as E
+from heavylift.dbc.enums import DriveState as S
+from heavylift.drives.state_machine import DriveStateMachine, Event as E
 
 R = "refused"
 # expected next state for every state x event; R = refused (state unchanged, counted)

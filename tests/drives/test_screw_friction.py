@@ -120,12 +120,14 @@ def test_the_drive_adds_the_feed_forward_to_its_force_loop_at_the_nut():
 def test_the_model_stores_what_the_drives_start_from():
     import mujoco
 
+    from heavylift.dbc.machine import load_machine
     from heavylift.drives.linear_actuator import LinearActuatorConfig
-    from heavylift.virtual_bus.plant.names import model_path
 
-    for payload in ("light", "heavy", "none"):
-        model = mujoco.MjModel.from_xml_path(str(model_path(payload)))
-        for name in ("LA_A", "LA_B", "LA_J3"):
+    machine = load_machine()
+    for payload in machine.payloads.values():
+        model = mujoco.MjModel.from_xml_path(str(payload.model))
+        for drive in machine.drives_of_kind("linear_actuator"):
+            name = drive.model_actuator
             assert LinearActuatorConfig.from_mujoco(model, name).screw_friction is None
             sf = LinearActuatorConfig.from_mujoco(model, name, screw_friction=True).screw_friction
             assert sf.coulomb_n > 0 and sf.breakaway_ratio > 1 and math.isfinite(sf.viscous_ns_per_m)

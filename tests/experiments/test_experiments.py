@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 
 from heavylift.gateway.cli import build_parser
+from heavylift.virtual_bus.plant.physics import Plant
 from heavylift.virtual_bus.rig.experiments import paper
 from heavylift.virtual_bus.rig.experiments.operators import JointSweeps, RepeatedMoves
 from heavylift.virtual_bus.rig.experiments.output import write_json
 from heavylift.virtual_bus.rig.experiments.repeatability import spread
-from heavylift.virtual_bus.plant.physics import Plant
 
 
 def test_results_files_are_valid_and_name_existing_figures(quick_results):

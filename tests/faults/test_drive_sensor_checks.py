@@ -8,11 +8,12 @@ import dataclasses
 import pytest
 
 from heavylift.dbc import load_protocol
+from heavylift.dbc.machine import load_machine
+from heavylift.dbc.enums import Command, DriveState, StateRequest
 from heavylift.drives.direct_drive_drive import DirectDriveConfig, DirectDriveDrive
 from heavylift.drives.encoder_check import EncoderCheck, EncoderCheckConfig
 from heavylift.drives.io import DirectDriveSensors, LinearActuatorSensors
 from heavylift.drives.linear_actuator import LinearActuatorConfig, LinearActuatorDrive
-from heavylift.drives.state_machine import Command, DriveState, StateRequest
 from heavylift.drives.stuck_signal import StuckSignal
 
 DT = 0.001
@@ -74,7 +75,7 @@ class _Gateway:
 
 
 def _following_drive():
-    drive = DirectDriveDrive("DD_J5", PROTOCOL, DirectDriveConfig.from_numbers(20_000.0, rotor_inertia=5.0))
+    drive = DirectDriveDrive(load_machine().drive("DD_J5"), PROTOCOL, DirectDriveConfig.from_numbers(20_000.0, rotor_inertia=5.0))
     gw = _Gateway("DD_J5")
     drive.start(0.0)
     drive.control_step(0.0, DirectDriveSensors(0.3, 0.0, 0.0))
@@ -122,7 +123,7 @@ def test_stuck_signal_trips_on_identical_readings_only():
 
 def _following_actuator():
     config = LinearActuatorConfig.from_numbers(0.02, 5.0, 150_000.0, reflected_mass=10_857.0)
-    drive = LinearActuatorDrive("LA_A", PROTOCOL, dataclasses.replace(config, stuck_load_cell_samples=10))
+    drive = LinearActuatorDrive(load_machine().drive("LA_A"), PROTOCOL, dataclasses.replace(config, stuck_load_cell_samples=10))
     gw = _Gateway("LA_A")
     drive.start(0.0)
     drive.control_step(0.0, LinearActuatorSensors(0.1, 0.0, 50_000.0))

@@ -73,7 +73,7 @@ def test_stated_times_bound_by_the_arms_dynamics_stretch_for_the_heavy_payload()
     heavy = {f.name: f.rule.deadline_s for f in campaign("all", payload="heavy")}
     assert light.keys() == heavy.keys()
     assert heavy["encoder-freezes"] == pytest.approx(0.15 * 0.9 / 0.5)  # position-loop bandwidth 0.9 / 0.5 Hz
-    assert heavy["contact-while-adapting"] == pytest.approx(0.03 * 8.974 / 5.003)  # flex mode 8.974 / 5.003 Hz
+    assert heavy["contact-while-adapting"] == pytest.approx(0.03 * 9.0 / 5.0)  # structural mode 9 / 5 Hz
     assert {n for n in light if light[n] != heavy[n]} == {"encoder-freezes", "contact-while-adapting"}
-    with pytest.raises(ValueError, match="unknown payload 'medium'; expected one of light, heavy"):
+    with pytest.raises(ValueError, match="unknown payload 'medium'; expected one of heavy, light, none"):
         campaign("contact", payload="medium")

@@ -290,7 +290,8 @@ def check_parse_config(doc) -> None:
         section, name = key.split(".")
         v = getattr(getattr(cfg, section), name)
         assert v is None or (math.isfinite(v) and lo <= v <= hi), (key, v)
-    assert all(math.isfinite(v) and v > 0 for v in cfg.limits.joint_speed)
+    speeds = cfg.limits.joint_speed
+    assert speeds is None or all(math.isfinite(v) and v > 0 for v in speeds)
     assert all(isinstance(v, str) and ":" in v for v in cfg.buses.values())
 
 
@@ -311,18 +312,20 @@ def check_load_config(raw: bytes, work: Path) -> None:
 
 def check_setpoints(force_limit: float, torque_limit: float, setpoints: dict, state_request: int) -> None:
     """Any float setpoint: a frame that decodes, within the limit and the DBC range."""
-    from heavylift.gateway.frames import SETPOINT_SIGNAL, FrameBuilder
+    from heavylift.dbc.machine import load_machine
+    from heavylift.gateway.frames import FrameBuilder
 
     proto = protocol()
-    builder = FrameBuilder(proto, force_limit_n=force_limit, torque_limit_nm=torque_limit)
+    machine = load_machine()
+    builder = FrameBuilder(proto, machine, force_limit_n=force_limit, torque_limit_nm=torque_limit)
     frames = builder.setpoints(dict(setpoints), state_request)
     assert len(frames) == len(setpoints)
     clamped = 0
     for (drive, value), (_bus, msg) in zip(setpoints.items(), frames):
-        codec = proto.by_name(f"SP_{drive}")
+        codec = proto.by_name(machine.drive(drive).setpoint)
         d = proto.decode_frame(msg.arbitration_id, bytes(msg.data), extended=msg.is_extended_id, is_fd=msg.is_fd)
         assert d.ok, d.error
-        signal = codec.signal(SETPOINT_SIGNAL[drive])
+        signal = codec.signal(machine.drive(drive).setpoint_signal)
         got = d.values[signal.name]
         limit = builder._limits[drive]
         assert signal.minimum <= got <= signal.maximum and -limit - signal.scale <= got <= limit + signal.scale
@@ -336,6 +339,7 @@ def check_setpoints(force_limit: float, torque_limit: float, setpoints: dict, st
 
 def check_sensor_node(kind: str, values: list, flags: tuple = (0, False, False, False)) -> None:
     """Any float sensor sample: a frame that decodes with every value within the DBC range."""
+    from heavylift.dbc.enums import SensorStatus
     from heavylift.virtual_bus.plant import sensor_nodes as sn
 
     proto = protocol()
@@ -355,4 +359,4 @@ def check_sensor_node(kind: str, values: list, flags: tuple = (0, False, False, 
     for s in d.codec.signals:
         assert s.minimum <= d.values[s.name] <= s.maximum, (s.name, d.values[s.name])
     if "SensorStatus" in d.values:
-        assert (d.values["SensorStatus"] >= sn.SENSOR_DEGRADED) == (node.saturated > 0)
+        assert (d.values["SensorStatus"] >= SensorStatus.DEGRADED) == (node.saturated > 0)

@@ -124,3 +124,28 @@ def test_the_shipped_vessel_configuration_is_valid():
     assert cfg.buses == {"base": "socketcan:can0", "end": "socketcan:can1", "tool": "socketcan:can2"}
     # a gateway capturing for days rotates: each file finalised, the writer's index bounded
     assert cfg.capture.path and cfg.capture.rotate_seconds == 600.0 and cfg.capture.max_size_mb == 1000.0
+
+
+def test_every_configured_setting_reaches_the_control_law():
+    """The one path from the file to the controller: limits, gains and payload arrive as configured,
+    and an unset one falls back to the machine description's, its single default."""
+    import numpy as np
+
+    from heavylift.dbc.machine import load_machine
+    from heavylift.gateway.controller_setup import build_controller
+
+    machine = load_machine()
+    cfg = parse_config({"controller": {"payload": "light", "bandwidth_hz": 0.6, "damping_ratio": 0.9},
+                        "limits": {"joint_speed": [0.05, 0.06, 0.07, 0.2, 0.21, 0.22],
+                                   "cartesian_speed_m_s": 0.12, "cartesian_rate_rad_s": 0.2}})
+    ctl = build_controller(cfg, machine)
+    assert ctl.model.path == machine.payload("light").model
+    assert (ctl.design.bandwidth_hz, ctl.design.damping_ratio) == (0.6, 0.9)
+    p = ctl.rate.params
+    assert p.qd_max.tolist() == [0.05, 0.06, 0.07, 0.2, 0.21, 0.22]
+    assert (p.speed_max, p.rate_max) == (0.12, 0.2)
+    default = build_controller(parse_config({}), machine)
+    heavy = machine.payload("heavy")
+    assert (default.design.bandwidth_hz, default.design.damping_ratio) == (heavy.bandwidth_hz, heavy.damping_ratio)
+    assert default.rate.params.qd_max.tolist() == [j.max_speed for j in machine.joints]
+    assert np.isclose(default.rate.params.speed_max, 0.25) and np.isclose(default.rate.params.rate_max, 0.3)

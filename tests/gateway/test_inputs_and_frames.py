@@ -3,6 +3,7 @@
 import pytest
 
 from heavylift.dbc import load_protocol
+from heavylift.dbc.machine import load_machine
 from heavylift.gateway.frames import FrameBuilder
 from heavylift.gateway.inputs import InputStore
 
@@ -52,7 +53,7 @@ def test_a_node_sending_with_the_gateways_ids_is_detected_not_obeyed(proto):
 
 
 def test_setpoints_are_clamped_counted_and_carry_fresh_counters(proto):
-    builder = FrameBuilder(proto, force_limit_n=100_000.0, torque_limit_nm=20_000.0)
+    builder = FrameBuilder(proto, load_machine(), force_limit_n=100_000.0, torque_limit_nm=20_000.0)
     frames = builder.setpoints({"LA_A": 150_000.0, "DD_J6": -1.0, "LA_B": float("nan")}, 1)
     by_id = {m.arbitration_id: (bus, m) for bus, m in frames}
     bus, msg = by_id[0x111]
@@ -67,7 +68,7 @@ def test_setpoints_are_clamped_counted_and_carry_fresh_counters(proto):
 
 
 def test_actuator_setpoints_carry_their_stroke_velocity_reference_clamped_and_counted(proto):
-    builder = FrameBuilder(proto, force_limit_n=100_000.0, torque_limit_nm=20_000.0)
+    builder = FrameBuilder(proto, load_machine(), force_limit_n=100_000.0, torque_limit_nm=20_000.0)
     values = [1000.0, 2000.0, 3000.0, 10.0, 20.0, 30.0]
     frames = builder.setpoint_frames(values, 1, [0.0125, -9.0, float("nan")])
     by_id = {m.arbitration_id: bytes(m.data) for _, m in frames}
@@ -76,13 +77,13 @@ def test_actuator_setpoints_carry_their_stroke_velocity_reference_clamped_and_co
     assert builder.clamped == {"LA_B.StrokeVelocityRef": 1, "LA_J3.StrokeVelocityRef": 1}
     assert len(by_id[0x111]) == 12 and len(by_id[0x116]) == 8  # the direct drives' setpoints carry none
     # the mapping form builds the same bytes (its own counters, both at 0 here)
-    twin = FrameBuilder(proto, force_limit_n=100_000.0, torque_limit_nm=20_000.0)
+    twin = FrameBuilder(proto, load_machine(), force_limit_n=100_000.0, torque_limit_nm=20_000.0)
     mapped = twin.setpoints({"LA_A": 1000.0}, 1, {"LA_A": 0.0125})
     assert bytes(mapped[0][1].data) == by_id[0x111]
 
 
 def test_status_and_heartbeat_go_on_every_bus_with_own_counters(proto):
-    builder = FrameBuilder(proto, force_limit_n=1e5, torque_limit_nm=1e4)
+    builder = FrameBuilder(proto, load_machine(), force_limit_n=1e5, torque_limit_nm=1e4)
     frames = builder.heartbeats(5)
     assert sorted(bus for bus, _ in frames) == ["base", "end", "tool"]
     assert all(bytes(m.data) == bytes([5, 0]) for _, m in frames)

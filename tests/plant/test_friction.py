@@ -59,7 +59,7 @@ def test_simulated_j6_friction_follows_eq2_when_sliding():
     v, tau, fr = log.T
     moving = np.abs(v) > 0.02
     assert moving.sum() > 100
-    expected = eq2_friction(v[moving], tau[moving], default_eq2()["j6"])
+    expected = eq2_friction(v[moving], tau[moving], default_eq2()["DD_J6"])
     np.testing.assert_allclose(fr[moving], expected, rtol=1e-3)
 
 
@@ -158,7 +158,7 @@ def test_lugre_variant_sticks_and_slides():
     assert moving.sum() > 50
     # steady sliding: LuGre -> Coulomb level + viscous of eq. (2)
     np.testing.assert_allclose(fr[moving][-20:], eq2_friction(v[moving][-20:], tau[moving][-20:],
-                                                               default_eq2()["j6"]), rtol=0.05)
+                                                               default_eq2()["DD_J6"]), rtol=0.05)
 
 
 def test_lugre_bristles_are_damped_and_explicitly_stable():
@@ -200,12 +200,8 @@ def test_the_j3_actuators_breakaway_test_gives_the_ratio_its_drive_stores():
     commissioning breakaway test measures: ramp the force from a hold until the stroke moves
     (both ways, so gravity cancels), against the level the drive slides at (20 mm/s, where
     eq. (1)'s shaping has settled)."""
-    import mujoco
-
     from heavylift.drives.linear_actuator import LinearActuatorConfig
     from heavylift.virtual_bus.plant.friction import default_eq1
-    from heavylift.virtual_bus.plant.names import model_path
-
     p = Plant("light", friction="paper", noise=False)
     tau0, fpt = p.hold_torques(), p.force_per_torque[2]
     for _ in range(200):  # settle onto the hold
@@ -216,9 +212,8 @@ def test_the_j3_actuators_breakaway_test_gives_the_ratio_its_drive_stores():
         p2.step(p2.time, tau0)
     down = _j3_force_to(p2, -1.0, tau0, fpt)
     rest_level = 0.5 * (up + down)  # the hold's own error cancels between the two directions
-    eq1 = default_eq1()["la_j3"]
+    eq1 = default_eq1()["LA_J3"]
     load = abs(p.hold_forces()[2])
     sliding_level = eq1.coulomb(0.02, load)
-    model = mujoco.MjModel.from_xml_path(str(model_path("light")))
-    stored = LinearActuatorConfig.from_mujoco(model, "LA_J3", screw_friction=True).screw_friction
+    stored = LinearActuatorConfig.from_mujoco(p.model, p.names.actuator("LA_J3"), screw_friction=True).screw_friction
     assert rest_level / sliding_level == pytest.approx(stored.breakaway_ratio, rel=0.03)

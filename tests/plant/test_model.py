@@ -4,11 +4,22 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from heavylift.virtual_bus.plant.names import ACTIVE_JOINTS, ACTUATORS, PAYLOADS, SITES, model_path
+from heavylift.dbc.machine import load_machine
+from heavylift.virtual_bus.plant.names import PlantNames
 from heavylift.virtual_bus.plant.transmission import direct_drives, linear_transmissions
 
+MACHINE = load_machine()
+NAMES = PlantNames.from_machine(MACHINE)
+ACTIVE_JOINTS = NAMES.active_joints
+SITES = [s.model_site for s in MACHINE.sensors if s.model_site] + [MACHINE.model.payload_site] + [
+    site for d in MACHINE.drives if d.model_attachments for site in d.model_attachments]
 
-@pytest.mark.parametrize("payload", PAYLOADS)
+
+def model_path(payload: str):
+    return MACHINE.payload(payload).model
+
+
+@pytest.mark.parametrize("payload", sorted(MACHINE.payloads))
 def test_loads_in_both_with_same_joints(payload):
     path = str(model_path(payload))
     m = mujoco.MjModel.from_xml_path(path)
@@ -20,9 +31,9 @@ def test_loads_in_both_with_same_joints(payload):
     assert pm.nq == m.nq == 7
     for s in SITES:
         m.site(s)
-    for a in ACTUATORS:
+    for a in NAMES.actuators:
         m.actuator(a)
-    for t in ("la_a", "la_b"):
+    for t in NAMES.tendons:
         assert m.tendon_armature[m.tendon(t).id] > 1000.0  # reflected mass is there
 
 
@@ -51,15 +62,15 @@ def test_pinocchio_gravity_matches_mujoco_rigid(payload):
 
 def test_transmission_numbers_from_custom():
     m = mujoco.MjModel.from_xml_path(str(model_path("heavy")))
-    lin = linear_transmissions(m)
-    dd = direct_drives(m)
-    la = lin["la_a"]
+    lin = linear_transmissions(m, NAMES)
+    dd = direct_drives(m, NAMES)
+    la = lin["LA_A"]
     assert la.force_from_torque(1.0) == pytest.approx(2 * np.pi * la.gear_ratio / la.lead)
     # model armature is the reflected mass derived from the same numbers
     assert m.tendon_armature[m.tendon("la_a").id] == pytest.approx(la.reflected_mass, rel=1e-5)
     assert m.dof_armature[m.joint("j3_extend").dofadr[0]] == pytest.approx(
-        lin["la_j3"].reflected_mass, rel=1e-5)
-    assert m.dof_armature[m.joint("j6_roll").dofadr[0]] == dd["j6"].rotor_inertia
+        lin["LA_J3"].reflected_mass, rel=1e-5)
+    assert m.dof_armature[m.joint("j6_roll").dofadr[0]] == dd["DD_J6"].rotor_inertia
     assert float(m.numeric("la_a_reflected_mass").data[0]) == pytest.approx(la.reflected_mass, rel=1e-5)
 
 

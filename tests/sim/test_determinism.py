@@ -3,8 +3,8 @@
 import hashlib
 import struct
 
-from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
+from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 
 
 def run_digest(seed: int, seconds: float = 0.6) -> tuple[str, int]:

@@ -3,8 +3,8 @@
 from collections import Counter
 
 from heavylift.dbc import E2EReceiver, E2EStatus, load_protocol
-from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
+from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 
 
 def test_every_frame_decodes_with_valid_crc_and_counter_on_its_bus():

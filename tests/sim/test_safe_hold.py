@@ -8,14 +8,14 @@ disable; the payload must not move beyond the 2.5 cm specification meanwhile.
 import numpy as np
 import pytest
 
-from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
+from heavylift.dbc.enums import DriveState
 from heavylift.gateway.supervision import Phase
 from heavylift.virtual_bus.faults import FaultInjector, parse_fault
 from heavylift.virtual_bus.plant.host import OperatorInput
 from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
+from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 
 FAULT_AT_S = 1.5
-DRIVE_HOLD, DRIVE_FAULT = 2, 3
 
 
 class EStopAt:
@@ -81,7 +81,7 @@ def test_emergency_stop_holds_the_arm_and_latches_the_drives():
     sim.run(0.1)
     # the gateway relayed the button as ESTOP frames on every bus: each drive latched FAULT
     states = {name: int(drive.state) for name, drive in sim.host.drives.items()}
-    assert set(states.values()) == {DRIVE_FAULT}, states
+    assert set(states.values()) == {DriveState.FAULT}, states
     assert all(d.machine.estop_active for d in sim.host.drives.values())
     assert_arm_stays(sim)
 

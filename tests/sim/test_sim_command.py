@@ -48,7 +48,7 @@ def test_capture_is_bit_identical_for_the_same_seed(tmp_path):
 
 
 def test_cli_case_names_match_the_tasks():
-    from heavylift.virtual_bus.rig.cases import TASK_NAMES
     from heavylift.virtual_bus.plant.tasks import TASKS
+    from heavylift.virtual_bus.rig.cases import TASK_NAMES
 
     assert set(TASK_NAMES) == set(TASKS)

@@ -45,10 +45,10 @@ def run(args) -> int:
     # heavy imports (MuJoCo, Pinocchio, scipy) only when the command runs: `heavylift --help` stays quick
     from heavylift.dbc import load_protocol
     from heavylift.gateway.capture import CaptureWriter
-    from heavylift.virtual_bus.rig.report import TRACKING_SPEC_M, format_table, plot_tracking, write_summary
-    from heavylift.virtual_bus.rig.runner import BUSES, SimSetup, Simulation, maneuver_errors
     from heavylift.gateway.telemetry import SCHEMA, TOPIC, telemetry_values
     from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
+    from heavylift.virtual_bus.rig.report import TRACKING_SPEC_M, format_table, plot_tracking, write_summary
+    from heavylift.virtual_bus.rig.runner import BUSES, SimSetup, Simulation, maneuver_errors
 
     task_name = args.task or args.payload
     spec = TASKS[task_name]()

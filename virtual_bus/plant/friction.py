@@ -99,9 +99,9 @@ class LuGreParams:
 def default_eq1() -> dict[str, Eq1Params]:
     """Plausible J1-J3 actuator friction: ~1-2 % of max force Coulomb, 2 % load slope."""
     return {
-        "la_a": Eq1Params(a1=0.02, a2=1500.0, a3=2.0e4),
-        "la_b": Eq1Params(a1=0.02, a2=1500.0, a3=2.0e4),
-        "la_j3": Eq1Params(a1=0.02, a2=600.0, a3=8.0e3),
+        "LA_A": Eq1Params(a1=0.02, a2=1500.0, a3=2.0e4),
+        "LA_B": Eq1Params(a1=0.02, a2=1500.0, a3=2.0e4),
+        "LA_J3": Eq1Params(a1=0.02, a2=600.0, a3=8.0e3),
     }
 
 
@@ -113,9 +113,9 @@ def default_eq2() -> dict[str, Eq2Params]:
     """J6 from Table I; J5 has the same 8 kN m motor; J4 (the larger end-pitch motor) scaled by 2.5:
     a2 x 2.5 and a4 / 2.5 keep the load-curve shape relative to the torque range."""
     return {
-        "j4": Eq2Params(a1=10.0, a2=875.0, a3=0.187, a4=-4e-7),
-        "j5": TABLE_I_J6,
-        "j6": TABLE_I_J6,
+        "DD_J4": Eq2Params(a1=10.0, a2=875.0, a3=0.187, a4=-4e-7),
+        "DD_J5": TABLE_I_J6,
+        "DD_J6": TABLE_I_J6,
     }
 
 

@@ -10,8 +10,8 @@ sliding force when moving. The viscous part goes into the (implicitly integrated
 damping. Only the LuGre variant is an explicit force (its bristle ODE is solved
 exactly per step; its gains are chosen for explicit stability).
 
-Drive channels, in names.DRIVES order: la_a, la_b (tendons), la_j3 (j3 dof),
-j4, j5, j6 (dofs). Signed forces are along the channel's positive direction.
+Drive channels, in the machine's drive order: LA_A, LA_B (tendons), LA_J3 (the j3
+dof), DD_J4, DD_J5, DD_J6 (dofs). Signed forces are along the channel's positive direction.
 """
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ import numpy as np
 
 from .friction import FrictionConfig, LuGreState
 from .friction_drift import FrictionDrift
-from .names import DRIVE_JOINT, TENDONS
+from .names import PlantNames
 
 # A frictionloss of exactly 0 removes the constraint row; keep a negligible floor so
 # the efc rows of the six channels stay at fixed indices (no per-step search).
@@ -30,18 +30,18 @@ _FLOOR = 1e-6
 
 
 class FrictionActuation:
-    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, config: FrictionConfig,
+    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, config: FrictionConfig, names: PlantNames,
                  rng: np.random.Generator):
         self.model, self.data, self.config = model, data, config
-        self.ten_ids = np.array([model.tendon(n).id for n in TENDONS])
-        self.dof_ids = np.array([model.joint(DRIVE_JOINT[n]).dofadr[0]
-                                 for n in ("la_j3", "j4", "j5", "j6")])
+        self.ten_ids = np.array([model.tendon(n).id for n in names.tendons])
+        self.dof_ids = np.array([model.joint(names.drive_joint[n]).dofadr[0]
+                                 for n in names.drives if n in names.drive_joint])
         self._tens = _as_slice(self.ten_ids)
         self._dofs = _as_slice(self.dof_ids)
         self._dd_dofs = _as_slice(self.dof_ids[1:])
         self.drift = (FrictionDrift(config.drift, 6, rng) if config.drift is not None else None)
-        lin = [config.linear[n] for n in ("la_a", "la_b", "la_j3")]
-        dd = [config.direct[n] for n in ("j4", "j5", "j6")]
+        lin = [config.linear[n] for n in names.linear]
+        dd = [config.direct[n] for n in names.direct]
         self._lin, self._dd = lin, dd
         # cached views into MuJoCo's arrays (attribute access costs ~0.3 us each)
         self._ten_fl, self._dof_fl = model.tendon_frictionloss, model.dof_frictionloss

@@ -23,7 +23,6 @@ from heavylift.drives.linear_actuator import LinearActuatorConfig, LinearActuato
 from heavylift.virtual_bus.plant.physics import Plant
 from heavylift.virtual_bus.plant.sensor_nodes import AccelerometerNode, JoystickNode, SyncMaster, WrenchNode, rotate_to_frame
 
-DRIVE_NAMES = ("LA_A", "LA_B", "LA_J3", "DD_J4", "DD_J5", "DD_J6")
 JOYSTICK_PERIOD_S = 0.01
 STUCK_LOAD_CELL_SAMPLES = 10  # 10 ms of bit-identical readings: about 1e-17 likely with 20 N of noise on 1 N counts
 
@@ -57,38 +56,45 @@ class PlantHost:
         self.operator = operator if operator is not None else IdleOperator()
         self.period = 1.0 / rate_hz
         m = plant.model
+        machine = plant.machine
+        machine.check_protocol(protocol)
         # the simulated load cells carry noise of many counts, so a stuck one is recognisable
         # (drives/stuck_signal.py); a noise-free plant's would look stuck whenever the load is steady
         sensing = plant.sensors.config
         stuck = STUCK_LOAD_CELL_SAMPLES if sensing.noise and sensing.load_cell_noise > 0 else None
 
-        def actuator(name):
-            config = LinearActuatorConfig.from_mujoco(m, name, screw_friction=screw_friction)
-            return LinearActuatorDrive(name, protocol, dataclasses.replace(config, stuck_load_cell_samples=stuck))
+        def drive_node(drive):
+            if drive.kind == "linear_actuator":
+                config = LinearActuatorConfig.from_mujoco(m, drive.model_actuator, screw_friction=screw_friction)
+                return LinearActuatorDrive(drive, protocol, dataclasses.replace(config, stuck_load_cell_samples=stuck))
+            return DirectDriveDrive(drive, protocol, DirectDriveConfig.from_mujoco(m, drive.model_actuator))
 
-        self.drives = {
-            "LA_A": actuator("LA_A"),
-            "LA_B": actuator("LA_B"),
-            "LA_J3": actuator("LA_J3"),
-            "DD_J4": DirectDriveDrive("DD_J4", protocol, DirectDriveConfig.from_mujoco(m, "DD_J4")),
-            "DD_J5": DirectDriveDrive("DD_J5", protocol, DirectDriveConfig.from_mujoco(m, "DD_J5")),
-            "DD_J6": DirectDriveDrive("DD_J6", protocol, DirectDriveConfig.from_mujoco(m, "DD_J6")),
-        }
-        self._drive_bus = {d: protocol.by_name(f"FB_{d}").buses[0] for d in DRIVE_NAMES}
+        self.drive_names = machine.drive_names
+        self.drives = {d.name: drive_node(d) for d in machine.drives}
+        self._drive_bus = {d.name: d.bus for d in machine.drives}
         # route received frames by ID to the drives that consume them
         self._routes: dict[int, list] = {}
         for drive in self.drives.values():
             for fid in drive.frame_ids:
                 self._routes.setdefault(fid, []).append(drive)
         self.sync = SyncMaster(protocol)
-        self.imu = AccelerometerNode(protocol, "IMU_ACCEL", "HB_IMU")
-        self.ft = WrenchNode(protocol, "FT_WRENCH", "HB_FTS")
-        self.handle = WrenchNode(protocol, "HANDLE_WRENCH", "HB_HANDLE")
-        self.joystick = JoystickNode(protocol, "JOYSTICK", "HB_JOYSTICK")
+
+        def sensor_node(cls, name):
+            sensor = machine.sensor(name)
+            return cls(protocol, sensor.message, f"HB_{sensor.name}")
+
+        self.imu = sensor_node(AccelerometerNode, "IMU")
+        self.ft = sensor_node(WrenchNode, "FTS")
+        self.handle = sensor_node(WrenchNode, "HANDLE")
+        self.joystick = sensor_node(JoystickNode, "JOYSTICK")
         self._sensor_nodes = (self.imu, self.ft, self.handle, self.joystick)
         self._sync_id = self.sync.codec.frame_id
-        self._handle_site = m.site("handle_site").id
-        self._tendons = [m.tendon(n).id for n in ("la_a", "la_b")]
+        self._handle_site = m.site(machine.sensor("HANDLE").model_site).id
+        # per drive: the joint whose encoder it reports, and the tendon it acts through (if any)
+        joint_index = {j.name: k for k, j in enumerate(machine.joints)}
+        self._encoder_joint = {j.encoder: joint_index[j.name] for j in machine.joints}
+        self._drive_tendon = {d.name: m.tendon(d.model_tendon).id for d in machine.drives if d.model_tendon}
+        self._moved_joint = {d.name: joint_index[d.moves[0]] for d in machine.drives}
         self._dofs = [int(i) for i in plant.active_dof]
         self._next_joystick = 0.0
         self._operator_input = OperatorInput(axes=np.zeros(6))
@@ -153,7 +159,7 @@ class PlantHost:
         self.sample = sample
         torques = np.empty(6)
         brakes = np.empty(6, dtype=bool)
-        for i, name in enumerate(DRIVE_NAMES):
+        for i, name in enumerate(self.drive_names):
             cmd = self.drives[name].control_step(now, self._drive_sensors(name))
             torques[i] = cmd.motor_torque
             brakes[i] = cmd.brake_engaged
@@ -172,14 +178,15 @@ class PlantHost:
 
     def _read_drive_sensors(self, name: str):
         s = self.sample
-        if name.startswith("LA"):
-            i = DRIVE_NAMES.index(name)
-            if i < 2:  # the base pair: joint encoder J1/J2, own stroke from the motor encoder
+        j = self._encoder_joint[name]
+        if name in self.plant.names.linear:
+            i = self.plant.names.linear.index(name)  # its load cell
+            t = self._drive_tendon.get(name)
+            if t is not None:  # the base pair: a joint encoder (J1/J2), its own stroke from the motor encoder
                 d = self.plant.data
-                t = self._tendons[i]
-                return LinearActuatorSensors(float(s.q[i]), float(s.qd[i]), float(s.load_cell[i]),
+                return LinearActuatorSensors(float(s.q[j]), float(s.qd[j]), float(s.load_cell[i]),
                                              float(d.ten_length[t]), float(d.ten_velocity[t]))
-            return LinearActuatorSensors(float(s.q[2]), float(s.qd[2]), float(s.load_cell[2]))
-        j = DRIVE_NAMES.index(name)
+            return LinearActuatorSensors(float(s.q[j]), float(s.qd[j]), float(s.load_cell[i]))
         # the drive's back-EMF speed estimate sees the rotor itself, not the encoder
-        return DirectDriveSensors(float(s.q[j]), float(s.qd[j]), float(self.plant.data.qvel[self._dofs[j]]))
+        rotor = self.plant.data.qvel[self._dofs[self._moved_joint[name]]]
+        return DirectDriveSensors(float(s.q[j]), float(s.qd[j]), float(rotor))

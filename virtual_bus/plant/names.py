@@ -1,40 +1,54 @@
-"""Fixed names of the MJCF model and where the model files live.
+"""The robot model's names the plant codes against, taken from the machine description.
 
-One place for the strings that drive firmware, controller and plant all code
-against, so a rename breaks loudly in one module instead of silently in many.
+The plant's drive channels are the machine's drives, in its order; each acts through
+its model actuator, on a tendon (the base pair) or directly on one joint. The model's
+numerics for a drive are prefixed with its model actuator's name (`la_a_lead`,
+`dd_j4_max_torque`). MuJoCo's qpos order differs from the controller's joint order
+(the flex joint sits between j2 and j3 in the tree): always index by name.
 """
 from __future__ import annotations
 
-from pathlib import Path
+from dataclasses import dataclass
 
-MODEL_DIR = Path(__file__).resolve().parent / "model"
-
-PAYLOADS = ("heavy", "light", "none")
-
-# Active joints, in the controller's order (j1..j6). NOTE: qpos order differs
-# (flex_boom sits between j2 and j3 in the tree); always index by name.
-ACTIVE_JOINTS = ("j1_yaw", "j2_pitch", "j3_extend", "j4_pitch", "j5_yaw", "j6_roll")
-FLEX_PREFIX = "flex_"
-
-# Drive channels, i.e. the six things a drive commands and friction acts in:
-# two base linear actuators (tendons), the j3 linear actuator, three direct drives.
-LINEAR_ACTUATORS = ("la_a", "la_b", "la_j3")
-DIRECT_DRIVES = ("j4", "j5", "j6")
-DRIVES = LINEAR_ACTUATORS + DIRECT_DRIVES
-# MuJoCo actuator names, in DRIVES order.
-ACTUATORS = ("la_a", "la_b", "la_j3", "dd_j4", "dd_j5", "dd_j6")
-# Tendons of the base actuators; la_j3 acts directly on j3_extend.
-TENDONS = ("la_a", "la_b")
-DRIVE_JOINT = {"la_j3": "j3_extend", "j4": "j4_pitch", "j5": "j5_yaw", "j6": "j6_roll"}
-
-SITES = ("payload_site", "ft_site", "handle_site", "imu_site",
-         "la_a_base", "la_a_boom", "la_b_base", "la_b_boom")
-PAYLOAD_BODY = "payload"
-HANDLE_BODY = "tool"  # body carrying handle_site
+from heavylift.dbc.machine import Machine
 
 
-def model_path(payload: str = "heavy") -> Path:
-    """Path of the complete MJCF file for a payload variant."""
-    if payload not in PAYLOADS:
-        raise ValueError(f"payload must be one of {PAYLOADS}, got {payload!r}")
-    return MODEL_DIR / f"manipulator_{payload}.xml"
+@dataclass(frozen=True)
+class PlantNames:
+    active_joints: tuple[str, ...]  # model joints, J1..J6
+    drives: tuple[str, ...]  # the drive channels: machine drive names, in its order
+    actuators: tuple[str, ...]  # their model actuators (and numerics prefixes), same order
+    linear: tuple[str, ...]  # channels that are linear actuators
+    direct: tuple[str, ...]  # channels that are direct drives
+    tendons: tuple[str, ...]  # model tendons of the channels that act through one
+    drive_joint: dict[str, str]  # channel -> the model joint it acts on, for the channels without a tendon
+    flex_prefix: str
+    payload_body: str
+    tool_body: str
+    payload_site: str
+
+    @classmethod
+    def from_machine(cls, machine: Machine) -> "PlantNames":
+        joints = {j.name: j.model_joint for j in machine.joints}
+        tendon_drives = [d for d in machine.drives if d.model_tendon is not None]
+        if [d.name for d in tendon_drives] != [d.name for d in machine.drives[:len(tendon_drives)]]:
+            raise ValueError("the plant expects the drives acting through tendons first in the machine's order")
+        for d in machine.drives:
+            if d.model_tendon is None and len(d.moves) != 1:
+                raise ValueError(f"{d.name} has no tendon but moves {d.moves}: a direct actuator moves one joint")
+        return cls(
+            active_joints=machine.model_joints,
+            drives=machine.drive_names,
+            actuators=tuple(d.model_actuator for d in machine.drives),
+            linear=tuple(d.name for d in machine.drives_of_kind("linear_actuator")),
+            direct=tuple(d.name for d in machine.drives_of_kind("direct_drive")),
+            tendons=tuple(d.model_tendon for d in tendon_drives),
+            drive_joint={d.name: joints[d.moves[0]] for d in machine.drives if d.model_tendon is None},
+            flex_prefix=machine.model.flex_prefix,
+            payload_body=machine.model.payload_body,
+            tool_body=machine.model.tool_body,
+            payload_site=machine.model.payload_site,
+        )
+
+    def actuator(self, drive: str) -> str:
+        return self.actuators[self.drives.index(drive)]

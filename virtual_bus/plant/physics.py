@@ -4,9 +4,8 @@ Pure physics, no bus. One `step` advances one model timestep (1 ms). Time is
 always passed in by the caller; the plant keeps no clock of its own beyond
 checking nothing.
 
-Drive channel order everywhere (names.DRIVES): la_a, la_b, la_j3, j4, j5, j6.
-Active joint order (names.ACTIVE_JOINTS): j1_yaw, j2_pitch, j3_extend, j4_pitch,
-j5_yaw, j6_roll.
+Drive channel order everywhere: the machine description's drives (LA_A, LA_B,
+LA_J3, DD_J4, DD_J5, DD_J6); active joint order: its joints J1..J6 (names.PlantNames).
 
 Timing of one step(now, ...): the inputs act over [now, now + dt]; afterwards the
 state (encoders) is that of now + dt. Force-type readings (load cells, F/T,
@@ -23,8 +22,9 @@ import numpy as np
 from .base_motion import BaseMotion
 from .friction import FrictionConfig
 from .friction_actuation import FrictionActuation
-from .names import (ACTIVE_JOINTS, ACTUATORS, DRIVE_JOINT, FLEX_PREFIX, HANDLE_BODY,
-                    PAYLOAD_BODY, TENDONS, model_path)
+from heavylift.dbc.machine import Machine, load_machine
+
+from .names import PlantNames
 from .sensors import N_RAW, SensorConfig, SensorModel, SensorSample
 from .transmission import direct_drives, linear_transmissions, nominal_q
 
@@ -58,19 +58,22 @@ class Plant:
     """Six-joint deck manipulator physics.
 
     Args:
-        payload: 'heavy' (1350 kg), 'light' (135 kg) or 'none'.
+        payload: a payload of the machine description: 'heavy' (1350 kg), 'light' (135 kg), 'none'.
         friction: 'paper' | 'none' | 'stribeck' | 'lugre' or a FrictionConfig.
         base_motion: BaseMotion (tilt / ship motion); None = level, still deck.
         seed: seeds every random source (sensor noise, friction drift).
         noise: False = noise-free sensors (quantisation kept).
         sensor_config: full sensor specification (overrides `noise`).
+        machine: the machine description (default: the packaged one).
     """
 
     def __init__(self, payload: str = "heavy", friction: str | FrictionConfig = "paper",
                  base_motion: BaseMotion | None = None, seed: int = 0, noise: bool = True,
-                 sensor_config: SensorConfig | None = None):
+                 sensor_config: SensorConfig | None = None, machine: Machine | None = None):
+        self.machine = machine if machine is not None else load_machine()
+        self.names = names = PlantNames.from_machine(self.machine)
         self.payload = payload
-        self.model = mujoco.MjModel.from_xml_path(str(model_path(payload)))
+        self.model = mujoco.MjModel.from_xml_path(str(self.machine.payload(payload).model))
         self.data = mujoco.MjData(self.model)
         m, d = self.model, self.data
         self.timestep = float(m.opt.timestep)
@@ -78,10 +81,10 @@ class Plant:
         ss_friction, ss_sensor = np.random.SeedSequence(seed).spawn(2)
         self.base_motion = base_motion if base_motion is not None else BaseMotion()
 
-        self.linear = linear_transmissions(m)
-        self.direct = direct_drives(m)
-        lin = [self.linear[n] for n in ("la_a", "la_b", "la_j3")]
-        dd = [self.direct[n] for n in ("j4", "j5", "j6")]
+        self.linear = linear_transmissions(m, names)
+        self.direct = direct_drives(m, names)
+        lin = [self.linear[n] for n in names.linear]
+        dd = [self.direct[n] for n in names.direct]
         # motor torque -> force at the nut for linear, 1 for direct drives
         self.force_per_torque = np.array([t.force_per_torque for t in lin] + [1.0] * 3)
         self.max_force = np.array([t.max_force for t in lin] + [x.max_torque for x in dd])
@@ -89,21 +92,22 @@ class Plant:
         self.brake_level = BRAKE_FACTOR * self.max_force
         self._neg_max_force = -self.max_force  # for the per-step clip
 
-        self.active_qpos = np.array([m.joint(n).qposadr[0] for n in ACTIVE_JOINTS])
-        self.active_dof = np.array([m.joint(n).dofadr[0] for n in ACTIVE_JOINTS])
+        self.active_qpos = np.array([m.joint(n).qposadr[0] for n in names.active_joints])
+        self.active_dof = np.array([m.joint(n).dofadr[0] for n in names.active_joints])
         self.flex_qpos = np.array([m.joint(j).qposadr[0] for j in range(m.njnt)
-                                   if m.joint(j).name.startswith(FLEX_PREFIX)])
+                                   if m.joint(j).name.startswith(names.flex_prefix)])
         self.flex_dof = np.array([m.joint(j).dofadr[0] for j in range(m.njnt)
-                                  if m.joint(j).name.startswith(FLEX_PREFIX)])
-        self._j3_dof = m.joint(DRIVE_JOINT["la_j3"]).dofadr[0]
-        self._dd_dofs = np.array([m.joint(DRIVE_JOINT[n]).dofadr[0] for n in ("j4", "j5", "j6")])
-        self._act_ids = np.array([m.actuator(n).id for n in ACTUATORS])
-        assert list(self._act_ids) == list(range(6)), "actuators expected in DRIVES order"
-        self._ten_ids = [m.tendon(n).id for n in TENDONS]
-        self._site_payload = m.site("payload_site").id
-        self._site_handle = m.site("handle_site").id
-        self._body_handle = m.body(HANDLE_BODY).id
-        self._body_payload = m.body(PAYLOAD_BODY).id
+                                  if m.joint(j).name.startswith(names.flex_prefix)])
+        direct_dofs = [m.joint(names.drive_joint[n]).dofadr[0] for n in names.drives if n in names.drive_joint]
+        self._j3_dof = direct_dofs[0]  # the one linear actuator acting on its joint directly
+        self._dd_dofs = np.array(direct_dofs[1:])
+        self._act_ids = np.array([m.actuator(n).id for n in names.actuators])
+        assert list(self._act_ids) == list(range(6)), "the model's actuators expected in the machine's drive order"
+        self._ten_ids = [m.tendon(n).id for n in names.tendons]
+        self._site_payload = m.site(names.payload_site).id
+        self._site_handle = m.site(self.machine.sensor("HANDLE").model_site).id
+        self._body_handle = m.body(names.tool_body).id
+        self._body_payload = m.body(names.payload_body).id
         self._payload_geoms = set(np.flatnonzero(m.geom_bodyid == self._body_payload).tolist())
         self._sens_f = m.sensor_adr[m.sensor("ft_force").id]
         self._sens_t = m.sensor_adr[m.sensor("ft_torque").id]
@@ -112,7 +116,7 @@ class Plant:
         self._sens_ft = slice(int(self._sens_f), int(self._sens_f) + 6)
         self._sens_acc = slice(int(self._sens_a), int(self._sens_a) + 3)
 
-        self.friction = FrictionActuation(m, d, cfg, np.random.default_rng(ss_friction))
+        self.friction = FrictionActuation(m, d, cfg, names, np.random.default_rng(ss_friction))
         scfg = sensor_config if sensor_config is not None else SensorConfig(noise=noise)
         self.sensors = SensorModel(scfg, np.random.default_rng(ss_sensor), self.timestep)
 
@@ -125,14 +129,14 @@ class Plant:
         self._fric = np.zeros(6)
         self._lc = np.zeros(3)
         self._acc = np.zeros(3)
-        self._J = np.zeros((len(TENDONS), m.nv))
-        self._J_prev = np.zeros((len(TENDONS), m.nv))
+        self._J = np.zeros((len(names.tendons), m.nv))
+        self._J_prev = np.zeros((len(names.tendons), m.nv))
         self._tmp_nv = np.zeros(m.nv)
         self._handle = np.zeros(6)
         self._raw = np.zeros(N_RAW)
         self._r = np.zeros(3)
-        self._dJ = np.zeros((len(TENDONS), m.nv))
-        self._a2 = np.zeros(len(TENDONS))
+        self._dJ = np.zeros((len(names.tendons), m.nv))
+        self._a2 = np.zeros(len(names.tendons))
         self._mr_over_dt = self.reflected_mass / self.timestep
         self._handle_on = False
         self._ten_all = list(self._ten_ids) == list(range(m.ntendon))
@@ -191,7 +195,7 @@ class Plant:
         # bias at zero velocity is the gravity torque (qvel kept as is if nonzero)
         g = d.qfrc_bias[self.active_dof]
         A = np.zeros((6, 6))  # A[i, j] = d(channel i)/d(active dof j)
-        J = self._dense_ten_J(np.zeros((len(TENDONS), m.nv)))
+        J = self._dense_ten_J(np.zeros((len(self.names.tendons), m.nv)))
         A[0:2, :] = J[:, self.active_dof]
         A[2, 2] = A[3, 3] = A[4, 4] = A[5, 5] = 1.0
         return np.linalg.solve(A.T, g)

@@ -11,10 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from heavylift.dbc import AliveCounter, Protocol
+from heavylift.dbc.enums import NodeState, SensorStatus
 from heavylift.drives.io import Frame
-
-SENSOR_OK, SENSOR_DEGRADED, SENSOR_FAILED = 0, 1, 2
-NODE_OPERATIONAL = 5
 
 
 class _Node:
@@ -27,7 +25,7 @@ class _Node:
         self._hb_period = heartbeat_period_s
         self._hb_next: float | None = None
         self._ranges = {s.name: (s.minimum, s.maximum) for s in self.codec.signals}
-        self.status = SENSOR_OK
+        self.status = SensorStatus.OK
         self.saturated = 0
 
     def _frame(self, values: dict) -> Frame:
@@ -40,13 +38,13 @@ class _Node:
         if saturated:
             self.saturated += 1
         if "SensorStatus" in self._ranges:
-            values["SensorStatus"] = max(self.status, SENSOR_DEGRADED if saturated else SENSOR_OK)
+            values["SensorStatus"] = max(self.status, SensorStatus.DEGRADED if saturated else SensorStatus.OK)
         return Frame(self.codec.frame_id, self.codec.encode_e2e(values, self._counter.next()))
 
     def heartbeats(self, now: float) -> list[tuple[str, Frame]]:
         if self._hb_next is not None and now + 1e-9 < self._hb_next:
             return []
-        state = 0 if self._hb_next is None else NODE_OPERATIONAL  # BOOTUP first
+        state = NodeState.BOOTUP if self._hb_next is None else NodeState.OPERATIONAL  # BOOTUP first
         self._hb_next = now + self._hb_period if self._hb_next is None else self._hb_next + self._hb_period
         data = self._hb.encode({"NodeState": state, "HeartbeatCounter": self._hb_counter})
         self._hb_counter = (self._hb_counter + 1) & 0xFF

@@ -19,11 +19,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from heavylift.dbc.enums import ModeRequest
 from heavylift.virtual_bus.plant.host import OperatorInput
 from heavylift.virtual_bus.plant.operator import HumanOperator, HumanParams
 from heavylift.virtual_bus.plant.physics import Plant
 
-MODE_NONE, MODE_POSITION, MODE_INSERTION, MODE_HOLD = range(4)
 
 
 @dataclass(frozen=True)
@@ -153,16 +153,16 @@ class RepresentativeTask:
     def __call__(self, now: float, plant: Plant) -> OperatorInput:
         phase = self.phase(now)
         if phase == "startup":
-            return OperatorInput(axes=np.zeros(6), mode_request=MODE_HOLD)
+            return OperatorInput(axes=np.zeros(6), mode_request=ModeRequest.HOLD)
         if phase in ("maneuver", "settle"):
-            return OperatorInput(axes=self.twist(now), mode_request=MODE_POSITION, deadman=True)
+            return OperatorInput(axes=self.twist(now), mode_request=ModeRequest.POSITION, deadman=True)
         position, _ = plant.payload_pose()
         velocity = plant.data.qvel  # the operator watches the payload: finite-difference it instead
         del velocity
         force = self.human.handle_force(now, position, self._payload_velocity(plant, now, position))
         wrench = force.copy()
         wrench[0] = min(max(wrench[0], 0.0), self.spec.push_force_n)  # push in, never pull out
-        return OperatorInput(axes=np.zeros(6), mode_request=MODE_INSERTION, deadman=True, handle_wrench=wrench)
+        return OperatorInput(axes=np.zeros(6), mode_request=ModeRequest.INSERTION, deadman=True, handle_wrench=wrench)
 
     def _payload_velocity(self, plant: Plant, now: float, position: np.ndarray) -> np.ndarray:
         previous = getattr(self, "_last", None)
@@ -226,7 +226,7 @@ class Patrol:
 
     def __call__(self, now: float, plant: Plant) -> OperatorInput:
         if now < self.start_delay_s:
-            return OperatorInput(axes=np.zeros(6), mode_request=MODE_HOLD)
+            return OperatorInput(axes=np.zeros(6), mode_request=ModeRequest.HOLD)
         if now >= self._t1 + self.pause_s:
             self._next_leg(now, plant)
         if now < self._t1:
@@ -234,7 +234,7 @@ class Patrol:
             axes = np.concatenate([self._dp * rate, self._dr * rate])
         else:
             axes = np.zeros(6)
-        return OperatorInput(axes=axes, mode_request=MODE_POSITION, deadman=True)
+        return OperatorInput(axes=axes, mode_request=ModeRequest.POSITION, deadman=True)
 
 
 # Speeds: a minimum-jerk segment of length d and duration T peaks at 1.875 d / T.

@@ -1,8 +1,8 @@
 """Transmission numbers read from the model's <custom><numeric> entries.
 
-The MJCF file is the single source of truth for leads, gear ratios, inertias and
-limits; firmware and controller should read them through this module instead of
-copying numbers.
+The robot model holds the leads, gear ratios, inertias and limits; the plant reads
+them through this module, keyed by drive channel (the machine's drive names), each
+drive's numerics prefixed with its model actuator's name.
 """
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import mujoco
 
-from .names import DIRECT_DRIVES, LINEAR_ACTUATORS
+from .names import PlantNames
 
 
 @dataclass(frozen=True)
@@ -56,27 +56,23 @@ def _num(model: mujoco.MjModel, name: str) -> float:
     return float(model.numeric(name).data[0])
 
 
-def linear_transmissions(model: mujoco.MjModel) -> dict[str, LinearTransmission]:
-    """{'la_a': ..., 'la_b': ..., 'la_j3': ...} from the model's custom numerics."""
-    return {
-        n: LinearTransmission(
-            lead=_num(model, f"{n}_lead"),
-            gear_ratio=_num(model, f"{n}_gear_ratio"),
-            rotor_inertia=_num(model, f"{n}_rotor_inertia"),
-            screw_inertia=_num(model, f"{n}_screw_inertia"),
-            max_force=_num(model, f"{n}_max_force"),
-        )
-        for n in LINEAR_ACTUATORS
-    }
+def linear_transmissions(model: mujoco.MjModel, names: PlantNames) -> dict[str, LinearTransmission]:
+    """{drive: transmission} of the linear actuators, from the model's custom numerics."""
+    out = {}
+    for drive in names.linear:
+        n = names.actuator(drive)
+        out[drive] = LinearTransmission(lead=_num(model, f"{n}_lead"), gear_ratio=_num(model, f"{n}_gear_ratio"),
+                                        rotor_inertia=_num(model, f"{n}_rotor_inertia"),
+                                        screw_inertia=_num(model, f"{n}_screw_inertia"),
+                                        max_force=_num(model, f"{n}_max_force"))
+    return out
 
 
-def direct_drives(model: mujoco.MjModel) -> dict[str, DirectDrive]:
-    """{'j4': ..., 'j5': ..., 'j6': ...} from the model's custom numerics."""
-    return {
-        n: DirectDrive(max_torque=_num(model, f"{n}_max_torque"),
-                       rotor_inertia=_num(model, f"{n}_rotor_inertia"))
-        for n in DIRECT_DRIVES
-    }
+def direct_drives(model: mujoco.MjModel, names: PlantNames) -> dict[str, DirectDrive]:
+    """{drive: motor} of the direct drives, from the model's custom numerics."""
+    return {drive: DirectDrive(max_torque=_num(model, f"{names.actuator(drive)}_max_torque"),
+                               rotor_inertia=_num(model, f"{names.actuator(drive)}_rotor_inertia"))
+            for drive in names.direct}
 
 
 def nominal_q(model: mujoco.MjModel) -> tuple[float, ...]:

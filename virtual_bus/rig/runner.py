@@ -21,20 +21,19 @@ from dataclasses import dataclass, field
 import can
 import numpy as np
 
-from heavylift.control.controller import Controller, ControllerConfig
-from heavylift.control.rigid_model import PAYLOAD_FRAME
 from heavylift.dbc import Protocol, load_protocol
+from heavylift.dbc.machine import Machine, load_machine
 from heavylift.gateway.config import Controller as ControllerSection
 from heavylift.gateway.config import GatewayConfig
+from heavylift.gateway.controller_setup import build_controller
 from heavylift.gateway.cycle import CycleResult, GatewayCycle
 from heavylift.gateway.daemon import GatewayDaemon
-from heavylift.gateway.frames import _message
-from heavylift.virtual_bus.rig.cases import FRICTION_CASES
+from heavylift.gateway.frames import make_message
 from heavylift.gateway.supervision import ControlMode
 from heavylift.virtual_bus.network import Network
 from heavylift.virtual_bus.plant.host import PlantHost
-from heavylift.virtual_bus.plant.names import model_path
 from heavylift.virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.rig.cases import FRICTION_CASES
 
 BUSES = ("base", "end", "tool")
 PLANT_REACTION_S = 20e-6  # drive and sensor firmware answer SYNC within 20 us
@@ -74,16 +73,20 @@ class Simulation:
     """One closed-loop run: a plant host and a gateway on a three-bus network."""
 
     def __init__(self, setup: SimSetup, operator, *, protocol: Protocol | None = None,
+                 machine: Machine | None = None,
                  frame_sink: Callable[[str, can.Message], None] | None = None, base_motion=None,
                  on_cycle: Callable[[CycleResult], None] | None = None,
-                 controller_config: ControllerConfig | None = None):
+                 controller_overrides: dict | None = None):
+        """controller_overrides: ControllerConfig fields set beyond what the gateway's
+        configuration gives (experiments that vary the control law)."""
         if setup.friction not in FRICTION_CASES:
             raise ValueError(f"friction must be one of {list(FRICTION_CASES)}, got {setup.friction!r}")
         self.setup = setup
         self.protocol = protocol or load_protocol()
+        self.machine = machine or load_machine()
         plant_friction, compensation = FRICTION_CASES[setup.friction]
         self.plant = Plant(setup.payload, friction=setup.plant_friction or plant_friction,
-                           base_motion=base_motion, seed=setup.seed, noise=setup.noise)
+                           base_motion=base_motion, seed=setup.seed, noise=setup.noise, machine=self.machine)
         # the actuator drives' friction feed-forward belongs to the compensation: off in the
         # uncompensated case, as the controller's J4-J6 compensation is
         self.host = PlantHost(self.protocol, self.plant, operator, rate_hz=setup.rate_hz,
@@ -91,11 +94,10 @@ class Simulation:
         self.network = Network(BUSES)
         self.plant_buses = {b: self.network.bus(b, node="plant", reaction_delay=PLANT_REACTION_S) for b in BUSES}
         gateway_buses = {b: self.network.bus(b, node="gateway", reaction_delay=GATEWAY_COMPUTE_S) for b in BUSES}
-        config = GatewayConfig(controller=ControllerSection(payload=setup.payload, rate_hz=setup.rate_hz,
-                                                            friction=compensation))
-        self.controller = Controller(controller_config or ControllerConfig(
-            mjcf_path=str(model_path(setup.payload)), payload=setup.payload, friction_compensation=compensation))
-        self.cycle = GatewayCycle(self.protocol, config, self.controller)
+        self.config = GatewayConfig(controller=ControllerSection(payload=setup.payload, rate_hz=setup.rate_hz,
+                                                                 friction=compensation))
+        self.controller = build_controller(self.config, self.machine, **(controller_overrides or {}))
+        self.cycle = GatewayCycle(self.protocol, self.machine, self.config, self.controller)
         # a listen-only node per bus, like candump on the ship: it sees every frame on the wire
         self.frame_sink = frame_sink
         self.tap_buses = ({b: self.network.bus(b, node="tap") for b in BUSES} if frame_sink is not None else {})
@@ -127,7 +129,7 @@ class Simulation:
         for bus, frame in frames:
             try:
                 # = frame.to_message(): a standard-ID CAN FD frame with BRS, built slot by slot
-                buses[bus].send(_message(frame.frame_id, frame.data, False, True, True))
+                buses[bus].send(make_message(frame.frame_id, frame.data, False, True, True))
             except can.CanError:  # bus-off or a full queue: the frame is lost, as on the wire
                 self.plant_send_errors += 1
 
@@ -174,7 +176,7 @@ class Simulation:
         tr = self.trace
         truth_pos = self.plant.payload_pose()[0]
         c = result.commands
-        x_des = self.controller.model.frame_pose(c.q_des, PAYLOAD_FRAME)[0]
+        x_des = self.controller.model.frame_position(c.q_des)
         tr.t.append(t)
         tr.mode.append(result.supervisor.mode.value if result.supervisor.phase.value == "running"
                        else result.supervisor.phase.value)

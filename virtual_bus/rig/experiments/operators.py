@@ -14,7 +14,7 @@ import numpy as np
 
 from heavylift.virtual_bus.plant.host import OperatorInput
 from heavylift.virtual_bus.plant.physics import Plant
-from heavylift.virtual_bus.plant.tasks import MODE_HOLD, MODE_POSITION
+from heavylift.dbc.enums import ModeRequest
 
 STARTUP_S = 0.5  # HOLD while the gateway comes up (as in the representative tasks)
 
@@ -73,8 +73,8 @@ class RepeatedMoves:
 
     def __call__(self, now: float, plant: Plant) -> OperatorInput:
         if now < STARTUP_S:
-            return OperatorInput(axes=np.zeros(6), mode_request=MODE_HOLD)
-        return OperatorInput(axes=self.twist(now), mode_request=MODE_POSITION, deadman=True)
+            return OperatorInput(axes=np.zeros(6), mode_request=ModeRequest.HOLD)
+        return OperatorInput(axes=self.twist(now), mode_request=ModeRequest.POSITION, deadman=True)
 
 
 class JointSweeps:
@@ -120,7 +120,7 @@ class JointSweeps:
 
     def __call__(self, now: float, plant: Plant) -> OperatorInput:
         if now < STARTUP_S:
-            return OperatorInput(axes=np.zeros(6), mode_request=MODE_HOLD)
+            return OperatorInput(axes=np.zeros(6), mode_request=ModeRequest.HOLD)
         axes = np.zeros(6)
         axes[self.joint] = self.rate(now)
-        return OperatorInput(axes=axes, mode_request=MODE_POSITION, joint_space=True, deadman=True)
+        return OperatorInput(axes=axes, mode_request=ModeRequest.POSITION, joint_space=True, deadman=True)

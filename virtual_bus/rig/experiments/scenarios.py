@@ -13,10 +13,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from heavylift.virtual_bus.rig.runner import SimSetup, Simulation, maneuver_errors
 from heavylift.virtual_bus.plant.friction import FrictionConfig
 from heavylift.virtual_bus.plant.friction_drift import DriftConfig
 from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
+from heavylift.virtual_bus.rig.runner import SimSetup, Simulation, maneuver_errors
 
 from .operators import JointSweeps, RepeatedMoves
 

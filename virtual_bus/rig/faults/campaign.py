@@ -75,9 +75,9 @@ class Campaign:
 
     # -- set-up --------------------------------------------------------------------------------
     def _build(self):
+        from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
         from heavylift.virtual_bus.rig.faults.hooks import OperatorOverride
         from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
-        from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
 
         sim = Simulation(SimSetup(payload=self.payload, friction="compensated", seed=self.seed), None,
                          frame_sink=ForwardSink())

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import can
 import numpy as np
 
-from heavylift.virtual_bus.plant.host import DRIVE_NAMES, OperatorInput
+from heavylift.virtual_bus.plant.host import OperatorInput
 
 
 # -- sensors -----------------------------------------------------------------------------
@@ -175,21 +175,12 @@ def kill_gateway(sim) -> None:
 
 def restart_gateway(sim) -> None:
     """A fresh gateway process on the same buses: new controller, store, supervisor."""
-    from heavylift.control.controller import Controller, ControllerConfig
-    from heavylift.gateway.config import Controller as ControllerSection
-    from heavylift.gateway.config import GatewayConfig
+    from heavylift.gateway.controller_setup import build_controller
     from heavylift.gateway.cycle import GatewayCycle
     from heavylift.gateway.daemon import GatewayDaemon
-    from heavylift.virtual_bus.rig.cases import FRICTION_CASES
-    from heavylift.virtual_bus.plant.names import model_path
 
-    setup = sim.setup
-    compensation = FRICTION_CASES[setup.friction][1]
-    config = GatewayConfig(controller=ControllerSection(payload=setup.payload, rate_hz=setup.rate_hz,
-                                                        friction=compensation))
-    sim.controller = Controller(ControllerConfig(mjcf_path=str(model_path(setup.payload)), payload=setup.payload,
-                                                 friction_compensation=compensation))
-    sim.cycle = GatewayCycle(sim.protocol, config, sim.controller)
+    sim.controller = build_controller(sim.config, sim.machine)
+    sim.cycle = GatewayCycle(sim.protocol, sim.machine, sim.config, sim.controller)
     sim.gateway = GatewayDaemon(sim.cycle, sim.gateway.buses, on_cycle=sim._record_result)
 
 
@@ -265,5 +256,3 @@ class OperatorOverride:
             return OperatorInput(axes=np.zeros(6), mode_request=op.mode_request, estop=True)
         return op
 
-
-DRIVES = DRIVE_NAMES

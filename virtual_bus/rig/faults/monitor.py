@@ -24,9 +24,9 @@ import math
 
 import numpy as np
 
+from heavylift.dbc.enums import DriveState
 from heavylift.virtual_bus.rig.faults.rules import COLLISION, CONTACT, DRIVE, DRIVE_E2E, GATEWAY, GATEWAY_E2E, RATE_HZ, WATCHDOG
 
-DRIVE_FAULT, DRIVE_TIMEOUT = 3, 4
 DEAD = "dead"  # phase shown while the gateway process is killed
 
 
@@ -76,9 +76,8 @@ class Monitor:
         if not tr.q_des:
             return None
         if self._x_des_of != len(tr.q_des):
-            from heavylift.control.rigid_model import PAYLOAD_FRAME
 
-            self._x_des = self.sim.controller.model.frame_pose(tr.q_des[-1], PAYLOAD_FRAME)[0].copy()
+            self._x_des = self.sim.controller.model.frame_position(tr.q_des[-1])
             self._x_des_of = len(tr.q_des)
         return self._x_des
 
@@ -113,11 +112,11 @@ class Monitor:
                 self.onset[GATEWAY] = stale
         for name, drive in sim.host.drives.items():
             state = int(drive.state)
-            if state == DRIVE_TIMEOUT and WATCHDOG not in first:
+            if state == DriveState.TIMEOUT and WATCHDOG not in first:
                 first[WATCHDOG] = t
                 self.onset[WATCHDOG] = drive.watchdog.last_valid
                 self.drive_events.append(f"{name} TIMEOUT")
-            if state == DRIVE_FAULT and DRIVE not in first:
+            if state == DriveState.FAULT and DRIVE not in first:
                 first[DRIVE] = t
                 self.drive_events.append(f"{name} FAULT")
         now = self.counters()

@@ -21,25 +21,25 @@ TRACKING_SPEC_M = 0.025
 RATE_HZ = 1000.0
 
 # Stated times that follow the arm's own dynamics are set for the light payload and
-# stretched for another by the ratio of its dynamics (`dynamics_scale`):
+# stretched for another by the ratio of its dynamics (`dynamics_scale`), both from the
+# machine description's payloads:
 # - a loop that has to wind up (a frozen encoder caught once the joint has moved):
-#   the position loop's bandwidth, control.tuning.PAYLOAD_BANDWIDTH_HZ (0.9 / 0.5 Hz);
+#   the position loop's bandwidth (0.9 / 0.5 Hz);
 # - a force that has to build up through the boom (contact read at the wrist's F/T
-#   sensor): the payload's flex mode, 8.974 Hz light / 5.003 Hz heavy (the plant's
-#   linearisation, tests/plant).
-FLEX_MODE_HZ = {"light": 8.974, "heavy": 5.003}
+#   sensor): the payload's structural mode (9 / 5 Hz).
 
 
 def dynamics_scale(payload: str, kind: str) -> float:
     """How much longer than the light payload's a dynamics-bound stated time is for `payload`."""
-    from heavylift.control.tuning import PAYLOAD_BANDWIDTH_HZ
+    from heavylift.dbc.machine import load_machine
 
-    table = {"loop": PAYLOAD_BANDWIDTH_HZ, "flex": FLEX_MODE_HZ}.get(kind)
-    if table is None:
+    machine = load_machine()
+    rate = {"loop": lambda p: p.bandwidth_hz, "flex": lambda p: p.structural_mode_hz}.get(kind)
+    if rate is None:
         raise ValueError(f"unknown dynamics {kind!r}; expected 'loop' or 'flex'")
-    if payload not in table or payload not in FLEX_MODE_HZ:
-        raise ValueError(f"unknown payload {payload!r}; expected one of {', '.join(FLEX_MODE_HZ)}")
-    return table["light"] / table[payload]
+    if payload not in machine.payloads:
+        raise ValueError(f"unknown payload {payload!r}; expected one of {', '.join(machine.payloads)}")
+    return rate(machine.payload("light")) / rate(machine.payload(payload))
 
 # who can notice a fault (the Monitor timestamps each one's first reaction)
 GATEWAY = "gateway supervisor"

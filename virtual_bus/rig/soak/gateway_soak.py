@@ -187,8 +187,8 @@ def benchmark_reference(payload: str, seconds: float) -> dict:
     cycle (decode, supervise, control, encode) in the lockstep simulation, after 0.6 s of start-up."""
     import logging
 
-    from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
     from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
+    from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 
     quiet = logging.getLogger("heavylift")  # the in-process gateway's phase changes are not the soak's
     level = quiet.level

@@ -1,8 +1,8 @@
-<!-- GENERATED: heavylift deck manipulator, payload variant 'heavy'.
+<!-- GENERATED: heavylift deck manipulator, payload variant 'light'.
      Three complete files (heavy/light/none) because pinocchio's MJCF parser does
      not support <include>; only the payload body and the slot fixture differ.
      Numbers and reasoning: README.md beside this file. -->
-<mujoco model="manipulator_heavy">
+<mujoco model="manipulator_light">
   <compiler angle="radian" autolimits="true"/>
   <!-- 1 ms = the controller period; implicitfast integrates joint damping implicitly -->
   <option timestep="0.001" integrator="implicitfast" cone="pyramidal" gravity="0 0 -9.81"/>
@@ -45,14 +45,14 @@
     <numeric name="la_j3_screw_load_slope" data="0.0001"/>
     <numeric name="la_j3_screw_viscous" data="4245"/>
     <numeric name="la_j3_screw_breakaway_ratio" data="1.43"/>
-    <numeric name="j4_max_torque" data="30000"/>
-    <numeric name="j4_rotor_inertia" data="5"/>
-    <numeric name="j5_max_torque" data="8000"/>
-    <numeric name="j5_rotor_inertia" data="3"/>
-    <numeric name="j6_max_torque" data="8000"/>
-    <numeric name="j6_rotor_inertia" data="2"/>
-    <numeric name="payload_mass" data="1350"/>
-    <numeric name="slot_clearance" data="0.01"/>
+    <numeric name="dd_j4_max_torque" data="30000"/>
+    <numeric name="dd_j4_rotor_inertia" data="5"/>
+    <numeric name="dd_j5_max_torque" data="8000"/>
+    <numeric name="dd_j5_rotor_inertia" data="3"/>
+    <numeric name="dd_j6_max_torque" data="8000"/>
+    <numeric name="dd_j6_rotor_inertia" data="2"/>
+    <numeric name="payload_mass" data="135"/>
+    <numeric name="slot_clearance" data="0.002"/>
     <numeric name="nominal_q" data="0 0 0.3 0 0 0"/>
   </custom>
 
@@ -72,12 +72,12 @@
 
   <worldbody>
     <geom name="deck" type="plane" size="20 20 0.1" conaffinity="1" rgba="0.3 0.35 0.3 1" solref="0.004 1"/>
-    <geom name="slot_left" type="box" pos="6.05 0.495 1.5" size="0.4 0.04 0.435" class="fixture"/>
-    <geom name="slot_right" type="box" pos="6.05 -0.495 1.5" size="0.4 0.04 0.435" class="fixture"/>
-    <geom name="slot_floor" type="box" pos="6.05 0 1.105" size="0.4 0.455 0.04" class="fixture"/>
-    <geom name="slot_ceiling" type="box" pos="6.05 0 1.895" size="0.4 0.455 0.04" class="fixture"/>
-    <geom name="slot_back" type="box" pos="6.49 0 1.5" size="0.04 0.535 0.435" class="fixture"/>
-    <geom name="slot_stand" type="box" pos="6.05 0 0.5325" size="0.4 0.455 0.5325" class="visual" rgba="0.4 0.4 0.4 1"/>
+    <geom name="slot_left" type="box" pos="5.15 0.216 1.5" size="0.2 0.04 0.231" class="fixture"/>
+    <geom name="slot_right" type="box" pos="5.15 -0.216 1.5" size="0.2 0.04 0.231" class="fixture"/>
+    <geom name="slot_floor" type="box" pos="5.15 0 1.309" size="0.2 0.176 0.04" class="fixture"/>
+    <geom name="slot_ceiling" type="box" pos="5.15 0 1.691" size="0.2 0.176 0.04" class="fixture"/>
+    <geom name="slot_back" type="box" pos="5.39 0 1.5" size="0.04 0.256 0.231" class="fixture"/>
+    <geom name="slot_stand" type="box" pos="5.15 0 0.6345" size="0.2 0.176 0.6345" class="visual" rgba="0.4 0.4 0.4 1"/>
 
     <body name="base" pos="0 0 0">
       <inertial pos="0 0 0.4" mass="8000" diaginertia="4266.67 6426.67 9840"/>
@@ -101,7 +101,7 @@
 
           <body name="boom" pos="1.0 0 0">
             <!-- lumped boom vertical bending; springref = loaded static shape at nominal pose (camber) -->
-            <joint name="flex_boom" type="hinge" axis="0 -1 0" stiffness="2.8e+07" springref="0.00294983" damping="53448"/>
+            <joint name="flex_boom" type="hinge" axis="0 -1 0" stiffness="2.8e+07" springref="0.00125183" damping="53448"/>
             <inertial pos="1.1 0 0" mass="1000" diaginertia="37.7083 420.208 424.167"/>
             <geom name="boom_geom" type="box" pos="1.1 0 0" size="1.1 0.25 0.225" rgba="0.8 0.6 0.1 1" class="visual"/>
 
@@ -123,17 +123,17 @@
 
                   <body name="tool" pos="0.2 0 0">
                     <joint name="j6_roll" type="hinge" axis="1 0 0" range="-1.0 1.0" armature="2"/>
-                    <inertial pos="0.2 0 -0.19" mass="130" diaginertia="8.90933 6.74267 5.63333"/>
-                    <geom name="fork_carriage" type="box" pos="0.075 0 0" size="0.075 0.3 0.4" rgba="0.2 0.2 0.2 1" class="visual"/>
-                    <geom name="tine_left" type="box" pos="0.75 0.225 -0.38" size="0.6 0.05 0.025" rgba="0.2 0.2 0.2 1" class="visual"/>
-                    <geom name="tine_right" type="box" pos="0.75 -0.225 -0.38" size="0.6 0.05 0.025" rgba="0.2 0.2 0.2 1" class="visual"/>
-                    <site name="handle_site" pos="0.075 0.4 0.35" size="0.03"/>
+                    <inertial pos="0.2 0 -0.09" mass="130" diaginertia="6.396 4.22933 5.63333"/>
+                    <geom name="fork_carriage" type="box" pos="0.075 0 0" size="0.075 0.3 0.2" rgba="0.2 0.2 0.2 1" class="visual"/>
+                    <geom name="tine_left" type="box" pos="0.4 0.0875 -0.18" size="0.25 0.05 0.025" rgba="0.2 0.2 0.2 1" class="visual"/>
+                    <geom name="tine_right" type="box" pos="0.4 -0.0875 -0.18" size="0.25 0.05 0.025" rgba="0.2 0.2 0.2 1" class="visual"/>
+                    <site name="handle_site" pos="0.075 0.4 0.15" size="0.03"/>
 
-                    <body name="payload" pos="0.75 0 0">
-                      <inertial pos="0 0 0" mass="1350" diaginertia="146.25 217.125 253.125"/>
-                      <geom name="payload_box" type="box" size="0.6 0.45 0.35" class="payload"/>
+                    <body name="payload" pos="0.4 0 0">
+                      <inertial pos="0 0 0" mass="135" diaginertia="2.39062 3.825 4.19062"/>
+                      <geom name="payload_box" type="box" size="0.25 0.175 0.15" class="payload"/>
                       <site name="payload_site" pos="0 0 0" size="0.03"/>
-                      <site name="ft_site" pos="-0.6 0 0" size="0.03"/>
+                      <site name="ft_site" pos="-0.25 0 0" size="0.03"/>
                     </body>
                   </body>
                 </body>

@@ -45,13 +45,13 @@
     <numeric name="la_j3_screw_load_slope" data="0.0001"/>
     <numeric name="la_j3_screw_viscous" data="4245"/>
     <numeric name="la_j3_screw_breakaway_ratio" data="1.43"/>
-    <numeric name="j4_max_torque" data="30000"/>
-    <numeric name="j4_rotor_inertia" data="5"/>
-    <numeric name="j5_max_torque" data="8000"/>
-    <numeric name="j5_rotor_inertia" data="3"/>
-    <numeric name="j6_max_torque" data="8000"/>
-    <numeric name="j6_rotor_inertia" data="2"/>
-    <numeric name="payload_mass" data="0"/>
+    <numeric name="dd_j4_max_torque" data="30000"/>
+    <numeric name="dd_j4_rotor_inertia" data="5"/>
+    <numeric name="dd_j5_max_torque" data="8000"/>
+    <numeric name="dd_j5_rotor_inertia" data="3"/>
+    <numeric name="dd_j6_max_torque" data="8000"/>
+    <numeric name="dd_j6_rotor_inertia" data="2"/>
+    <numeric name="payload_mass" data="0.001"/>
     <numeric name="slot_clearance" data="0.002"/>
     <numeric name="nominal_q" data="0 0 0.3 0 0 0"/>
   </custom>
