@@ -13,3 +13,7 @@ Modules, one job each:
     wire, client, server
                      `heavylift bus serve`: one bus shared by processes over a Unix socket
 """
+
+from heavylift.dbc.native import select
+
+select()  # compiled modules or their pure-Python sources, decided before any of this package's modules load
