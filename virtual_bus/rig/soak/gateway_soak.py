@@ -48,6 +48,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from heavylift.gateway.capture.segment import rotated_files
+from heavylift.virtual_bus.rig.soak.layout import CAPTURE, GATEWAY_STATS, PLANT_STATS
 
 BUSES = ("base", "end", "tool")
 GATEWAY_SCHED = "fifo:50"  # gateway/deploy/heavylift-gateway.service: CPUSchedulingPolicy=fifo, priority 50
@@ -56,7 +57,6 @@ BUS_SCHED = "fifo:50"
 # the gateway on a core of its own (gateway/deploy/heavylift-gateway.service, CPUAffinity), everything
 # else on the others: "auto" = the last CPU, when there are at least two
 GATEWAY_CPUS = "auto"
-CAPTURE = "capture.mcap"  # the base name of the gateway's capture files in DIR
 READY_TIMEOUT_S = 60.0  # a loaded 2-core machine takes a while to import MuJoCo and Pinocchio
 STOP_TIMEOUT_S = 30.0
 ROTATE_S = 60.0  # the soak's capture rotation: ten files in the 600 s soak (the vessel's is 600 s, or 1000 MB)
@@ -334,14 +334,14 @@ class Harness:
             self._wait_for(self.procs[f"bus-{bus}"], "serving on")
         gw = affinity_prefix(self.gateway_cpus) + sched_prefix(self.gateway_sched) + self._cli(
             "gateway", *self._bus_args(), "--capture", str(self.out / CAPTURE),
-            "--capture-rotate-seconds", f"{self.run.capture_rotate_seconds:g}", "--stats", str(self.out / "stats.json"))
+            "--capture-rotate-seconds", f"{self.run.capture_rotate_seconds:g}", "--stats", str(self.out / GATEWAY_STATS))
         if self.payload != "heavy":
             config = self.out / "gateway.toml"
             config.write_text(f'[controller]\npayload = "{self.payload}"\nfriction = "compensated"\n')
             gw += ["--config", str(config)]
         self._wait_for(self._launch("gateway", gw), "gateway running on")
         plant = affinity_prefix(self.other_cpus) + self._cli("plant", *self._bus_args(), "--realtime", "--task", "patrol", "--payload", self.payload,
-                          "--stats", str(self.out / "plant_stats.json"))
+                          "--stats", str(self.out / PLANT_STATS))
         self._wait_for(self._launch("plant", plant), "plant running:")
         self.run.plant_started_s = self.now()
 
@@ -389,7 +389,7 @@ class Harness:
     def execute(self) -> SoakRun:
         self.out.mkdir(parents=True, exist_ok=True)
         # this harness's own outputs of an earlier soak here: the verdict reads the capture files of this run
-        for stale in (CAPTURE, "stats.json", "plant_stats.json", *(p.name for p in rotated_files(self.out / CAPTURE))):
+        for stale in (CAPTURE, GATEWAY_STATS, PLANT_STATS, *(p.name for p in rotated_files(self.out / CAPTURE))):
             (self.out / stale).unlink(missing_ok=True)
         if self.bench_seconds > 0:
             self.progress(f"benchmark reference: {self.bench_seconds:g} s of the lockstep simulation ...")

@@ -49,7 +49,7 @@ import numpy as np
 
 from heavylift.gateway.capture.reader import NotFinalisedError
 from heavylift.gateway.capture.segment import rotated_files, rotated_path
-from heavylift.virtual_bus.rig.soak.gateway_soak import CAPTURE
+from heavylift.virtual_bus.rig.soak.layout import CAPTURE, GATEWAY_STATS, PLANT_STATS
 
 OVERRUN_MARGIN = 0.05  # absolute: 5 % of the cycles more than the benchmark's fraction past the deadline
 P50_FACTOR = 1.5  # the median is the cycle's own cost: contention for caches and memory only
@@ -223,7 +223,7 @@ def judge(run) -> dict:
         p = out / name
         return json.loads(p.read_text()) if p.exists() else None
 
-    stats, plant = load("stats.json"), load("plant_stats.json")
+    stats, plant = load(GATEWAY_STATS), load(PLANT_STATS)
     log_file = out / "logs" / "gateway.log"
     gw_log = log_file.read_text(errors="replace") if log_file.exists() else ""
     res["gateway_stats"], res["plant_stats"] = stats, plant
