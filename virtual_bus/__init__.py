@@ -5,7 +5,11 @@ Modules, one job each:
     frame            the immutable snapshot of a submitted frame, its arbitration priority
     port             a node's attachment: transmit FIFO, receive queue, filters
     medium           one bus: arbitration, frame times, delivery, load and per-ID statistics
-    faults           seeded drop / delay / corrupt / error injection
+    can_controller   one CAN controller's error counters, thresholds and error state
+    confinement      CAN fault confinement on a bus: counting, bus-off, recovery
+    error_frames     SocketCAN error frames: building and reading them
+    fault_injection  seeded drop / delay / corrupt / error rules and the injector
+    window_faults    a stuck-dominant bus, an unplugged node, a babbling node
     clock            simulated and real-time clocks
     network          in-process lockstep: named buses on one simulated clock
     interface        HeavyliftBus, the python-can interface class

@@ -9,6 +9,8 @@ cached per shape as a template tuple (`Medium.submit`, the bus server).
 
 from __future__ import annotations
 
+from heavylift.virtual_bus.socketcan_frame import CAN_ERR_FLAG
+
 EXTENDED_KEY = 1 << 29  # filter keys: identifier | (extended << 29)
 ERROR_PRIORITY = -1  # an error frame needs no arbitration
 
@@ -66,6 +68,14 @@ class Frame:
 
 
 _new_frame = Frame.__new__
+
+
+def error_frame(error_class: int, data: bytes, duration: float, submit_time: float) -> Frame:
+    """An error frame of SocketCAN class bits `error_class` (checked by the caller)."""
+    return Frame(
+        ERROR_PRIORITY, error_class, CAN_ERR_FLAG | error_class, 0, error_class,
+        False, False, True, False, False, False, data, len(data), duration, submit_time,
+    )
 
 
 TEMPLATE_IS_REMOTE = 6  # index of is_remote_frame in a template

@@ -15,7 +15,7 @@ unless `ignore_rx_error_frames=True` and bypass the ID filters. Unlike
 python-can's socketcan default, FD frames are on (`fd=True`); with `fd=False` a
 node neither sends nor sees FD frames.
 
-Error confinement (in process; see virtual_bus/error_confinement.py): `state` is
+Error confinement (in process; see virtual_bus/confinement.py): `state` is
 python-can's BusState: ACTIVE (error-active, also error-warning), PASSIVE
 (error-passive, or listen-only set through the setter: python-can uses PASSIVE
 for both), ERROR (bus-off: python-can has no bus-off member). `error_state`
@@ -32,7 +32,7 @@ import logging
 import can
 from can import BusState, CanProtocol, Message
 
-from heavylift.virtual_bus.error_confinement import AUTO, BusOffError, Controller, ErrorCounters, ErrorState
+from heavylift.virtual_bus.can_controller import AUTO, BusOffError, Controller, ErrorCounters, ErrorState
 from heavylift.virtual_bus.medium import DEFAULT_RX_LIMIT, DEFAULT_TX_LIMIT, TransmitQueueFull
 from heavylift.virtual_bus.socketcan_frame import FrameFormatError
 from heavylift.virtual_bus.statistics import BusStatistics
@@ -199,7 +199,7 @@ class HeavyliftBus(can.BusABC):
         if self._local_rx is None:
             raise NotImplementedError(
                 "error counters are kept by the bus server; a served bus reports them in error frames "
-                "(data[6] TEC, data[7] REC, see error_confinement.describe_error_frame)"
+                "(data[6] TEC, data[7] REC, see error_frames.describe_error_frame)"
             )
         return self._link.port.controller
 
@@ -219,7 +219,8 @@ class HeavyliftBus(can.BusABC):
         """Commanded bus-off recovery: the controller rejoins after 128 x 11 recessive bits
         (immediate=True: at once, like `ip link set canX type can restart`). False if
         the node was not bus-off."""
-        return self._link.medium.restart(self.controller, immediate=immediate)
+        medium = self._link.medium
+        return medium.confinement.restart(self.controller, medium.now, immediate=immediate)
 
     @property
     def rx_pending(self) -> int:

@@ -23,17 +23,28 @@ Model
   (`rx_dropped`), never silent. A full transmit FIFO raises `TransmitQueueFull`
   like SocketCAN's ENOBUFS.
 
-The fault path (`faults.FaultInjector`) is consulted once per transmission start;
-`_fail_transmission` is the single place a transmission fails (error frame, then
-the frame is retried) and where CAN error confinement counts it (TEC, REC,
-error-passive, bus-off: see error_confinement.py and errors.py).
+The fault path (`fault_injection.FaultInjector`) is consulted once per transmission
+start; a failed transmission (error frame, then the frame is retried) is handed
+to the medium's `ErrorConfinement` (confinement.py), which counts it (TEC, REC,
+error-passive, bus-off) and is told of every success while some counter is not
+zero. Window faults (stuck bus, unplugged node, babbler) are `WindowFaults`
+(window_faults.py).
+
+Timeline: things that happen at a time rather than per frame (a window opens or
+closes, a stuck-bus error period, an unplugged node's next attempt, the end of
+an error-passive node's suspend-transmission, a bus-off recovery) are events on
+the medium's `_timeline`, a heap of (time, seq, kind, payload, owner) that the
+confinement and the window faults fill through `schedule`; each is handed back to
+its owner's `on_event`. While it is non-empty the medium plays the bus with
+`_play_timed`, which interleaves them with frames; once empty the fast loop
+takes over again. Ordering at equal times: frames ending at T, then timeline
+events at T (in the order they were scheduled), then frames starting at T.
 
 Costs: with no failing fault rule and every counter at zero, the only additions
-to the frame path are one attribute test per frame (`_dirty`) and two per
-`run_until` (`_timeline`, `faults.can_fail`). Window faults (stuck, unplug),
-passive "suspend transmission" and bus-off recovery are timeline events played
-by a slower loop (`_play_timed`), used only while any is pending or a rule that
-fails transmissions (error, biterror) is installed.
+to the frame path are one attribute test per frame (`_counting`) and three per
+`run_until` (`_timeline`, babblers, `faults.can_fail`). The timed loop is used
+only while an event is pending or a rule that fails transmissions (error,
+biterror) is installed.
 """
 
 from __future__ import annotations
@@ -47,23 +58,22 @@ from typing import NamedTuple
 from can import Message
 
 from heavylift.dbc.frame_time import FD_LENGTHS, error_frame_bits, frame_seconds
-from heavylift.virtual_bus.errors import ErrorConfinementMixin
-from heavylift.virtual_bus.faults import CORRUPT, DELAY, DROP, FAILING_KINDS, FaultInjector
+from heavylift.virtual_bus.confinement import ErrorConfinement
+from heavylift.virtual_bus.fault_injection import CORRUPT, DELAY, DROP, FAILING_KINDS, FaultInjector
 from heavylift.virtual_bus.frame import (
-    ERROR_PRIORITY,
     EXTENDED_KEY,
     TEMPLATE_IS_REMOTE,
     Frame,
+    error_frame,
     frame_from_template,
     priority_of,
     template_of,
 )
-from heavylift.virtual_bus.port import DEFAULT_RX_LIMIT, DEFAULT_TX_LIMIT, Port
+from heavylift.virtual_bus.port import DEFAULT_RX_LIMIT, DEFAULT_TX_LIMIT, Port, SilentPort
 from heavylift.virtual_bus.socketcan_frame import (
     CAN_EFF_FLAG,
     CAN_EFF_MASK,
     CAN_ERR_BUSERROR,
-    CAN_ERR_FLAG,
     CAN_ERR_MASK,
     CAN_ERR_PROT,
     CAN_RTR_FLAG,
@@ -74,6 +84,7 @@ from heavylift.virtual_bus.socketcan_frame import (
     FrameFormatError,
 )
 from heavylift.virtual_bus.statistics import BusStatistics, IdStatistics
+from heavylift.virtual_bus.window_faults import WindowFaults
 
 # re-exported: the medium is where callers look for a bus's building blocks
 __all__ = [
@@ -104,10 +115,10 @@ class TransmissionRecord(NamedTuple):
     submit_time: float
     start_time: float
     end_time: float
-    fault: str | None  # None, or the faults.* kind that struck
+    fault: str | None  # None, or the fault_injection.* kind that struck
 
 
-class Medium(ErrorConfinementMixin):
+class Medium:
     """One CAN bus. Time is passed in; see the module docstring for the model."""
 
     def __init__(
@@ -154,8 +165,30 @@ class Medium(ErrorConfinementMixin):
         self._recent: deque[tuple[float, float]] = deque()  # (start, end) inside the load window
         self._per_id: dict[int, list] = {}  # filter_key -> [count, bytes, last_end, min_iv, max_iv, max_lat, sum_lat]
         self._contenders: list[Port] = []  # ports whose FIFO heads arbitrate (not unplugged, not suspended)
-        self._init_confinement()
-        self.faults = faults  # binds window faults (see ErrorConfinementMixin.faults)
+        self._timeline: list[tuple] = []  # heap: (time, seq, kind, payload, owner); see the module docstring
+        self._timeline_seq = 0
+        self.confinement = ErrorConfinement(self, bitrate=self.bitrate, error_frame_seconds=self._error_frame_seconds)
+        self._counting = self.confinement.counting  # never rebound: the per-frame test reads it directly
+        self._windows = WindowFaults(self, self.confinement, bitrate=self.bitrate,
+                                     error_frame_seconds=self._error_frame_seconds)
+        self.faults = faults  # binds window faults (see the faults property)
+
+    @property
+    def faults(self) -> FaultInjector | None:
+        """The fault injector. Assigning one (also mid-run) binds its window rules to this
+        bus from `now` on; replacing it ends the old one's open windows at `now`."""
+        return self._faults
+
+    @faults.setter
+    def faults(self, injector: FaultInjector | None) -> None:
+        old = self._faults
+        if old is injector:
+            return
+        if old is not None:
+            self._windows.unbind(old, self.now)
+        self._faults = injector
+        if injector is not None:
+            self._windows.bind(injector, self.now)
 
     # -- ports -------------------------------------------------------------------------
 
@@ -176,8 +209,24 @@ class Medium(ErrorConfinementMixin):
             self._contenders.remove(port)
         port.tx.clear()
         port.attached = False
-        port._update_confinement()
-        self._forget_port(port)
+        port.refresh_confinement()
+        self.confinement.port_detached(port)
+        self._windows.port_detached(port)
+
+    def port_named(self, node: str) -> Port:
+        for port in self.ports:
+            if port.node == node:
+                return port
+        raise ValueError(f"no node {node!r} on bus {self.channel!r}; nodes: {', '.join(p.node for p in self.ports) or '(none)'}")
+
+    def refresh_contention(self, port: Port) -> None:
+        """Let `port`'s FIFO head arbitrate, or not, after it was (un)plugged or (un)suspended."""
+        should = port.attached and not port.unplugged and port not in self.confinement.suspended
+        present = port in self._contenders
+        if should and not present:
+            self._contenders.append(port)
+        elif present and not should:
+            self._contenders.remove(port)
 
     # -- submitting ----------------------------------------------------------------------
 
@@ -215,10 +264,7 @@ class Medium(ErrorConfinementMixin):
         if error:
             if not 0 <= arbitration_id <= CAN_ERR_MASK:
                 raise FrameFormatError("arbitration_id", f"error class 0x{arbitration_id:X} exceeds 0x{CAN_ERR_MASK:X}")
-            return Frame(
-                ERROR_PRIORITY, arbitration_id, CAN_ERR_FLAG | arbitration_id, 0, arbitration_id,
-                False, False, True, False, False, False, data, len(data), self._error_frame_seconds, submit_time,
-            )
+            return error_frame(arbitration_id, data, self._error_frame_seconds, submit_time)
         if extended:
             if not 0 <= arbitration_id <= CAN_EFF_MASK:
                 raise FrameFormatError("arbitration_id", f"0x{arbitration_id:X} is not a 29-bit identifier (0..0x{CAN_EFF_MASK:X})")
@@ -290,7 +336,7 @@ class Medium(ErrorConfinementMixin):
         if not port.accepting:
             if not port.attached:
                 raise ValueError(f"port {port.node!r} is detached from bus {self.channel!r}")
-            if not self._admit_while_bus_off(port, frame):
+            if not self.confinement.admit(port, frame):
                 return  # a bus-off sub-controller's frame: discarded and counted
         tx = port.tx
         if len(tx) >= port.tx_limit:
@@ -316,6 +362,42 @@ class Medium(ErrorConfinementMixin):
             if port.node == node:
                 return port
         return self.attach(node, receive_error_frames=False)
+
+    # -- the wire and the timeline, for the confinement and the window faults -------------
+
+    def wire(self) -> tuple[Frame | None, float]:
+        """The frame on the wire (None: the wire is idle) and when it ends."""
+        return self._current, self._current_end
+
+    @property
+    def bus_free_at(self) -> float:
+        """When the last frame on the wire ended (or the stuck bus was released)."""
+        return self._bus_free_at
+
+    def abort_transmission(self, t: float) -> None:
+        """The frame on the wire since before `t` cannot finish (the bus is stuck): it goes
+        back to the head of its FIFO and is retried later."""
+        frame = self._current
+        if frame is not None and self._current_start < t:
+            self._current = None
+            self.busy_time += t - self._current_start
+            self._bus_free_at = t
+            frame.port.tx.appendleft(frame)
+
+    def release_wire(self, t: float) -> None:
+        """Nothing may start on the wire before `t` (the end of a stuck-dominant window)."""
+        self._bus_free_at = max(self._bus_free_at, t)
+
+    def schedule(self, time: float, owner, kind: str, payload) -> None:
+        """`owner.on_event(kind, payload, time)` when the bus reaches `time`."""
+        self._timeline_seq += 1
+        heapq.heappush(self._timeline, (time, self._timeline_seq, kind, payload, owner))
+
+    def unschedule(self, drop: Callable[[str, object], bool]) -> None:
+        """Remove the pending events for which `drop(kind, payload)` is true."""
+        kept = [event for event in self._timeline if not drop(event[2], event[3])]
+        heapq.heapify(kept)
+        self._timeline[:] = kept
 
     # -- playing the bus forward ---------------------------------------------------------
 
@@ -351,13 +433,13 @@ class Medium(ErrorConfinementMixin):
         """
         if self._current is not None:
             t = self._current_end
-        elif self._stuck is not None:
+        elif self._windows.stuck is not None:
             t = None  # nothing starts on a stuck-dominant bus
         else:
             winner = self._arbitrate()
             t = None if winner is None else max(self._bus_free_at, winner.submit_time) + winner.duration
         if self._timeline:
-            self._poll_windows()
+            self._windows.poll(self.now)
             if self._timeline:
                 first = self._timeline[0][0]
                 if first != math.inf and (t is None or first < t):
@@ -382,7 +464,7 @@ class Medium(ErrorConfinementMixin):
         """Play the bus until everything queued has been delivered; the clock stops at
         the last delivery (the bus server's sim clock: idle time takes no time).
         An endless babble fault never lets the bus go idle: it raises ValueError."""
-        if any(q.end == math.inf for q in self._babblers):
+        if self._windows.endless():
             raise ValueError(f"bus {self.channel!r} has an endless babble fault: it never goes idle; give the rule an end=")
         delivered = self._play(math.inf)
         self.now = max(self.now, self._bus_free_at, self._last_delayed_delivery)
@@ -390,10 +472,69 @@ class Medium(ErrorConfinementMixin):
 
     def _play(self, t: float) -> int:
         faults = self._faults
-        if self._timeline or self._babblers or (faults is not None and faults.can_fail):
+        if self._timeline or self._windows.babblers or (faults is not None and faults.can_fail):
             # window faults, suspension, recovery, or failures that may start them: the timed loop
             return self._play_timed(t)
         return self._play_fast(t)
+
+    def _play_timed(self, t: float) -> int:
+        """The loop with timeline events, window faults and transmissions that may fail."""
+        delivered = 0
+        idle_run = t == math.inf  # run_until_idle: stop where only perpetual timeline activity remains
+        windows, confinement = self._windows, self.confinement
+        windows.poll(self.now)
+        while True:
+            timeline = self._timeline
+            if windows.babblers:
+                windows.prune_babblers(self._bus_free_at)
+            if not timeline and windows.stuck is None and not windows.babblers and (self._faults is None or not self._faults.can_fail):
+                return delivered + self._play_fast(t)  # back to the fast loop
+            te = timeline[0][0] if timeline else math.inf
+            delayed = self._delayed
+            current = self._current
+            if delayed and delayed[0][0] <= t and delayed[0][0] <= te and (current is None or delayed[0][0] <= self._current_end):
+                due, _, frame, data = heapq.heappop(delayed)
+                self._last_delayed_delivery = due
+                delivered += self._deliver_others(frame, due, data)
+                continue
+            if current is not None:
+                if self._current_end <= t and self._current_end <= te:
+                    delivered += self._finish()
+                    continue
+                if te <= t and te < self._current_end:
+                    delivered += self._handle_event(heapq.heappop(timeline))
+                    continue
+                break
+            if windows.stuck is None:
+                winner = self._arbitrate()
+                if winner is not None and idle_run and isinstance(winner.port, SilentPort) and not self._others_pending(winner.port):
+                    winner = None  # run_until_idle (the sim-clock server): a babbler alone does not keep the bus running
+                if winner is not None:
+                    start = max(self._bus_free_at, winner.submit_time)
+                    if start <= t and start < te:
+                        self._start(winner, start)
+                        if confinement.recovering:
+                            confinement.frame_on_bus(start, self._current_end)
+                        continue
+            if te <= t and te != math.inf:
+                if idle_run and windows.only_retries_left(timeline) and not self._bus_pending():
+                    break  # only an unplugged node's endless retries are left
+                delivered += self._handle_event(heapq.heappop(timeline))
+                continue
+            break
+        return delivered
+
+    def _others_pending(self, babbler: Port) -> bool:
+        return any(p.tx for p in self._contenders if p is not babbler) or bool(self._delayed)
+
+    def _bus_pending(self) -> bool:
+        return (any(p.tx for p in self.ports if not p.unplugged and not isinstance(p, SilentPort))
+                or bool(self._delayed) or self._current is not None)
+
+    @staticmethod
+    def _handle_event(event: tuple) -> int:
+        time, _, kind, payload, owner = event
+        return owner.on_event(kind, payload, time)
 
     def _play_fast(self, t: float) -> int:
         """The loop without timeline events: nothing in it can fail a transmission."""
@@ -457,12 +598,13 @@ class Medium(ErrorConfinementMixin):
             frame.port.tx_frames += 1
             return self._deliver(frame, end, frame.data, include_sender=True)
         if fault is not None and fault.kind in FAILING_KINDS:
-            return self._fail_transmission(frame, end, fault.kind)
+            self.error_frames += 1
+            return self.confinement.transmission_failed(frame, end, fault.kind)
         self.frames += 1
         frame.port.tx_frames += 1
         self._count(frame, start, end)
-        if self._dirty:  # some error counter is not zero: TEC/REC -1 per success
-            self._count_success(frame, end)
+        if self._counting:  # some error counter is not zero: TEC/REC -1 per success
+            self.confinement.transmission_succeeded(frame, end)
         if fault is None:
             # the common case, inlined: every other port, and the sender if it asked
             delivered = 0

@@ -33,7 +33,7 @@ from collections.abc import Iterable, Mapping
 from can import Message
 
 from heavylift.virtual_bus.clock import SimulatedClock
-from heavylift.virtual_bus.faults import FaultInjector
+from heavylift.virtual_bus.fault_injection import FaultInjector
 from heavylift.virtual_bus.medium import DEFAULT_BITRATE, DEFAULT_DATA_BITRATE, Medium, Port
 from heavylift.virtual_bus.statistics import BusStatistics
 

@@ -3,22 +3,29 @@
 from __future__ import annotations
 
 from collections import deque
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 from can import Message
 
-from heavylift.virtual_bus.error_confinement import AUTO, Controller
+from heavylift.virtual_bus.can_controller import AUTO, Controller
 from heavylift.virtual_bus.frame import EXTENDED_KEY, Frame
 from heavylift.virtual_bus.socketcan_frame import CAN_EFF_MASK, CAN_SFF_MASK
 from heavylift.virtual_bus.statistics import PortStatistics
-
-if TYPE_CHECKING:
-    from heavylift.virtual_bus.medium import Medium
 
 DEFAULT_RX_LIMIT = 65_536  # frames a port's receive queue holds before it counts drops
 DEFAULT_TX_LIMIT = 1_024  # frames a port's transmit FIFO holds before send fails
 
 _new_message = Message.__new__  # Port.deliver fills the slots directly: a third of Message(...)'s cost
+
+
+class Bus(Protocol):
+    """What a port needs of its medium (medium.Medium)."""
+
+    channel: str
+
+    def submit(self, port: Port, msg: Message, t: float) -> None: ...
+
+    def detach(self, port: Port) -> None: ...
 
 
 class Port:
@@ -30,7 +37,7 @@ class Port:
 
     def __init__(
         self,
-        medium: Medium,
+        medium: Bus,
         node: str,
         *,
         receive_own_messages: bool = False,
@@ -56,8 +63,8 @@ class Port:
         self.rx_dropped = 0
         self.tx_errors = 0
         self.attached = True
-        # error confinement (error_confinement.py): this port's CAN controller, and any
-        # sub-controllers owning some of its transmit IDs (Medium.add_controller)
+        # error confinement (confinement.py): this port's CAN controller, and any
+        # sub-controllers owning some of its transmit IDs (ErrorConfinement.add_controller)
         self.controller = Controller(node, self, recovery=recovery)
         self.controllers: tuple[Controller, ...] = (self.controller,)
         self.owners: dict[int, Controller] = {}  # filter key -> sub-controller transmitting it
@@ -102,8 +109,9 @@ class Port:
             self._exact_keys is None and self.fd and self.receive_error_frames and not self.offline and not self._rx_blocked
         )
 
-    def _update_confinement(self) -> None:
-        """Recompute the flags the hot paths read, after an error-state change."""
+    def refresh_confinement(self) -> None:
+        """Recompute the flags the hot paths read, after an error-state change, an
+        unplugging or a detach."""
         self.offline = self.unplugged or self.controller.bus_off
         blocked = set()
         for controller in self.controllers[1:]:
@@ -172,3 +180,11 @@ class Port:
             self.node, self.tx_frames, self.rx_frames, len(self.tx), len(self.rx), self.rx_dropped, self.tx_errors,
             c.tec, c.rec, c.state.value, c.bus_off_count,
         )
+
+
+class SilentPort(Port):
+    """A port that receives nothing: a babbling node (window_faults.py) that only sends.
+    Error confinement leaves it out of the receivers' counting."""
+
+    def deliver(self, frame: Frame, timestamp: float, data: bytes, own: bool) -> int:
+        return 0

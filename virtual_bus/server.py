@@ -30,8 +30,8 @@ from collections.abc import Callable
 
 from heavylift.virtual_bus import wire
 from heavylift.virtual_bus.clock import RealTimeClock
-from heavylift.virtual_bus.error_confinement import BusOffError
-from heavylift.virtual_bus.faults import BABBLE, FaultInjector
+from heavylift.virtual_bus.can_controller import BusOffError
+from heavylift.virtual_bus.fault_injection import BABBLE, FaultInjector
 from heavylift.virtual_bus.medium import (
     DEFAULT_BITRATE,
     DEFAULT_DATA_BITRATE,

@@ -36,7 +36,7 @@ class PortStatistics:
     tx_errors: int  # failed transmissions (error frames) of this node's frames
     tec: int = 0  # transmit error counter of the port's controller
     rec: int = 0  # receive error counter
-    error_state: str = "error-active"  # error_confinement.ErrorState value
+    error_state: str = "error-active"  # can_controller.ErrorState value
     bus_off_count: int = 0  # times it went bus-off
 
 

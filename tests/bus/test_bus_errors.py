@@ -10,8 +10,8 @@ import pytest
 from can import Message
 
 from heavylift.dbc.frame_time import error_frame_bits, frame_seconds
-from heavylift.virtual_bus.error_confinement import (
-    BUS_OFF_RECOVERY_BITS,
+from heavylift.virtual_bus.can_controller import BUS_OFF_RECOVERY_BITS, BusOffError, ErrorState
+from heavylift.virtual_bus.error_frames import (
     CAN_ERR_CNT,
     CAN_ERR_CRTL_ACTIVE,
     CAN_ERR_CRTL_RX_PASSIVE,
@@ -19,11 +19,9 @@ from heavylift.virtual_bus.error_confinement import (
     CAN_ERR_PROT_BIT,
     CAN_ERR_PROT_LOC_ACK,
     CAN_ERR_PROT_TX,
-    BusOffError,
-    ErrorState,
     describe_error_frame,
 )
-from heavylift.virtual_bus.faults import BIT_ERROR, ERROR, FaultInjector, FaultRule, IdSelector, parse_fault
+from heavylift.virtual_bus.fault_injection import BIT_ERROR, ERROR, FaultInjector, FaultRule, IdSelector, parse_fault
 from heavylift.virtual_bus.medium import Medium
 from heavylift.virtual_bus.network import Network
 from heavylift.virtual_bus.socketcan_frame import (
@@ -88,7 +86,7 @@ def test_counters_follow_the_rules_on_a_scripted_sequence():
         bus.submit(a, std(0x10), bus.now)
         drain(bus)
     assert a.controller.counters == (0, 0) and b.controller.rec == 0
-    assert bus._dirty == {}  # all pristine: the success path is free again
+    assert bus.confinement.counting == {}  # all pristine: the success path is free again
     assert a.tx_errors == 3 and bus.statistics().ports[0].tec == 0
 
 
@@ -116,8 +114,7 @@ def test_error_passive_at_128_and_bus_off_at_256():
 def test_error_passive_sender_suspends_8_bits_before_retrying():
     bus = Medium()
     a, b = bus.attach("a"), bus.attach("b")
-    a.controller.tec = 200  # scripted: already passive
-    bus._settle(a.controller, 0.0, [])
+    bus.confinement.set_counters(a.controller, 0.0, tec=200)  # scripted: already passive
     bus.faults = biterrors("a", end=1e-9)  # only the first attempt fails
     bus.submit(a, std(0x10), 0.0)
     bus.submit(b, std(0x20), FRAME8)  # ready during a's failed attempt
@@ -267,8 +264,7 @@ def test_bus_error_reporting_off_sends_state_changes_only():
 def test_receiver_goes_rx_passive_and_returns_to_active():
     bus = Medium()
     a, b = bus.attach("a"), bus.attach("b")
-    b.controller.rec = 127
-    bus._settle(b.controller, 0.0, [])
+    bus.confinement.set_counters(b.controller, 0.0, rec=127)
     bus.faults = biterrors("a", end=1e-9)
     bus.submit(a, std(0x10), 0.0)
     bus.run_until(FRAME8 + ERRFRAME)
@@ -368,7 +364,7 @@ def test_sub_controller_lets_one_drive_go_bus_off_alone():
         medium = network.medium("end")
         gw = network.bus("end", node="gateway")
         plant = network.bus("end", node="plant")
-        dd_j5 = medium.add_controller("plant", "DD_J5", tx_ids=[0x195, 0x715], rx_ids=[0x115])
+        dd_j5 = medium.confinement.add_controller("plant", "DD_J5", tx_ids=[0x195, 0x715], rx_ids=[0x115])
         medium.faults = FaultInjector([parse_fault("biterror:node=plant:ids=0x195:start=0.001:end=0.008")])
         for k in range(10):
             t = k * 1e-3
@@ -384,7 +380,7 @@ def test_sub_controller_lets_one_drive_go_bus_off_alone():
         ids = [m.arbitration_id for m in iter(lambda: gw.recv(0), None) if not m.is_error_frame]
         assert ids.count(0x194) == 10  # the other drive carried on
         assert 0 < ids.count(0x195) < 10
-        assert medium.controller("DD_J5") is dd_j5
+        assert medium.confinement.controller("DD_J5") is dd_j5
 
 
 def test_windows_and_mid_run_injection_are_deterministic_for_a_seed():

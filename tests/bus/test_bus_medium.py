@@ -4,7 +4,7 @@ import pytest
 from can import Message
 
 from heavylift.dbc.frame_time import error_frame_bits, frame_seconds
-from heavylift.virtual_bus.faults import CORRUPT, DELAY, DROP, ERROR, FaultInjector, FaultRule, IdSelector, parse_fault
+from heavylift.virtual_bus.fault_injection import CORRUPT, DELAY, DROP, ERROR, FaultInjector, FaultRule, IdSelector, parse_fault
 from heavylift.virtual_bus.medium import Medium, TransmitQueueFull
 
 

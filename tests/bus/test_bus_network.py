@@ -3,7 +3,7 @@ import pytest
 from can import Message
 
 from heavylift.dbc.frame_time import frame_seconds
-from heavylift.virtual_bus.faults import FaultInjector, parse_fault
+from heavylift.virtual_bus.fault_injection import FaultInjector, parse_fault
 from heavylift.virtual_bus.interface import HeavyliftBus
 from heavylift.virtual_bus.network import Network
 

@@ -3,7 +3,7 @@ campaign spec with p=1.5, a zero delay or a zero-bit corruption was silently acc
 
 import pytest
 
-from heavylift.virtual_bus.faults import parse_fault
+from heavylift.virtual_bus.fault_injection import parse_fault
 
 
 @pytest.mark.parametrize("spec, message", [("drop:p=1.5", "probability"), ("delay:ids=0x111", "seconds > 0"),

@@ -10,7 +10,7 @@ import pytest
 
 from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 from heavylift.gateway.supervision import Phase
-from heavylift.virtual_bus.faults import FaultInjector, parse_fault
+from heavylift.virtual_bus.fault_injection import FaultInjector, parse_fault
 from heavylift.virtual_bus.plant.host import OperatorInput
 from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
 

@@ -58,7 +58,7 @@ def _interrupt(signum, frame):
 
 
 def _serve(args: argparse.Namespace) -> int:
-    from heavylift.virtual_bus.faults import FaultInjector, parse_fault
+    from heavylift.virtual_bus.fault_injection import FaultInjector, parse_fault
     from heavylift.virtual_bus.server import BusServer
 
     try:

@@ -8,7 +8,7 @@ detectors for the dice. The medium passes the transmission's bus time to
 
 from __future__ import annotations
 
-from heavylift.virtual_bus.faults import FaultInjector, parse_fault
+from heavylift.virtual_bus.fault_injection import FaultInjector, parse_fault
 
 
 class TimedInjector(FaultInjector):

@@ -196,7 +196,7 @@ def soak_bus(sim_seconds: float, *, bus: str = "base", samples: int = 60, progre
              faults: list[str] | None = None, seed: int = 0) -> SoakReport:
     """faults: optional virtual_bus fault specs ("drop:ids=0x191:p=0.01"), to show the
     checker catching what it claims to (a soak must not pass a lossy bus)."""
-    from heavylift.virtual_bus.faults import FaultInjector, parse_fault
+    from heavylift.virtual_bus.fault_injection import FaultInjector, parse_fault
 
     protocol = load_protocol()
     loads = {b.bus: b for b in bus_loads(protocol, RATE_HZ)}

@@ -13,7 +13,7 @@ Kinds of fault, as seen by the receivers:
 - error:   the transmission fails: an error frame follows and the sender retries
            the frame (CAN's automatic retransmission). Counted as an error the
            transmitter detected: TEC += 8, every receiver REC += 1 (see
-           error_confinement.py); repeated, the sender goes error-passive, bus-off.
+           confinement.py); repeated, the sender goes error-passive, bus-off.
 - biterror: the same, reported as a bit error on the sender's transmission
            (CAN_ERR_PROT_BIT | CAN_ERR_PROT_TX for the sender). With `node=` only
            that port's frames, with `ids=` only those IDs: "bit errors on the
