@@ -66,7 +66,7 @@ def run(args) -> int:
     operator = build_operator(args.task, args.payload, plant)
     if operator is not None:
         host.operator = operator
-        host.sample = plant.read_sensors(plant.time)
+        host.sample = host.read_sensors(plant.time)
     # the plant only consumes what is addressed to its drives: let the kernel drop the rest
     consumed = {fid for d in host.drives.values() for fid in d.frame_ids}
     filters = {bus: exact_id_filters({c.frame_id for c in protocol.on_bus(bus) if c.frame_id in consumed})

@@ -7,6 +7,11 @@ addressed to; between SYNCs the physics runs in timesteps, each drive closing it
 own inner loop on every step. Everything is a pure function of `now` and the
 frames given to it: `heavylift sim` runs it in lockstep with the simulated bus,
 `heavylift plant` runs it against any python-can bus.
+
+Seams (seams.py): sensor readings pass `sensor_filters`, and each drive's bus
+connection its `drive_taps[name]`. A drive's bus side takes its turn at SYNC: it
+answers and polls its heartbeat only when it hears the SYNC, so a drive whose tap
+drops everything is off the bus (its control loop runs on).
 """
 
 from __future__ import annotations
@@ -20,7 +25,10 @@ from heavylift.dbc import Protocol
 from heavylift.drives.direct_drive_drive import DirectDriveConfig, DirectDriveDrive
 from heavylift.drives.io import DirectDriveSensors, Frame, LinearActuatorSensors
 from heavylift.drives.linear_actuator import LinearActuatorConfig, LinearActuatorDrive
+from heavylift.virtual_bus.plant import seams
 from heavylift.virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.plant.seams import DriveTap, SensorFilter
+from heavylift.virtual_bus.plant.sensors import SensorSample
 from heavylift.virtual_bus.plant.sensor_nodes import AccelerometerNode, JoystickNode, SyncMaster, WrenchNode, rotate_to_frame
 
 DRIVE_NAMES = ("LA_A", "LA_B", "LA_J3", "DD_J4", "DD_J5", "DD_J6")
@@ -87,23 +95,36 @@ class PlantHost:
         self.joystick = JoystickNode(protocol, "JOYSTICK", "HB_JOYSTICK")
         self._sensor_nodes = (self.imu, self.ft, self.handle, self.joystick)
         self._sync_id = self.sync.codec.frame_id
+        self.sensor_filters: list[SensorFilter] = []
+        self.drive_taps: dict[str, list[DriveTap]] = {name: [] for name in self.drives}
         self._handle_site = m.site("handle_site").id
         self._tendons = [m.tendon(n).id for n in ("la_a", "la_b")]
         self._dofs = [int(i) for i in plant.active_dof]
         self._next_joystick = 0.0
         self._operator_input = OperatorInput(axes=np.zeros(6))
-        self.sample = plant.read_sensors(plant.time)
+        self.sample = self.read_sensors(plant.time)
         self.cycle = 0
         self.unrouted = 0
         # the drives' sensor records of one (sample, physics time): SYNC and the control step share them
         self._sensors_key: tuple | None = None
         self._sensors: dict = {}
 
+    def read_sensors(self, now: float) -> SensorSample:
+        """The plant's sensors at `now`, through the sensor filters."""
+        sample = self.plant.read_sensors(now)
+        for sensor_filter in self.sensor_filters:
+            sample = sensor_filter(now, sample)
+        return sample
+
     # -- bus side ---------------------------------------------------------------
     def start(self, now: float) -> list[tuple[str, Frame]]:
         frames = []
         for name, drive in self.drives.items():
-            frames += [(self._drive_bus[name], f) for f in drive.start(now)]
+            booted = drive.start(now)
+            taps = self.drive_taps[name]
+            if taps:
+                booted = seams.sends(taps, now, booted)
+            frames += [(self._drive_bus[name], f) for f in booted]
         for node in self._sensor_nodes:
             frames += node.heartbeats(now)
         frames += self.sync.heartbeats(now)
@@ -114,11 +135,15 @@ class PlantHost:
         self.cycle += 1
         frames = self.sync.frames(self.cycle)
         sync_data = frames[0][1].data
-        self.sample = self.plant.read_sensors(now)
+        self.sample = self.read_sensors(now)
         for name, drive in self.drives.items():
-            replies = drive.on_frame(now, self._sync_id, sync_data, self._drive_sensors(name))
+            taps = self.drive_taps[name]
+            if taps and not seams.hears(taps, now, self._sync_id, sync_data):
+                continue  # no SYNC heard: no answer, no heartbeat this cycle
+            replies = drive.on_frame(now, self._sync_id, sync_data, self._drive_sensors(name)) + drive.poll(now)
+            if taps:
+                replies = seams.sends(taps, now, replies)
             frames += [(self._drive_bus[name], f) for f in replies]
-            frames += [(self._drive_bus[name], f) for f in drive.poll(now)]
         s = self.sample
         frames.append(self.imu.frame(s.accel))
         frames.append(self.ft.frame(s.ft_wrench))
@@ -143,13 +168,19 @@ class PlantHost:
         for drive in drives:
             if self._drive_bus[drive.name] != bus:
                 continue  # same ID on another bus is another drive's business
-            out += [(bus, f) for f in drive.on_frame(now, frame_id, data, None, is_fd)]
+            taps = self.drive_taps[drive.name]
+            if taps and not seams.hears(taps, now, frame_id, data):
+                continue
+            replies = drive.on_frame(now, frame_id, data, None, is_fd)
+            if taps:
+                replies = seams.sends(taps, now, replies)
+            out += [(bus, f) for f in replies]
         return out
 
     # -- physics side --------------------------------------------------------------
     def physics_step(self, now: float) -> None:
         """One plant timestep from `now`: every drive's inner loop, then the physics."""
-        sample = self.plant.read_sensors(now) if now != self.sample.t else self.sample
+        sample = self.read_sensors(now) if now != self.sample.t else self.sample
         self.sample = sample
         torques = np.empty(6)
         brakes = np.empty(6, dtype=bool)

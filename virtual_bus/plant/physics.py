@@ -288,6 +288,11 @@ class Plant:
         np.add(self._ctrl[:3], self._fric[:3], out=self._lc)
         self._lc -= a
 
+    @property
+    def payload_body(self) -> int:
+        """The payload's MuJoCo body id (for an external force on it: data.xfrc_applied)."""
+        return self._body_payload
+
     # ----------------------------------------------------------------- sensing
     def read_sensors(self, now: float, out: SensorSample | None = None) -> SensorSample:
         """Sensor readings at `now` (normally the time reached by the last step).

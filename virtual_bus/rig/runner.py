@@ -35,6 +35,7 @@ from heavylift.virtual_bus.network import Network
 from heavylift.virtual_bus.plant.host import PlantHost
 from heavylift.virtual_bus.plant.names import model_path
 from heavylift.virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.plant.seams import TransmitFilter
 
 BUSES = ("base", "end", "tool")
 PLANT_REACTION_S = 20e-6  # drive and sensor firmware answer SYNC within 20 us
@@ -102,27 +103,37 @@ class Simulation:
         self.trace = Trace()
         self._on_cycle = on_cycle
         self._last_result: CycleResult | None = None
-        self.gateway = GatewayDaemon(self.cycle, gateway_buses, on_cycle=self._record_result)
+        self.gateway = GatewayDaemon(self.cycle, gateway_buses, on_cycle=self.record_result)
         self.period = 1.0 / setup.rate_hz
         self.load_peak = {b: 0.0 for b in BUSES}
         self.plant_send_errors = 0
+        self.transmit_filters: list[TransmitFilter] = []  # the plant side's frames out (seams.py)
         self.k = 0
 
     def attach_operator(self, operator) -> None:
         """Set the operator after construction (a task needs the plant to place it)."""
         self.host.operator = operator
-        self.host.sample = self.plant.read_sensors(self.plant.time)
+        self.host.sample = self.host.read_sensors(self.plant.time)
 
     def close(self) -> None:
         for bus in (*self.plant_buses.values(), *self.gateway.buses.values(), *self.tap_buses.values()):
             bus.shutdown()
 
-    def _record_result(self, result: CycleResult) -> None:
+    def record_result(self, result: CycleResult) -> None:
+        """The gateway daemon's per-cycle callback (a restarted gateway gets it too)."""
         self._last_result = result
         if self._on_cycle is not None:
             self._on_cycle(result)
 
+    def start(self) -> None:
+        """Power-up at t = 0: the plant side's first frames (boot-up, heartbeats)."""
+        self._send(self.host.start(0.0))
+
     def _send(self, frames) -> None:
+        if self.transmit_filters:
+            now = self.network.now
+            for transmit_filter in self.transmit_filters:
+                frames = transmit_filter(now, frames)
         buses = self.plant_buses
         for bus, frame in frames:
             try:
@@ -146,7 +157,7 @@ class Simulation:
     def run(self, duration_s: float) -> Trace:
         n = int(round(duration_s / self.period))
         if self.k == 0:
-            self._send(self.host.start(0.0))
+            self.start()
         for _ in range(n):
             self.step_cycle()
         return self.trace

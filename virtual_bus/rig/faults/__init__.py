@@ -2,7 +2,8 @@
 
     rules.py     what a fault is and the rules it is held to (Rule, Fault, Context, detector names)
     catalog.py   every fault of the campaigns, with its rule (and why, where a rule was corrected)
-    hooks.py     the faults the simulation does not offer itself (tampered sensors, a rogue node, ...)
+    hooks.py     the blocks the campaigns install through the simulation's seams (tampered sensors,
+                 a muted drive, frozen frames, a rogue node, ...)
     injector.py  bus fault injection that remembers when it first struck
     campaign.py  runs one fault on its own warmed-up simulation, captures it to MCAP
     monitor.py   per-cycle observation: detectors' first reactions, payload, tracking error

@@ -83,7 +83,7 @@ class Campaign:
                          frame_sink=ForwardSink())
         task = RepresentativeTask(TASKS[self.payload](), sim.plant)
         sim.attach_operator(OperatorOverride(task))
-        sim._send(sim.host.start(0.0))
+        sim.start()
         return sim
 
     def _writer(self, fault: Fault):

@@ -1,17 +1,17 @@
-"""Hooks the fault campaigns need that the simulation does not offer, kept here.
+"""The blocks the fault campaigns put into a running `Simulation`.
 
-Each hook wraps or replaces one attribute of a running `Simulation` *instance*
-(never a class), so a fault is injected by installing it and cleared by removing
-it; nothing outside this package changes:
+Each acts through a seam the simulation offers (virtual_bus/plant/seams.py) or a
+public attribute, so a fault is injected by installing it and cleared by removing
+it; no hook patches a method or a private attribute of another object:
 
 - `SensorTamper`: what the plant's sensors read (frozen, noisy or failed
-  encoder / load cell), wrapping `sim.plant.read_sensors`.
+  encoder / load cell): a filter in `sim.host.sensor_filters`.
 - `mute_drive` / `unmute_drive`: a drive whose node stops answering (its bus
-  connector is off: it neither hears nor sends), overriding `on_frame`/`poll`
-  on that drive object.
+  connector is off: it neither hears nor sends): a `Disconnected` tap in
+  `sim.host.drive_taps[name]`.
 - `trip_drive`: an internal drive fault, through the drive's own state machine.
 - `FrozenFrames`: a sensor node whose firmware hangs and repeats its last frame
-  byte for byte, wrapping `sim._send` (the plant side's transmit).
+  byte for byte: a filter in `sim.transmit_filters` (the plant side's transmit).
 - `kill_gateway` / `restart_gateway`: the gateway process dies (its buses stay
   attached but nobody reads or sends) and a fresh one starts, with a new
   controller, input store and supervisor, as after a process restart.
@@ -41,7 +41,7 @@ FREEZE_NOTICE = 5e-4
 
 
 class SensorTamper:
-    """Replaces `plant.read_sensors` with one that alters given channels.
+    """A sensor filter that alters one channel of what the plant's sensors read.
 
     mode: 'freeze' (hold the value at install time), 'noise' (add N(0, sigma)),
     'nan' (a failed sensor: open circuit reads NaN), 'stuck' (a constant `value`).
@@ -54,8 +54,9 @@ class SensorTamper:
         self.sigma, self.value = sigma, value
         self.with_velocity = with_velocity and channel == "q"
         self._rng = np.random.default_rng(seed)
-        self._orig = None
         self._frozen: float | None = None
+        self._last_q: float | None = None  # noise: the last tampered encoder reading, and when
+        self._last_t: float | None = None
         # freeze: when the real reading first left the frozen value (before that the frozen
         # reading is right), and how far the real reading is off it, per sample
         self.first_strike: float | None = None if mode == "freeze" else 0.0
@@ -63,59 +64,61 @@ class SensorTamper:
         self.installed_at: float | None = None
 
     def install(self) -> None:
-        plant = self.sim.plant
-        self.installed_at = plant.time
-        self._orig = plant.read_sensors
-        self._frozen = float(getattr(plant.read_sensors(plant.time), self.channel)[self.index])
-
-        last = {"q": None, "t": None}
-
-        def read_sensors(now, out=None):
-            s = self._orig(now, out)
-            arr = getattr(s, self.channel)
-            if self.mode == "freeze":
-                off = abs(float(arr[self.index]) - self._frozen)
-                self.offset.append((now, off))
-                if self.first_strike is None and off > FREEZE_NOTICE:
-                    self.first_strike = now
-                arr[self.index] = self._frozen
-                if self.with_velocity:
-                    s.qd[self.index] = 0.0
-            elif self.mode == "noise":
-                arr[self.index] += self._rng.normal(0.0, self.sigma)
-                if self.with_velocity:
-                    # a drive differentiates the encoder it reads: the noise reaches the velocity too
-                    if last["q"] is not None and now > last["t"]:
-                        s.qd[self.index] = (arr[self.index] - last["q"]) / (now - last["t"])
-                    if last["t"] is None or now > last["t"]:
-                        last["q"], last["t"] = float(arr[self.index]), now
-            elif self.mode == "nan":
-                arr[self.index] = np.nan
-            elif self.mode == "stuck":
-                arr[self.index] = self.value
-            return s
-
-        plant.read_sensors = read_sensors
+        host = self.sim.host
+        self.installed_at = self.sim.plant.time
+        self._frozen = float(getattr(host.read_sensors(self.sim.plant.time), self.channel)[self.index])
+        host.sensor_filters.append(self)
 
     def remove(self) -> None:
-        plant = self.sim.plant
-        if "read_sensors" in plant.__dict__:
-            del plant.read_sensors
+        filters = self.sim.host.sensor_filters
+        if self in filters:
+            filters.remove(self)
+
+    def __call__(self, now: float, s):
+        arr = getattr(s, self.channel)
+        if self.mode == "freeze":
+            off = abs(float(arr[self.index]) - self._frozen)
+            self.offset.append((now, off))
+            if self.first_strike is None and off > FREEZE_NOTICE:
+                self.first_strike = now
+            arr[self.index] = self._frozen
+            if self.with_velocity:
+                s.qd[self.index] = 0.0
+        elif self.mode == "noise":
+            arr[self.index] += self._rng.normal(0.0, self.sigma)
+            if self.with_velocity:
+                # a drive differentiates the encoder it reads: the noise reaches the velocity too
+                if self._last_q is not None and now > self._last_t:
+                    s.qd[self.index] = (arr[self.index] - self._last_q) / (now - self._last_t)
+                if self._last_t is None or now > self._last_t:
+                    self._last_q, self._last_t = float(arr[self.index]), now
+        elif self.mode == "nan":
+            arr[self.index] = np.nan
+        elif self.mode == "stuck":
+            arr[self.index] = self.value
+        return s
 
 
 # -- drives --------------------------------------------------------------------------------
+class Disconnected:
+    """A drive tap for a bus connector that is off: the drive hears nothing, sends nothing."""
+
+    def hears(self, now: float, frame_id: int, data: bytes) -> bool:
+        return False
+
+    def sends(self, now: float, frames: list) -> list:
+        return []
+
+
 def mute_drive(sim, name: str) -> None:
     """The drive's node is off the bus: it hears nothing (not even SYNC) and sends nothing.
     Its own loop keeps running, so its watchdog backstop sees the setpoints stop."""
-    drive = sim.host.drives[name]
-    drive.on_frame = lambda *args, **kwargs: []
-    drive.poll = lambda now: []
+    sim.host.drive_taps[name].append(Disconnected())
 
 
 def unmute_drive(sim, name: str) -> None:
-    drive = sim.host.drives[name]
-    for attr in ("on_frame", "poll"):
-        drive.__dict__.pop(attr, None)
+    taps = sim.host.drive_taps[name]
+    taps[:] = [tap for tap in taps if not isinstance(tap, Disconnected)]
 
 
 def trip_drive(sim, name: str, now: float) -> None:
@@ -128,29 +131,32 @@ def trip_drive(sim, name: str, now: float) -> None:
 # -- sensor nodes --------------------------------------------------------------------------
 class FrozenFrames:
     """The plant side keeps re-sending the last frame of the given IDs, byte for byte
-    (a hung sensor node whose transmit buffer is re-queued: counter and CRC frozen)."""
+    (a hung sensor node whose transmit buffer is re-queued: counter and CRC frozen).
+    A transmit filter, installed on construction; `remove` takes it out."""
 
     def __init__(self, sim, frame_ids):
         self.sim, self.ids = sim, set(frame_ids)
         self.last: dict[int, object] = {}
         self.frozen = False
         self.first_strike: float | None = None  # when the first repeated frame went out
-        orig = sim._send
+        sim.transmit_filters.append(self)
 
-        def send(frames):
-            out = []
-            for bus, frame in frames:
-                if frame.frame_id in self.ids:
-                    if self.frozen and frame.frame_id in self.last:
-                        frame = self.last[frame.frame_id]
-                        if self.first_strike is None:
-                            self.first_strike = sim.network.now
-                    else:
-                        self.last[frame.frame_id] = frame
-                out.append((bus, frame))
-            orig(out)
+    def __call__(self, now: float, frames):
+        out = []
+        for bus, frame in frames:
+            if frame.frame_id in self.ids:
+                if self.frozen and frame.frame_id in self.last:
+                    frame = self.last[frame.frame_id]
+                    if self.first_strike is None:
+                        self.first_strike = now
+                else:
+                    self.last[frame.frame_id] = frame
+            out.append((bus, frame))
+        return out
 
-        sim._send = send
+    def remove(self) -> None:
+        if self in self.sim.transmit_filters:
+            self.sim.transmit_filters.remove(self)
 
 
 # -- the gateway process -----------------------------------------------------------------------
@@ -190,7 +196,7 @@ def restart_gateway(sim) -> None:
     sim.controller = Controller(ControllerConfig(mjcf_path=str(model_path(setup.payload)), payload=setup.payload,
                                                  friction_compensation=compensation))
     sim.cycle = GatewayCycle(sim.protocol, config, sim.controller)
-    sim.gateway = GatewayDaemon(sim.cycle, sim.gateway.buses, on_cycle=sim._record_result)
+    sim.gateway = GatewayDaemon(sim.cycle, sim.gateway.buses, on_cycle=sim.record_result)
 
 
 # -- a second node on a bus ----------------------------------------------------------------------
@@ -242,7 +248,7 @@ class ContactForce:
     def __init__(self, sim, force):
         self.sim = sim
         self.force = np.asarray(force, dtype=float)
-        self.body = sim.plant._body_payload
+        self.body = sim.plant.payload_body
         self.active = False
 
     def __call__(self, sim) -> None:
