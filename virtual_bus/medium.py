@@ -42,7 +42,7 @@ events at T (in the order they were scheduled), then frames starting at T.
 
 Costs: with no failing fault rule and every counter at zero, the only additions
 to the frame path are one attribute test per frame (`_counting`) and three per
-`run_until` (`_timeline`, babblers, `faults.can_fail`). The timed loop is used
+`run_until` (`_timeline`, `_babblers`, `faults.can_fail`). The timed loop is used
 only while an event is pending or a rule that fails transmissions (error,
 biterror) is installed.
 """
@@ -171,6 +171,7 @@ class Medium:
         self._counting = self.confinement.counting  # never rebound: the per-frame test reads it directly
         self._windows = WindowFaults(self, self.confinement, bitrate=self.bitrate,
                                      error_frame_seconds=self._error_frame_seconds)
+        self._babblers = self._windows.babblers  # never rebound: the per-run test reads it directly
         self.faults = faults  # binds window faults (see the faults property)
 
     @property
@@ -433,7 +434,7 @@ class Medium:
         """
         if self._current is not None:
             t = self._current_end
-        elif self._windows.stuck is not None:
+        elif self._timeline and self._windows.stuck is not None:  # an open stuck window has its end scheduled
             t = None  # nothing starts on a stuck-dominant bus
         else:
             winner = self._arbitrate()
@@ -472,7 +473,7 @@ class Medium:
 
     def _play(self, t: float) -> int:
         faults = self._faults
-        if self._timeline or self._windows.babblers or (faults is not None and faults.can_fail):
+        if self._timeline or self._babblers or (faults is not None and faults.can_fail):
             # window faults, suspension, recovery, or failures that may start them: the timed loop
             return self._play_timed(t)
         return self._play_fast(t)

@@ -110,7 +110,7 @@ class WindowFaults:
         self._error_frame_seconds = error_frame_seconds
         self.stuck: _Stuck | None = None
         self._unplugs: dict[Port, _Unplug] = {}  # port -> open unplug window
-        self.babblers: list[BabbleQueue] = []
+        self.babblers: list[BabbleQueue] = []  # never rebound: the medium holds it for its per-run test
 
     # -- binding an injector -------------------------------------------------------------
 
@@ -165,7 +165,7 @@ class WindowFaults:
 
     def prune_babblers(self, bus_free_at: float) -> None:
         """Forget the babblers whose window has ended and whose FIFO is empty."""
-        self.babblers = [q for q in self.babblers if q or q.end > bus_free_at]
+        self.babblers[:] = [q for q in self.babblers if q or q.end > bus_free_at]
 
     def only_retries_left(self, timeline: list) -> bool:
         """The timeline's next event is an unplugged node's attempt and nothing but such
