@@ -27,7 +27,6 @@ from heavylift.drives.io import DirectDriveSensors, Frame, LinearActuatorSensors
 from heavylift.drives.linear_actuator import LinearActuatorConfig, LinearActuatorDrive
 from heavylift.virtual_bus.plant import seams
 from heavylift.virtual_bus.plant.physics import Plant
-from heavylift.virtual_bus.plant.seams import DriveTap, SensorFilter
 from heavylift.virtual_bus.plant.sensors import SensorSample
 from heavylift.virtual_bus.plant.sensor_nodes import AccelerometerNode, JoystickNode, SyncMaster, WrenchNode, rotate_to_frame
 
@@ -95,8 +94,8 @@ class PlantHost:
         self.joystick = JoystickNode(protocol, "JOYSTICK", "HB_JOYSTICK")
         self._sensor_nodes = (self.imu, self.ft, self.handle, self.joystick)
         self._sync_id = self.sync.codec.frame_id
-        self.sensor_filters: list[SensorFilter] = []
-        self.drive_taps: dict[str, list[DriveTap]] = {name: [] for name in self.drives}
+        self.sensor_filters: list[seams.SensorFilter] = []
+        self.drive_taps: dict[str, list[seams.DriveTap]] = {name: [] for name in self.drives}
         self._handle_site = m.site("handle_site").id
         self._tendons = [m.tendon(n).id for n in ("la_a", "la_b")]
         self._dofs = [int(i) for i in plant.active_dof]
