@@ -74,8 +74,8 @@ class RemoteLink:
         self._selector.register(self._sock, selectors.EVENT_READ)
         self._inbox = bytearray()
         self._messages: deque[Message] = deque()
-        self._replies: dict[int, deque] = {wire.WELCOME: deque(), wire.STATS: deque()}
-        self._closed = False
+        self._replies: dict[int, deque] = {wire.WELCOME: deque(), wire.STATS: deque(), wire.BYE: deque()}
+        self._closed = False  # the connection is gone (closed here, or lost)
         self._send_all(
             wire.json_record(
                 wire.HELLO,
@@ -249,10 +249,21 @@ class RemoteLink:
             return can.CanOperationError(f"the server of heavylift bus {self.channel!r} went away")
         return can.CanOperationError(f"connection to heavylift bus {self.channel!r} failed: {error}")
 
-    def close(self) -> None:
-        if not self._closed:
-            self._closed = True
+    def close(self, drain_timeout: float = 5.0) -> int | None:
+        """Leave the bus: BYE, then the server sends what this node still has queued (for at most
+        `drain_timeout` s) before it answers with how many frames it had to discard. Returns that
+        number; None when the server did not answer in time (it drains and counts all the same)."""
+        discarded = None
         try:
-            self._selector.close()
+            if not self._closed:
+                self._send_all(wire.json_record(wire.BYE, {"timeout": drain_timeout}), drain_timeout)
+                discarded = int(self._await_reply(wire.BYE, drain_timeout + 1.0)["discarded"])
+        except (can.CanError, wire.ProtocolError, KeyError, TypeError, ValueError):
+            pass  # a lost or slow server: nothing more to learn here
         finally:
-            self._sock.close()
+            self._closed = True
+            try:
+                self._selector.close()
+            finally:
+                self._sock.close()
+        return discarded

@@ -61,6 +61,7 @@ class HeavyliftBus(can.BusABC):
         recovery: str = AUTO,
         bus_error_reporting: bool = True,
         connect_timeout: float = 5.0,
+        shutdown_timeout: float = 5.0,
         **kwargs: object,  # python-can passes generic options (single_handle, timing, ...)
     ):
         if channel is None:
@@ -69,6 +70,8 @@ class HeavyliftBus(can.BusABC):
         self.node = node
         self._listen_only = False
         self._fd = fd
+        self._shutdown_timeout = shutdown_timeout
+        self.tx_discarded: int | None = 0  # after shutdown(): frames sent here that never reached the bus
         if network is not None:
             try:
                 self._check_bitrates(network.medium(channel), bitrate, data_bitrate)
@@ -180,10 +183,24 @@ class HeavyliftBus(can.BusABC):
         self._listen_only = new_state is BusState.PASSIVE
 
     def shutdown(self) -> None:
+        """Leave the bus. A served bus first sends what this node queued (for at most
+        `shutdown_timeout` s); frames that never reached the bus are counted in `tx_discarded`
+        (None: the server did not say) and logged. In process the bus cannot run on without the
+        simulation, so queued frames are discarded and counted (see docs/virtual_bus.md)."""
         if self._is_shutdown:
             return
         super().shutdown()
-        self._link.close()
+        if self._local_rx is None:
+            self.tx_discarded = self._link.close(self._shutdown_timeout)
+        else:
+            self.tx_discarded = self._link.close()
+        if self.tx_discarded:
+            LOG.warning("bus %r, node %s: %d frames sent were never transmitted (discarded at shutdown)",
+                        self.channel, self.node or "?", self.tx_discarded)
+        elif self.tx_discarded is None:
+            LOG.warning("bus %r, node %s: the server did not confirm within %g s that every frame sent was "
+                        "transmitted; see tx_discarded in `heavylift bus stats`",
+                        self.channel, self.node or "?", self._shutdown_timeout)
 
     @staticmethod
     def _detect_available_configs() -> list[dict]:

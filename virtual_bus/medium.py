@@ -150,6 +150,7 @@ class Medium(ErrorConfinementMixin):
         # statistics, in the cheapest shape to update per frame
         self.frames = 0
         self.error_frames = 0
+        self.tx_discarded = 0  # frames still queued when their port was detached
         self.busy_time = 0.0
         self._recent: deque[tuple[float, float]] = deque()  # (start, end) inside the load window
         self._per_id: dict[int, list] = {}  # filter_key -> [count, bytes, last_end, min_iv, max_iv, max_lat, sum_lat]
@@ -168,16 +169,21 @@ class Medium(ErrorConfinementMixin):
         self._contenders.append(port)
         return port
 
-    def detach(self, port: Port) -> None:
-        """Remove a port; its unsent frames are discarded (as closing a socket does)."""
+    def detach(self, port: Port) -> int:
+        """Remove a port; its unsent frames are discarded (as closing a socket does), counted in
+        `tx_discarded` and returned: a loss at shutdown is never silent (the bus server drains a
+        leaving client's queue before it detaches it)."""
         if port in self.ports:
             self.ports.remove(port)
         if port in self._contenders:
             self._contenders.remove(port)
+        discarded = len(port.tx)
+        self.tx_discarded += discarded
         port.tx.clear()
         port.attached = False
         port._update_confinement()
         self._forget_port(port)
+        return discarded
 
     # -- submitting ----------------------------------------------------------------------
 
@@ -580,6 +586,7 @@ class Medium(ErrorConfinementMixin):
             frames=self.frames,
             error_frames=self.error_frames,
             busy_time=self.busy_time,
+            tx_discarded=self.tx_discarded,
             faults=dict(self._faults.counts) if self._faults is not None else {},
             per_id=tuple(per_id),
             ports=tuple(port.statistics() for port in self.ports),

@@ -59,8 +59,9 @@ class LocalLink:
     def statistics(self) -> BusStatistics:
         return self.medium.statistics()
 
-    def close(self) -> None:
-        self.port.detach()
+    def close(self) -> int:
+        """Detach; returns how many queued frames were discarded (the medium counts them too)."""
+        return self.port.detach()
 
 
 class Network:

@@ -158,8 +158,8 @@ class Port:
     def submit(self, msg: Message, t: float) -> None:
         self.medium.submit(self, msg, t)
 
-    def detach(self) -> None:
-        self.medium.detach(self)
+    def detach(self) -> int:
+        return self.medium.detach(self)
 
     def owner(self, frame: Frame) -> Controller:
         """The controller that transmits `frame` (a sub-controller's ID, or the port's own)."""

@@ -9,7 +9,10 @@ Clocks:
 - real: the bus is paced by the wall clock: a frame submitted at t starts when
         the bus is free and reaches receivers at its end-of-frame time.
 
-Nothing is dropped silently. A client whose output backlog passes `high_water`
+Nothing is dropped silently. A client that leaves (BYE, or its socket closes)
+stays on the bus until the frames it queued have been sent, for at most
+`drain_seconds`; what is still queued then is discarded and counted
+(`tx_discarded` in the statistics) and logged. A client whose output backlog passes `high_water`
 pauses reading from every sender (backpressure reaches them as a blocking
 send). A client that takes nothing for `stall_seconds` is declared stalled, no
 longer holds the others back, and frames beyond `max_buffer` for it are
@@ -83,6 +86,8 @@ class _Connection:
         self.last_progress = time.monotonic()
         self.stalled = False
         self.closed = False
+        self.leaving_by = math.inf  # after BYE: monotonic deadline of the drain (then reading stops)
+        self.bye_sent = False  # the BYE answer is in the outbox: drop the connection once it is flushed
 
 
 class _SocketPort(Port):
@@ -141,6 +146,7 @@ class BusServer:
         high_water: int = 1 << 20,
         max_buffer: int = 64 << 20,
         stall_seconds: float = 2.0,
+        drain_seconds: float = 5.0,
     ):
         if clock not in CLOCKS:
             raise ValueError(f"unknown clock {clock!r}; valid clocks: {', '.join(CLOCKS)}")
@@ -156,6 +162,8 @@ class BusServer:
         self.low_water = high_water // 4
         self.max_buffer = max_buffer
         self.stall_seconds = stall_seconds
+        self.drain_seconds = drain_seconds
+        self._leaving: list[tuple[_SocketPort, float]] = []  # ports of closed sockets still sending, deadline
         self._listener: socket.socket | None = None
         self._selector = selectors.DefaultSelector()
         self._connections: list[_Connection] = []
@@ -184,6 +192,9 @@ class BusServer:
     def close(self) -> None:
         for connection in list(self._connections):
             self._drop_connection(connection)
+        for port, _ in self._leaving:  # the bus itself goes away: what is queued now is lost, and counted
+            self._detach(port)
+        self._leaving.clear()
         if self._listener is not None:
             self._selector.unregister(self._listener)
             self._listener.close()
@@ -222,9 +233,12 @@ class BusServer:
             if mask & selectors.EVENT_READ and not connection.closed:
                 self._read(connection)
         self._carry()
+        self._settle_leavers()
         for connection in list(self._connections):
             if connection.outbox:
                 self._flush(connection)
+            if connection.bye_sent and not connection.outbox and not connection.closed:
+                self._drop_connection(connection)
         self._apply_backpressure()
 
     def _timeout(self, max_wait: float) -> float | None:
@@ -259,15 +273,60 @@ class BusServer:
             self._selector.register(sock, selectors.EVENT_READ, connection)
 
     def _drop_connection(self, connection: _Connection) -> None:
+        """Close the socket. Its port stays on the bus while it still has frames to send (a frame
+        accepted from a client is transmitted, or its loss counted): see _settle_leavers."""
         if connection.closed:
             return
         connection.closed = True
-        if connection.port is not None:
-            connection.port.detach()
+        port = connection.port
+        if port is not None:
+            port.receive = False
+            if port.tx and time.monotonic() < connection.leaving_by:
+                deadline = min(connection.leaving_by, time.monotonic() + self.drain_seconds)
+                self._leaving.append((port, deadline))
+            else:
+                self._detach(port)
         self._connections.remove(connection)
         if connection.events:
             self._selector.unregister(connection.sock)
         connection.sock.close()
+
+    def _detach(self, port: _SocketPort) -> None:
+        discarded = port.detach()
+        if discarded:
+            LOG.warning("node %s left bus %r with %d frames not yet sent: discarded (tx_discarded in the statistics)",
+                        port.node, self.channel, discarded)
+
+    def _leave(self, connection: _Connection, bye: object) -> None:
+        """BYE: read nothing more, deliver nothing more to it, answer once its queue is sent."""
+        timeout = bye.get("timeout") if isinstance(bye, dict) else None
+        if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not timeout >= 0:
+            timeout = self.drain_seconds
+        connection.leaving_by = time.monotonic() + min(float(timeout), self.drain_seconds)
+        if connection.port is not None:
+            connection.port.receive = False
+
+    def _settle_leavers(self) -> None:
+        """Answer the BYE of clients whose frames are all sent (or whose drain ran out of time); detach
+        the ports of closed sockets once they are done."""
+        now = time.monotonic()
+        for connection in self._connections:
+            if connection.leaving_by == math.inf or connection.bye_sent:
+                continue
+            port = connection.port
+            pending = len(port.tx) if port is not None else 0
+            if pending and now < connection.leaving_by:
+                continue
+            connection.outbox += wire.json_record(wire.BYE, {"discarded": pending})
+            connection.bye_sent = True  # step() drops the connection (and detaches the port) once flushed
+        if self._leaving:
+            still = []
+            for port, deadline in self._leaving:
+                if port.tx and now < deadline:
+                    still.append((port, deadline))
+                else:
+                    self._detach(port)
+            self._leaving = still
 
     def _read(self, connection: _Connection) -> None:
         try:
@@ -345,6 +404,10 @@ class BusServer:
                     connection.port.set_filters(wire.json_body(inbox, offset, length))
             elif kind == wire.STATS_REQUEST:
                 connection.outbox += wire.json_record(wire.STATS, self.statistics())
+            elif kind == wire.BYE:
+                self._leave(connection, wire.json_body(inbox, offset, length))
+                consumed = len(inbox)  # nothing after BYE is read
+                break
             else:
                 raise wire.ProtocolError(f"unexpected {wire.KIND_NAMES[kind]} record from a client")
         if consumed:
@@ -423,7 +486,8 @@ class BusServer:
         for connection in self._connections:
             want = 0
             port = connection.port
-            if not blocking and (port is None or len(port.tx) < _TX_BACKLOG_PAUSE):
+            leaving = connection.leaving_by != math.inf
+            if not blocking and not leaving and (port is None or len(port.tx) < _TX_BACKLOG_PAUSE):
                 want |= selectors.EVENT_READ
             if connection.outbox:
                 want |= selectors.EVENT_WRITE

@@ -52,6 +52,7 @@ class BusStatistics:
     frames: int
     error_frames: int
     busy_time: float
+    tx_discarded: int = 0  # frames still queued when their node left the bus (never transmitted)
     faults: dict[str, int] = field(default_factory=dict)
     per_id: tuple[IdStatistics, ...] = ()
     ports: tuple[PortStatistics, ...] = ()
@@ -79,6 +80,8 @@ class BusStatistics:
             f"load {100 * self.load:.2f} % overall, {100 * self.window_load:.2f} % over the last {self.window:g} s; "
             f"{self.frames} frames, {self.error_frames} error frames",
         ]
+        if self.tx_discarded:
+            lines.append(f"{self.tx_discarded} frames discarded unsent: their node left the bus first")
         if any(self.faults.values()):
             lines.append("faults injected: " + ", ".join(f"{k} {v}" for k, v in self.faults.items() if v))
         if self.ports:

@@ -8,7 +8,12 @@ Frame records (FRAME: to or from the bus, ECHO: the receiver's own frame coming
 back) have an 80-byte body: f64 timestamp, then the frame as a SocketCAN
 `struct canfd_frame` (72 bytes, host byte order; CANFD_FDF clear = classic frame,
 see socketcan_frame). Control records (HELLO, WELCOME, FILTERS, STATS_REQUEST,
-STATS, ERROR) carry UTF-8 JSON.
+STATS, ERROR, BYE) carry UTF-8 JSON.
+
+Leaving: a client's shutdown() sends BYE and waits for the server's BYE, which
+comes once the frames this client queued have been sent (or the drain's time
+bound ran out) and says how many were discarded; a client that just closes its
+socket has its queued frames sent all the same, the loss counted either way.
 
 The server listens on a Unix socket in Linux's abstract namespace,
 "\\0heavylift-bus-<channel>": nothing leaves the host, and the name disappears
@@ -29,10 +34,11 @@ FILTERS = 5  # client -> server: python-can filters list, or null
 STATS_REQUEST = 6  # client -> server: {}
 STATS = 7  # server -> client: BusStatistics.to_dict() plus server facts
 ERROR = 8  # server -> client: {"message"}
+BYE = 9  # client -> server: {"timeout"} (seconds the drain may take); server -> client: {"discarded"}
 KIND_NAMES = {HELLO: "HELLO", WELCOME: "WELCOME", FRAME: "FRAME", ECHO: "ECHO", FILTERS: "FILTERS",
-              STATS_REQUEST: "STATS_REQUEST", STATS: "STATS", ERROR: "ERROR"}
+              STATS_REQUEST: "STATS_REQUEST", STATS: "STATS", ERROR: "ERROR", BYE: "BYE"}
 
-PROTOCOL_VERSION = 1
+PROTOCOL_VERSION = 2  # 2: BYE
 HEADER = struct.Struct("=IB")
 FRAME_BODY_SIZE = 8 + 72
 # header, timestamp and canfd_frame in one struct: one pack/unpack per frame

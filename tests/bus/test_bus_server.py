@@ -277,3 +277,84 @@ def test_a_served_bus_can_be_waited_on_with_select(shared_bus):
         assert select.select([waiter.fileno()], [], [], 5.0)[0] == [waiter.fileno()]
         msg = waiter.recv(0)
         assert msg is not None and msg.arbitration_id == 0x123
+
+
+# -- leaving the bus: a frame send() accepted is transmitted, or its loss is counted (issue 21) -------
+
+def _count_received(receiver, expected):
+    values = []
+    while len(values) < expected:
+        msg = receiver.recv(timeout=5.0)
+        if msg is None:
+            break
+        values.append(int.from_bytes(msg.data[:4], "little"))
+    return values
+
+
+def test_shutdown_sends_every_queued_frame_first(request):
+    """Real clock: 2,000 frames take 0.27 s of bus time, so most are still queued at the server when
+    the sender shuts down; they used to be discarded there (1,489 of 2,000 arrived), uncounted."""
+    channel, _ = serve(request, "--clock", "real")
+    count = 2000
+    with can.Bus(interface="heavylift", channel=channel, node="rx") as receiver:
+        sender = can.Bus(interface="heavylift", channel=channel, node="tx")
+        for i in range(count):
+            sender.send(can.Message(arbitration_id=0x123, is_extended_id=False, data=i.to_bytes(8, "little")))
+        sender.shutdown()
+        assert sender.tx_discarded == 0
+        assert _count_received(receiver, count) == list(range(count))
+        stats = receiver.statistics()
+        assert stats.tx_discarded == 0 and stats.frames == count
+
+
+QUITTER = """
+import os, sys, can
+bus = can.Bus(interface="heavylift", channel=sys.argv[1], node="quitter")
+for i in range(int(sys.argv[2])):
+    bus.send(can.Message(arbitration_id=0x124, is_extended_id=False, data=i.to_bytes(8, "little")))
+os._exit(0)  # no shutdown(): the kernel closes the socket with frames still queued at the server
+"""
+
+
+def test_a_client_that_exits_without_shutdown_still_has_its_frames_sent(request):
+    channel, _ = serve(request, "--clock", "real")
+    count = 2000
+    with can.Bus(interface="heavylift", channel=channel, node="rx") as receiver:
+        quitter = subprocess.run([PYTHON, "-c", QUITTER, channel, str(count)], timeout=30, capture_output=True, text=True)
+        assert quitter.returncode == 0, quitter.stderr
+        assert _count_received(receiver, count) == list(range(count))
+        assert receiver.statistics().tx_discarded == 0
+
+
+def test_frames_that_cannot_be_sent_before_the_drain_bound_are_counted(request, caplog):
+    """A babbling node holds the bus with ID 0x001 for ever: the sender's 0x125 never wins arbitration.
+    Shutdown waits its bound (0.3 s here), then the server discards the queue, says how many in its BYE,
+    and counts them in the bus statistics."""
+    channel, _ = serve(request, "--clock", "real", "--fault", "babble:ids=0x001")
+    with can.Bus(interface="heavylift", channel=channel, node="observer") as observer:
+        sender = can.Bus(interface="heavylift", channel=channel, node="tx", shutdown_timeout=0.3)
+        for i in range(25):
+            sender.send(can.Message(arbitration_id=0x125, is_extended_id=False, data=bytes(8)))
+        started = time.monotonic()
+        sender.shutdown()
+        assert 0.3 <= time.monotonic() - started < 3.0
+        assert sender.tx_discarded == 25
+        assert "25 frames sent were never transmitted" in caplog.text
+        stats = observer.statistics()
+        assert stats.tx_discarded == 25 and stats.id_statistics(0x125) is None
+        assert "25 frames discarded unsent" in stats.format_table()
+
+
+def test_in_process_shutdown_counts_the_frames_it_discards():
+    """In process time belongs to the simulation: shutdown cannot drain, so it counts."""
+    from heavylift.virtual_bus.network import Network
+
+    with Network(["base"]) as network:
+        sender = network.bus("base", node="tx")
+        for i in range(3):
+            sender.send(can.Message(arbitration_id=0x126, is_extended_id=False, data=bytes(8)))
+        network.run_until(frame_seconds(8, bitrate=1e6) * 1.5)  # the first is carried, the next is on the wire
+        sender.shutdown()
+        assert sender.tx_discarded == 1
+        assert network.statistics()["base"].tx_discarded == 1
+        assert network.statistics()["base"].frames == 1
