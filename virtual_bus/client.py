@@ -54,7 +54,9 @@ def connect(channel: str) -> socket.socket:
 class RemoteLink:
     """One client connection: frames out, frames and control replies in."""
 
-    filters_applied = False  # the server filters too, but BusABC re-checks for exactness
+    # the server filters as SocketCAN does (Port.accepts), but frames already on their way when
+    # set_filters() changes them are re-checked here by BusABC (HeavyliftBus._matches_filters)
+    filters_applied = False
 
     def __init__(
         self,
@@ -145,6 +147,8 @@ class RemoteLink:
         messages = self._messages
         if messages:
             return messages.popleft()
+        if self._closed:  # as send says it; the socket is gone (reading it would be EBADF)
+            raise can.CanOperationError(f"connection to heavylift bus {self.channel!r} is closed")
         self._read_available()
         if messages:
             return messages.popleft()

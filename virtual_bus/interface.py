@@ -124,7 +124,12 @@ class HeavyliftBus(can.BusABC):
 
     # -- python-can contract ------------------------------------------------------------
 
+    def _check_open(self) -> None:
+        if self._is_shutdown:
+            raise can.CanOperationError(f"bus {self.channel!r} is shut down")
+
     def send(self, msg: Message, timeout: float | None = None) -> None:
+        self._check_open()
         if self._listen_only:
             raise can.CanOperationError(f"bus {self.channel!r} is in listen-only mode (state PASSIVE); cannot send")
         if msg.is_fd and not self._fd:
@@ -139,6 +144,7 @@ class HeavyliftBus(can.BusABC):
             raise can.CanOperationError(str(error), error_code=errno.ENETDOWN) from error
 
     def recv(self, timeout: float | None = None) -> Message | None:
+        self._check_open()
         rx = self._local_rx
         if rx is not None:
             # in process the port already applied the filters, and waiting is pointless
@@ -157,6 +163,11 @@ class HeavyliftBus(can.BusABC):
         if rx is not None:
             return (rx.popleft() if rx else None), True
         return self._link.recv(timeout), self._link.filters_applied
+
+    def _matches_filters(self, msg: Message) -> bool:
+        # SocketCAN delivers error frames by the error mask (ignore_rx_error_frames), never by the
+        # ID filters; BusABC's re-check (served bus only) must not drop what the server let through
+        return msg.is_error_frame or super()._matches_filters(msg)
 
     def _apply_filters(self, filters) -> None:
         self._link.set_filters(filters)
