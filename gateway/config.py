@@ -124,7 +124,7 @@ def _check_value(key: str, value: Any, default: Any, source: str | None) -> Any:
             try:
                 out.append(float(v))
             except OverflowError:  # an integer beyond float range (TOML integers are unbounded here)
-                raise ConfigError(f"{key}[{i}]", f"{_r(v)} is too large", source) from None
+                raise ConfigError(f"{key}[{i}]", f"{_r(v)} is too large; expected a positive number", source) from None
         return tuple(out)
     if expected is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -132,7 +132,7 @@ def _check_value(key: str, value: Any, default: Any, source: str | None) -> Any:
         try:
             value = float(value)
         except OverflowError:  # an integer beyond float range
-            raise ConfigError(key, f"{_r(value)} is too large", source) from None
+            raise ConfigError(key, f"{_r(value)} is too large; expected a number", source) from None
     elif expected is int:
         if isinstance(value, bool) or not isinstance(value, int):
             raise ConfigError(key, f"expected an integer, got {_r(value)}", source)
@@ -144,7 +144,7 @@ def _check_value(key: str, value: Any, default: Any, source: str | None) -> Any:
     if key in _RANGES:
         lo, hi = _RANGES[key]
         if not lo <= value <= hi:
-            raise ConfigError(key, f"{_r(value)} is outside [{lo}, {hi}]", source)
+            raise ConfigError(key, f"{_r(value)} is outside [{lo}, {hi}]; expected a value in that range", source)
     return value
 
 
@@ -154,7 +154,8 @@ def _section(cls, table: Mapping[str, Any], prefix: str, source: str | None):
     known = {f.name: f for f in fields(cls)}
     for key in table:
         if key not in known:
-            raise ConfigError(f"{prefix}.{key}", f"unknown key; [{prefix}] takes {sorted(known)}", source)
+            raise ConfigError(f"{prefix}.{key}", f"unknown key; [{prefix}] takes {sorted(known)} (expected one of them)",
+                              source)
     defaults = cls()
     values = {name: _check_value(f"{prefix}.{name}", table[name], getattr(defaults, name), source)
               for name in known if name in table}
@@ -168,16 +169,18 @@ def parse_config(data: Mapping[str, Any], source: str | None = None) -> GatewayC
         raise ConfigError("file", f"expected a table of sections, got {type(data).__name__}", source)
     for key in data:
         if key not in sections:
-            raise ConfigError(key, f"unknown section; the file takes {sorted(sections)}", source)
+            raise ConfigError(key, f"unknown section; the file takes {sorted(sections)} (expected one of them)", source)
     buses = dict(GatewayConfig().buses)
     bus_table = data.get("buses", {})
     if not isinstance(bus_table, Mapping):
         raise ConfigError("buses", f"expected a table of NAME = 'INTERFACE:CHANNEL', got {_r(bus_table)}", source)
     for name, spec in bus_table.items():
         if name not in LOGICAL_BUSES:
-            raise ConfigError(f"buses.{name}", f"unknown bus; the protocol has {list(LOGICAL_BUSES)}", source)
+            raise ConfigError(f"buses.{name}", f"unknown bus; the protocol has {list(LOGICAL_BUSES)} (expected one of "
+                                               "them)", source)
         parse_bus_spec(spec, key=f"buses.{name}", source=source)
         buses[name] = spec
+    check_separate_channels(buses, source)
     capture = _section(Capture, data.get("capture", {}), "capture", source)
     if capture.path == "":  # as no path: no capture
         capture = replace(capture, path=None)
@@ -205,8 +208,8 @@ def override_capture(config: GatewayConfig, **options: Any) -> GatewayConfig:
             raise ConfigError(CAPTURE_OPTIONS[name], str(e).split(": ", 1)[1]) from None
     capture = replace(config.capture, **given)
     if capture.path is None and set(given) - {"path"}:
-        raise ConfigError("--capture", "--capture-max-size and --capture-rotate-seconds need a capture file "
-                                       "(--capture FILE.mcap or [capture] path)")
+        raise ConfigError("--capture", "--capture-max-size and --capture-rotate-seconds need a capture file; expected "
+                                       "--capture FILE.mcap or [capture] path with them")
     return replace(config, capture=capture)
 
 
@@ -215,18 +218,30 @@ def load_config(path: str | Path) -> GatewayConfig:
     try:
         raw = path.read_bytes()
     except OSError as e:
-        raise ConfigError("file", f"cannot read {path}: {e.strerror}") from None
+        raise ConfigError("file", f"cannot read {path}: {e.strerror}; expected a readable TOML file") from None
     try:
         text = raw.decode("utf-8")  # TOML is UTF-8, whatever the locale says
     except UnicodeDecodeError as e:
-        raise ConfigError("file", f"{path} is not valid TOML: not UTF-8 ({e.reason} at byte {e.start})") from None
+        raise ConfigError("file", f"{path} is not valid TOML: not UTF-8 ({e.reason} at byte {e.start}); expected a "
+                                  "TOML configuration") from None
     try:
         data = tomllib.loads(text)
     except ValueError as e:  # TOMLDecodeError, or an integer literal past Python's 4300-digit limit
-        raise ConfigError("file", f"{path} is not valid TOML: {e}") from None
+        raise ConfigError("file", f"{path} is not valid TOML: {e}; expected a TOML configuration") from None
     except RecursionError:  # tomllib recurses per nested array / inline table
-        raise ConfigError("file", f"{path} is not valid TOML: arrays or tables nested too deeply") from None
+        raise ConfigError("file", f"{path} is not valid TOML: arrays or tables nested too deeply; expected a TOML "
+                                  "configuration") from None
     return parse_config(data, source=str(path))
+
+
+def unknown_interface(name: str) -> str | None:
+    """What is wrong with a python-can interface name (None: python-can knows it). The names are
+    python-can's own list, its interfaces plus the `can.interface` entry points (heavylift's bus)."""
+    from can.interfaces import VALID_INTERFACES
+
+    if name in VALID_INTERFACES:
+        return None
+    return f"unknown python-can interface {_r(name)}; expected one of {', '.join(sorted(VALID_INTERFACES))}"
 
 
 def parse_bus_spec(spec: Any, key: str = "--bus", source: str | None = None) -> tuple[str, str]:
@@ -236,7 +251,23 @@ def parse_bus_spec(spec: Any, key: str = "--bus", source: str | None = None) -> 
     interface, channel = spec.split(":", 1)
     if not interface or not channel:
         raise ConfigError(key, f"expected 'INTERFACE:CHANNEL', got {_r(spec)}", source)
+    problem = unknown_interface(interface)
+    if problem:
+        raise ConfigError(key, problem, source)
     return interface, channel
+
+
+def check_separate_channels(buses: Mapping[str, str], source: str | None = None, key: str = "buses") -> None:
+    """The gateway tells its buses apart by the channel a frame came on: two logical buses on one
+    channel would file one's frames under the other (its feedback 'wrong_bus', the start-up timing
+    out waiting for it), so each needs a channel of its own."""
+    seen: dict[tuple[str, str], str] = {}
+    for name, spec in buses.items():
+        where = parse_bus_spec(spec, key=f"{key}.{name}", source=source)
+        if where in seen:
+            raise ConfigError(f"{key}.{name}", f"{_r(spec)} is also the channel of {key}.{seen[where]}; expected "
+                                               f"each of {', '.join(buses)} on a channel of its own", source)
+        seen[where] = name
 
 
 def parse_bus_arguments(values: list[str] | None) -> dict[str, str]:
@@ -254,9 +285,10 @@ def parse_bus_arguments(values: list[str] | None) -> dict[str, str]:
     for v in values:
         name, sep, spec = v.partition("=")
         if not sep:
-            raise ConfigError("--bus", f"with several --bus options each must be NAME=INTERFACE:CHANNEL, got {_r(v)}")
+            raise ConfigError("--bus", f"with several --bus options each must be NAME=INTERFACE:CHANNEL, got {_r(v)}; "
+                                       "expected NAME=INTERFACE:CHANNEL")
         if name not in LOGICAL_BUSES:
-            raise ConfigError("--bus", f"unknown bus {_r(name)}; the protocol has {list(LOGICAL_BUSES)}")
+            raise ConfigError("--bus", f"unknown bus {_r(name)}; expected one of {list(LOGICAL_BUSES)}")
         parse_bus_spec(spec)
         out[name] = spec
     return out

@@ -36,9 +36,13 @@ def not_running_error(channel: str) -> can.CanInitializationError:
 
 def connect(channel: str) -> socket.socket:
     """A connected socket to the server of `channel`, or CanInitializationError at once."""
+    try:
+        address = wire.socket_address(channel)
+    except ValueError as error:
+        raise can.CanInitializationError(str(error)) from None
     sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     try:
-        sock.connect(wire.socket_address(channel))
+        sock.connect(address)
     except (ConnectionRefusedError, FileNotFoundError):
         sock.close()
         raise not_running_error(channel) from None

@@ -151,7 +151,8 @@ class BusServer:
         if clock not in CLOCKS:
             raise ValueError(f"unknown clock {clock!r}; valid clocks: {', '.join(CLOCKS)}")
         if clock == "sim" and faults is not None and any(r.kind == BABBLE and r.end == math.inf for r in faults.window_rules):
-            raise ValueError("a babble fault without end= never lets a sim-clock bus go idle; give it end= or use --clock real")
+            raise ValueError("a babble fault without end= never lets a sim-clock bus go idle; expected end= on it, "
+                             "or --clock real")
         self.channel = channel
         self.address = wire.socket_address(channel)
         self.clock_name = clock

@@ -53,10 +53,26 @@ class ProtocolError(Exception):
     """The peer sent something that is not this wire format."""
 
 
+_SUN_PATH = 108  # bytes of sockaddr_un.sun_path, the leading NUL of an abstract name included
+MAX_CHANNEL_BYTES = _SUN_PATH - 1 - len(ABSTRACT_PREFIX)
+
+
+def check_channel(channel: str) -> str:
+    """`channel` if it can name a served bus, else ValueError saying what a name must be: it becomes
+    part of a socket name (at most 108 bytes) and a field of /proc/net/unix (no white space)."""
+    if not isinstance(channel, str) or not channel or any(c.isspace() or not c.isprintable() or c == "/"
+                                                          for c in channel):
+        raise ValueError(f"bad channel name {channel!r}: expected a non-empty name of printable "
+                         "characters without white space or '/'")
+    size = len(channel.encode())
+    if size > MAX_CHANNEL_BYTES:
+        raise ValueError(f"bad channel name {channel[:20]!r}... ({size} bytes): expected at most "
+                         f"{MAX_CHANNEL_BYTES} bytes (it becomes part of a Unix socket name)")
+    return channel
+
+
 def socket_address(channel: str) -> str:
-    if not channel or "\0" in channel or "/" in channel:
-        raise ValueError(f"bad channel name {channel!r}: expected a non-empty name without '/' or NUL")
-    return "\0" + ABSTRACT_PREFIX + channel
+    return "\0" + ABSTRACT_PREFIX + check_channel(channel)
 
 
 def address_text(channel: str) -> str:

@@ -30,7 +30,12 @@ class CorruptCaptureError(NotFinalisedError):
     for a torn file offer it here too: recovery keeps the intact chunks."""
 
 
-_RECOVER_HINT = "run `heavylift capture --recover` on it to keep the intact chunks"
+class NotMcapError(NotFinalisedError):
+    """The file is not MCAP at all (empty, or no MCAP magic): there is nothing to recover from it."""
+
+
+_MAGIC = b"\x89MCAP0\r\n"
+_RECOVER_HINT = "expected an intact capture: `heavylift capture --recover` on it keeps the intact chunks"
 
 
 def _checked_fields(f) -> dict:
@@ -85,6 +90,12 @@ class CaptureReader:
     def __init__(self, path: str | Path):
         self.path = Path(path)
         self._file = open(self.path, "rb")
+        start = self._file.read(len(_MAGIC))
+        if start != _MAGIC:  # no point offering --recover for a file that is not MCAP at all
+            self._file.close()
+            what = "is empty" if not start else "is not an MCAP file (it does not start with the MCAP magic bytes)"
+            raise NotMcapError(f"{self.path} {what}; expected a capture file (.mcap) written by heavylift")
+        self._file.seek(0)
         try:
             # chunk CRCs checked: a flipped bit is a clear error, not a garbled frame
             self._reader = make_reader(self._file, validate_crcs=True)
@@ -92,15 +103,16 @@ class CaptureReader:
         except McapError as exc:
             self._file.close()
             raise NotFinalisedError(
-                f"{self.path} has no readable MCAP summary ({exc}); it was probably not closed cleanly: "
-                f"run `heavylift capture --recover {self.path}` first") from None
+                f"{self.path} has no readable MCAP summary ({exc}): it was probably not closed cleanly; expected a "
+                f"finalised capture: `heavylift capture --recover {self.path}` makes one") from None
         except Exception as exc:  # noqa: BLE001 - a garbled summary fails in struct, utf-8, zstd, ...
             self._file.close()
             raise CorruptCaptureError(
                 f"{self.path} has a corrupt MCAP summary ({type(exc).__name__}: {exc}); {_RECOVER_HINT}") from None
         if self._summary is None:
             self._file.close()
-            raise NotFinalisedError(f"{self.path} has no summary section; run `heavylift capture --recover` on it")
+            raise NotFinalisedError(f"{self.path} has no summary section; expected a finalised capture: "
+                                    f"`heavylift capture --recover {self.path}` makes one")
         if any(topics.BUS_KEY not in c.metadata for c in self.raw_channels.values()):
             self._file.close()
             raise CorruptCaptureError(f"{self.path}: a raw channel has no {topics.BUS_KEY!r} metadata; {_RECOVER_HINT}")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -35,8 +36,8 @@ def replay(path, targets: dict[str, can.BusABC], *, default: can.BusABC | None =
     bus to `default` (skipped if None). `speed` scales time (2.0 = twice as fast);
     None sends as fast as the buses accept. Error frames cannot be sent and are
     counted. `stop` is an optional threading.Event."""
-    if speed is not None and speed <= 0:
-        raise ValueError(f"speed must be positive (or None for as fast as possible), not {speed}")
+    if speed is not None and not 0 < speed < math.inf:  # nan too: it compares false, and paced nothing
+        raise ValueError(f"speed must be a positive finite number (or None for as fast as possible), not {speed}")
     report = ReplayReport()
     with CaptureReader(path) as reader:
         wanted = [b for b in reader.buses if b in targets or default is not None]

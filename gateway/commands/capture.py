@@ -4,12 +4,15 @@ from __future__ import annotations
 
 import argparse
 import logging
+import os
 import signal
 import sys
 import threading
 from pathlib import Path
 
 from heavylift.gateway.capture.bus_spec import parse_bus_arg
+from heavylift.gateway.cli_args import CommandError, InputFile, Number, OutputFile, seconds
+from heavylift.gateway.config import _RANGES
 
 log = logging.getLogger("heavylift.capture")
 
@@ -21,18 +24,20 @@ def register(subparsers) -> None:
                     "With --recover, rewrite a capture whose writer was killed into a finalised file.")
     p.add_argument("--bus", action="append", type=parse_bus_arg, default=[], metavar="[NAME=]INTERFACE:CHANNEL",
                    help="a bus to record, e.g. base=socketcan:vcan0 (NAME defaults to CHANNEL); repeatable")
-    p.add_argument("-o", "--output", type=Path,
+    p.add_argument("-o", "--output", type=OutputFile("capture file (.mcap)"),
                    help="output file (.mcap; an existing one is kept, moved aside to FILE.1.mcap, FILE.2.mcap, ...); "
                         "with --recover, the recovered copy")
-    p.add_argument("--duration", type=float, help="stop after this many seconds")
+    p.add_argument("--duration", type=seconds(), help="stop after this many seconds")
     rotate = p.add_mutually_exclusive_group()
-    rotate.add_argument("--max-size", type=float, metavar="MB",
+    # the ranges of the gateway's [capture] keys: the writer needs at least four chunks per file
+    rotate.add_argument("--max-size", type=Number("MB", *_RANGES["capture.max_size_mb"]), metavar="MB",
                         help="files FILE-0001.mcap, FILE-0002.mcap, ..., a new one at this size; numbered on after "
                              "any FILE-NNNN.mcap already there")
-    rotate.add_argument("--rotate-seconds", type=float, metavar="S",
+    rotate.add_argument("--rotate-seconds", type=Number("seconds", *_RANGES["capture.rotate_seconds"]), metavar="S",
                         help="files FILE-0001.mcap, ... as with --max-size, a new one every S seconds")
     p.add_argument("--no-decode", action="store_true", help="raw frames only, no decoded DBC channels")
-    p.add_argument("--recover", type=Path, metavar="FILE", help="recover a truncated capture (no bus is opened)")
+    p.add_argument("--recover", type=InputFile("capture file (.mcap)"), metavar="FILE",
+                   help="recover a truncated capture (no bus is opened)")
     p.set_defaults(handler=run)
 
 
@@ -40,24 +45,34 @@ def run(args: argparse.Namespace) -> int:
     if args.recover is not None:
         return _recover(args)
     if not args.bus:
-        print("heavylift capture: give at least one --bus [NAME=]INTERFACE:CHANNEL (or --recover FILE)", file=sys.stderr)
-        return 2
+        raise CommandError("no bus to record; expected at least one --bus [NAME=]INTERFACE:CHANNEL (or --recover FILE)")
     if args.output is None:
-        print("heavylift capture: give the output file with -o FILE.mcap", file=sys.stderr)
-        return 2
+        raise CommandError("no output file; expected -o FILE.mcap")
     names = [b.name or b.channel for b in args.bus]
     if len(set(names)) != len(names):
-        print(f"heavylift capture: bus names must be unique, got {names}; name them NAME=INTERFACE:CHANNEL",
-              file=sys.stderr)
-        return 2
+        raise CommandError(f"bus names {names} repeat; expected unique names: give them as NAME=INTERFACE:CHANNEL")
     return _capture(args, names)
 
 
 def _recover(args: argparse.Namespace) -> int:
     from heavylift.gateway.capture.recover import recover_file
 
-    report = recover_file(args.recover, args.output)
-    print(report.summary())
+    from heavylift.gateway.capture.recover import recovered_path
+    from heavylift.gateway.capture.segment import set_aside
+
+    output = args.output if args.output is not None else recovered_path(args.recover)
+    if output.resolve() == args.recover.resolve():
+        raise CommandError(f"-o {output} is the file to recover; expected another path for the recovered copy")
+    if output.is_dir():
+        raise CommandError(f"-o {output} is a directory; expected a path for the recovered copy")
+    report = recover_file(args.recover, output.with_name(output.name + ".new"), write_empty=False)
+    if report.empty:
+        raise CommandError(f"nothing recoverable in {args.recover} ({report.reason or 'no records'}); expected a "
+                           "capture with at least one intact record; nothing was written")
+    aside = set_aside(output)  # as a capture's -o: an earlier file of that name is kept
+    os.replace(report.output, output)
+    report.output = str(output)
+    print(report.summary() + (f"; the earlier {output.name} kept as {aside}" if aside else ""))
     return 0
 
 

@@ -3,18 +3,19 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-from heavylift.gateway.capture.bus_spec import parse_mapping
+from heavylift.gateway.capture.bus_spec import mapping_arg, merge
+from heavylift.gateway.cli_args import InputFile, OutputFile
 
 
 def register(subparsers) -> None:
     p = subparsers.add_parser("export", help="write a capture's raw frames as a candump -L log",
                               description="Write the raw frames of FILE.mcap, in recording order, in can-utils' "
                                           "candump log format (replayable with canplayer).")
-    p.add_argument("file", type=Path, help="capture file (.mcap)")
-    p.add_argument("--candump", type=Path, required=True, metavar="OUT.log", help="the log to write")
-    p.add_argument("--bus-map", action="append", metavar="BUS=DEVICE",
+    p.add_argument("file", type=InputFile("capture file (.mcap)"), help="capture file (.mcap)")
+    p.add_argument("--candump", type=OutputFile("candump log"), required=True, metavar="OUT.log",
+                   help="the log to write (replaced only once the whole log is written)")
+    p.add_argument("--bus-map", action="append", type=mapping_arg, metavar="BUS=DEVICE",
                    help="device name for a bus, e.g. base=vcan0 (default: the device it was imported from, "
                         "else the bus name); repeatable or comma separated")
     p.add_argument("--legacy-fd-flags", action="store_true",
@@ -32,6 +33,6 @@ def run(args: argparse.Namespace) -> int:
         with CaptureReader(args.file) as reader:
             style = LogStyle.from_record(reader.metadata().get(METADATA_RECORD))
         style.fd_flags_fdf = False
-    n = export_candump(args.file, args.candump, bus_map=parse_mapping(args.bus_map, "--bus-map"), style=style)
+    n = export_candump(args.file, args.candump, bus_map=merge(args.bus_map), style=style)
     print(f"wrote {n} frames to {args.candump}")
     return 0

@@ -11,7 +11,9 @@ import threading
 
 from typing import TYPE_CHECKING
 
-from heavylift.gateway.config import ConfigError, GatewayConfig, load_config, override_capture, parse_bus_arguments
+from heavylift.gateway.cli_args import CommandError, InputFile, OutputFile
+from heavylift.gateway.config import (GatewayConfig, check_separate_channels, load_config, override_capture,
+                                      parse_bus_arguments)
 
 if TYPE_CHECKING:  # imported inside run(): `heavylift --help` must not load the control stack
     from heavylift.gateway.cycle import GatewayCycle
@@ -24,17 +26,20 @@ def register(subparsers) -> None:
     p = subparsers.add_parser("gateway", help="run the controller daemon on the buses")
     p.add_argument("--bus", action="append", metavar="[NAME=]INTERFACE:CHANNEL",
                    help="overrides [buses] of the config: socketcan:can0 for every bus, or base=..., end=..., tool=...")
-    p.add_argument("--config", metavar="FILE", help="TOML configuration (example: gateway/deploy/heavylift.toml)")
-    p.add_argument("--check-config", metavar="FILE", help="validate a configuration file and exit")
-    p.add_argument("--capture", metavar="FILE.mcap",
+    config_file = InputFile("gateway configuration (TOML)")
+    p.add_argument("--config", type=config_file, metavar="FILE",
+                   help="TOML configuration (example: gateway/deploy/heavylift.toml)")
+    p.add_argument("--check-config", type=config_file, metavar="FILE", help="validate a configuration file and exit")
+    p.add_argument("--capture", type=OutputFile("capture file (.mcap)"), metavar="FILE.mcap",
                    help="record this gateway's buses and telemetry to MCAP (an existing FILE is kept: moved aside to "
                         "FILE.1.mcap, ...; rotated files are numbered on after those already there)")
-    # as `heavylift capture --max-size / --rotate-seconds`; here both may be given: whichever comes first
+    # as `heavylift capture --max-size / --rotate-seconds`; here both may be given: whichever comes first.
+    # Plain floats: build_config checks them as the file's [capture] keys, and the error names the option
     p.add_argument("--capture-max-size", type=float, metavar="MB",
                    help="capture files FILE-0001.mcap, ..., a new one at this size (overrides [capture] max_size_mb)")
     p.add_argument("--capture-rotate-seconds", type=float, metavar="S",
                    help="a new capture file every S seconds (overrides [capture] rotate_seconds)")
-    p.add_argument("--stats", metavar="FILE.json",
+    p.add_argument("--stats", type=OutputFile("statistics (JSON)", text=True), metavar="FILE.json",
                    help="on exit, write cycles, received/dropped frame counters and compute times as JSON")
     p.set_defaults(handler=run)
 
@@ -44,8 +49,9 @@ def build_config(args) -> GatewayConfig:
     buses = parse_bus_arguments(args.bus)
     if buses:
         config = dataclasses.replace(config, buses={**config.buses, **buses})
-    return override_capture(config, path=args.capture or None, max_size_mb=args.capture_max_size,
-                            rotate_seconds=args.capture_rotate_seconds)
+        check_separate_channels(config.buses)
+    return override_capture(config, path=str(args.capture) if args.capture else None,
+                            max_size_mb=args.capture_max_size, rotate_seconds=args.capture_rotate_seconds)
 
 
 def config_dict(config: GatewayConfig) -> dict:
@@ -58,17 +64,19 @@ def build_controller(config: GatewayConfig):
 
     c = config.controller
     path = c.model or str(model_path(c.payload))
-    return Controller(ControllerConfig(mjcf_path=path, payload=c.payload, friction_compensation=c.friction,
-                                       qd_max=config.limits.joint_speed))
+    try:
+        return Controller(ControllerConfig(mjcf_path=path, payload=c.payload, friction_compensation=c.friction,
+                                           qd_max=config.limits.joint_speed))
+    except Exception as error:  # noqa: BLE001 - MuJoCo's and Pinocchio's parse errors: the file is the problem
+        if c.model is None:
+            raise  # the packaged model failing is a bug, not bad input
+        raise CommandError(f"controller.model {c.model}: cannot load it ({type(error).__name__}: {error}); "
+                           "expected an MJCF model of the arm") from None
 
 
 def run(args) -> int:
     if args.check_config:
-        try:
-            config = load_config(args.check_config)
-        except ConfigError as e:
-            print(f"invalid: {e}")
-            return 2
+        config = load_config(args.check_config)  # a ConfigError is the command's one error line (cli_args)
         c = config.capture
         rotation = " or ".join(x for x in (c.rotate_seconds and f"every {c.rotate_seconds:g} s",
                                            c.max_size_mb and f"at {c.max_size_mb:g} MB") if x)
@@ -81,15 +89,16 @@ def run(args) -> int:
     from heavylift.gateway.cycle import GatewayCycle
     from heavylift.gateway.daemon import GatewayDaemon
 
-    try:
-        config = build_config(args)
-        controller = build_controller(config)
-        buses = open_buses(config.buses)
-    except ConfigError as e:
-        raise SystemExit(f"heavylift gateway: {e}")
+    config = build_config(args)
+    controller = build_controller(config)
+    buses = open_buses(config.buses)
     protocol = load_protocol()
+    try:
+        capture = open_capture(config, protocol)
+    except BaseException:  # no bus may be left open ("HeavyliftBus was not properly shut down")
+        close_buses(buses)
+        raise
     cycle = GatewayCycle(protocol, config, controller)
-    capture = open_capture(config, protocol)
     daemon = GatewayDaemon(cycle, buses, capture=capture)
     stop = threading.Event()
     for sig in (signal.SIGINT, signal.SIGTERM):

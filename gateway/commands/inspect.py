@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import argparse
-import sys
-from pathlib import Path
+
+from heavylift.gateway.cli_args import InputFile, seconds
 
 
 def register(subparsers) -> None:
@@ -13,9 +13,10 @@ def register(subparsers) -> None:
                                           "gaps, CRC and alive-counter failures, bus load over time, and frames "
                                           "missing from the recording (from the raw frames' sequence numbers, "
                                           "which wrap modulo 2**32).")
-    p.add_argument("file", type=Path, help="capture file (.mcap)")
+    p.add_argument("file", type=InputFile("capture file (.mcap)"), help="capture file (.mcap)")
     p.add_argument("--json", action="store_true", help="machine-readable output")
-    p.add_argument("--window", type=float, default=1.0, metavar="S", help="bus load window in seconds (default 1)")
+    p.add_argument("--window", type=seconds(86_400.0), default=1.0, metavar="S",
+                   help="bus load window in seconds (default 1)")
     p.set_defaults(handler=run)
 
 
@@ -23,19 +24,13 @@ def run(args: argparse.Namespace) -> int:
     from heavylift.dbc import load_protocol
 
     from heavylift.gateway.capture.inspect_summary import as_json, as_table, summarise
-    from heavylift.gateway.capture.reader import CaptureReader, NotFinalisedError
+    from heavylift.gateway.capture.reader import CaptureReader
 
-    if args.window <= 0:
-        print(f"heavylift inspect: --window must be positive seconds, not {args.window}", file=sys.stderr)
-        return 2
-    try:
-        with CaptureReader(args.file) as reader:
-            meta = reader.metadata()
-            counts = reader.message_counts()
-        buses = summarise(args.file, load_protocol(), window_s=args.window)
-    except NotFinalisedError as exc:
-        print(f"heavylift inspect: {exc}", file=sys.stderr)
-        return 1
+    # a file that is not a finalised capture raises NotFinalisedError: the command's one error line (cli_args)
+    with CaptureReader(args.file) as reader:
+        meta = reader.metadata()
+        counts = reader.message_counts()
+    buses = summarise(args.file, load_protocol(), window_s=args.window)
     if args.json:
         print(as_json(buses))
         return 0

@@ -6,9 +6,9 @@ import argparse
 import signal
 import sys
 import threading
-from pathlib import Path
 
 from heavylift.gateway.capture.bus_spec import parse_bus_arg
+from heavylift.gateway.cli_args import CommandError, InputFile, Number
 
 
 def register(subparsers) -> None:
@@ -17,11 +17,12 @@ def register(subparsers) -> None:
                                           "(scaled by --speed), or as fast as the bus takes them (--fast). A bus "
                                           "given as NAME=INTERFACE:CHANNEL receives recorded bus NAME; one given "
                                           "without a name receives every other bus.")
-    p.add_argument("file", type=Path, help="capture file (.mcap)")
+    p.add_argument("file", type=InputFile("capture file (.mcap)"), help="capture file (.mcap)")
     p.add_argument("--bus", action="append", type=parse_bus_arg, default=[], required=True,
                    metavar="[NAME=]INTERFACE:CHANNEL", help="target bus; repeatable")
     pace = p.add_mutually_exclusive_group()
-    pace.add_argument("--speed", type=float, default=1.0, help="time scale, 2 = twice as fast (default 1)")
+    pace.add_argument("--speed", type=Number("", 0.0, 1e6, above=True, kind="a time scale"), default=1.0,
+                      help="time scale, 2 = twice as fast (default 1)")
     pace.add_argument("--fast", action="store_true", help="no pacing: as fast as the bus accepts frames")
     p.set_defaults(handler=run)
 
@@ -29,12 +30,20 @@ def register(subparsers) -> None:
 def run(args: argparse.Namespace) -> int:
     import can
 
+    from heavylift.gateway.capture.reader import CaptureReader
     from heavylift.gateway.capture.replay import replay
 
     unnamed = [b for b in args.bus if b.name is None]
     if len(unnamed) > 1:
-        print("heavylift replay: at most one --bus without a NAME= (it takes every unmapped bus)", file=sys.stderr)
-        return 2
+        raise CommandError(f"{len(unnamed)} --bus without a NAME=; expected at most one (it takes every unmapped bus)")
+    with CaptureReader(args.file) as reader:
+        recorded = reader.buses
+    for b in args.bus:
+        # a name the capture does not have would replay nothing to that bus (every frame "unmapped")
+        if b.name is not None and b.name not in recorded:
+            raise CommandError(f"--bus {b.name}={b.source}: {args.file} has no bus {b.name!r}; expected one of "
+                               f"{', '.join(recorded) or '(none: it holds no raw frames)'}, or INTERFACE:CHANNEL "
+                               "without a name for every bus")
     opened: dict[str, can.BusABC] = {}
 
     def open_bus(spec):

@@ -157,3 +157,30 @@ def test_nothing_recoverable_is_said_and_can_write_nothing(tmp_path, content):
     report = recover_file(src, tmp_path / "y.mcap", write_empty=False)
     assert report.empty and not report.written and not (tmp_path / "y.mcap").exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["x.mcap"]
+
+
+@pytest.mark.parametrize("content", [b"", b"\x89MCAP0\r\n", bytes(range(256)) * 40],
+                         ids=["empty", "magic-only", "not-mcap"])
+def test_nothing_recoverable_exits_non_zero_and_writes_nothing(tmp_path, capsys, content):
+    from heavylift.gateway.cli import main
+
+    src = tmp_path / "x.mcap"
+    src.write_bytes(content)
+    assert main(["capture", "--recover", str(src)]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith(f"heavylift capture: nothing recoverable in {src} (")
+    assert err[0].endswith("expected a capture with at least one intact record; nothing was written")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["x.mcap"]
+
+
+def test_recover_keeps_an_earlier_file_of_the_output_name(tmp_path, capsys):
+    from heavylift.gateway.cli import main
+
+    path = tmp_path / "cap.mcap"
+    _chunked_capture(path, n=200)
+    out = tmp_path / "out.mcap"
+    out.write_bytes(b"an earlier recovery")
+    assert main(["capture", "--recover", str(path), "-o", str(out)]) == 0
+    assert (tmp_path / "out.1.mcap").read_bytes() == b"an earlier recovery"
+    assert _recovered_values(out) == list(range(200))
+    assert f"kept as {tmp_path / 'out.1.mcap'}" in capsys.readouterr().out

@@ -17,6 +17,20 @@ import sys
 
 import can
 
+from heavylift.gateway.cli_args import SEED, Number
+
+BITRATE = Number("bit/s", 1_000, 100_000_000, integer=True)
+
+
+def channel_name(text: str) -> str:
+    """An argparse type: a name a served bus can have (wire.check_channel says what one must be)."""
+    from heavylift.virtual_bus.wire import check_channel
+
+    try:
+        return check_channel(text)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("bus", help="serve or inspect a virtual CAN bus shared between processes")
@@ -24,9 +38,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(handler=lambda args: (parser.print_help(), 2)[1])
 
     serve = actions.add_parser("serve", help="run a bus that processes join with can.Bus(interface='heavylift')")
-    serve.add_argument("--channel", required=True, help="bus name, e.g. base")
-    serve.add_argument("--bitrate", type=int, default=1_000_000, help="nominal bitrate in bit/s (default 1000000)")
-    serve.add_argument("--data-bitrate", type=int, default=5_000_000, help="CAN FD data bitrate in bit/s (default 5000000)")
+    serve.add_argument("--channel", type=channel_name, required=True, help="bus name, e.g. base")
+    serve.add_argument("--bitrate", type=BITRATE, default=1_000_000, help="nominal bitrate in bit/s (default 1000000)")
+    serve.add_argument("--data-bitrate", type=BITRATE, default=5_000_000,
+                       help="CAN FD data bitrate in bit/s (default 5000000)")
     serve.add_argument(
         "--clock",
         choices=("sim", "real"),
@@ -40,12 +55,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         metavar="SPEC",
         help="inject faults, e.g. drop:ids=0x180-0x1FF:p=0.1, delay:ids=0x201:seconds=0.002, corrupt:p=0.01:bits=2, error:p=0.05",
     )
-    serve.add_argument("--seed", type=int, default=0, help="seed of the fault injection (default 0)")
+    serve.add_argument("--seed", type=SEED, default=0, help="seed of the fault injection (default 0)")
     serve.add_argument("--no-stuffing", action="store_true", help="frame times without stuff bits (default: worst case)")
     serve.set_defaults(handler=_serve)
 
     stats = actions.add_parser("stats", help="load and per-ID statistics of a running bus")
-    stats.add_argument("--channel", required=True)
+    stats.add_argument("--channel", type=channel_name, required=True)
     stats.add_argument("--json", action="store_true", help="print the statistics as JSON")
     stats.set_defaults(handler=_stats)
 
@@ -63,17 +78,17 @@ def _serve(args: argparse.Namespace) -> int:
 
     try:
         rules = [parse_fault(spec) for spec in args.fault]
-    except ValueError as error:
+        server = BusServer(
+            args.channel,
+            bitrate=args.bitrate,
+            data_bitrate=args.data_bitrate,
+            clock=args.clock,
+            faults=FaultInjector(rules, seed=args.seed) if rules else None,
+            stuffing=not args.no_stuffing,
+        )
+    except ValueError as error:  # a fault spec, or faults that do not fit the clock
         print(f"heavylift bus serve: {error}", file=sys.stderr)
         return 2
-    server = BusServer(
-        args.channel,
-        bitrate=args.bitrate,
-        data_bitrate=args.data_bitrate,
-        clock=args.clock,
-        faults=FaultInjector(rules, seed=args.seed) if rules else None,
-        stuffing=not args.no_stuffing,
-    )
     try:
         server.open()
     except RuntimeError as error:

@@ -7,6 +7,8 @@ import os
 import time
 from pathlib import Path
 
+from heavylift.gateway.cli_args import SEED, Number, OutputDir
+
 log = logging.getLogger("heavylift.experiment")
 
 # names only: the experiment suite (MuJoCo, Pinocchio, scipy) loads when the command runs;
@@ -20,10 +22,11 @@ def register(subparsers) -> None:
     p.add_argument("which", choices=tuple(CHOICES),
                    help="tracking (fig. 7, 8), repeatability (fig. 9), estimator (fig. 10), fit (fig. 11, Table I), "
                         "robustness (other friction forms, drift), all")
-    p.add_argument("--out", type=Path, default=None, help="output folder (default: a new folder under runs/)")
+    p.add_argument("--out", type=OutputDir("experiments' results"), default=None,
+                   help="output folder (default: a new folder under runs/)")
     p.add_argument("--quick", action="store_true", help="reduced forms: shorter tasks, fewer repetitions")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
+    p.add_argument("--seed", type=SEED, default=0)
+    p.add_argument("--jobs", type=Number("worker processes", 1, 64, integer=True), default=min(2, os.cpu_count() or 1),
                    help="closed-loop runs in parallel worker processes (default: up to 2)")
     p.add_argument("--keep-runs", action="store_true", help="also save the runs (runs.pkl) for re-analysis")
     p.set_defaults(handler=run)

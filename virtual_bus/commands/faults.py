@@ -6,6 +6,8 @@ import logging
 import time
 from pathlib import Path
 
+from heavylift.gateway.cli_args import SEED, OutputDir
+
 log = logging.getLogger("heavylift.faults")
 CAMPAIGNS = ("all", "comms", "drives", "sensors", "bus", "integrity", "estop", "gateway", "contact")
 
@@ -13,8 +15,9 @@ CAMPAIGNS = ("all", "comms", "drives", "sensors", "bus", "integrity", "estop", "
 def register(subparsers) -> None:
     p = subparsers.add_parser("faults", help="fault campaigns: the closed loop under injected faults, judged by rules")
     p.add_argument("--campaign", choices=CAMPAIGNS, default="all", help="fault family to run (default: all)")
-    p.add_argument("--seed", type=int, default=0, help="seeds the plant, the fault moments and the faults (default 0)")
-    p.add_argument("--out", type=Path, default=None, help="output folder (default: runs/faults-<campaign>-<payload>-seed<N>)")
+    p.add_argument("--seed", type=SEED, default=0, help="seeds the plant, the fault moments and the faults (default 0)")
+    p.add_argument("--out", type=OutputDir("campaign's results"), default=None,
+                   help="output folder (default: runs/faults-<campaign>-<payload>-seed<N>)")
     p.add_argument("--payload", choices=("light", "heavy"), default="light",
                    help="the payload every fault's closed loop carries (default light)")
     p.add_argument("--short", action="store_true", help="the short form (as in the test suite)")
@@ -34,7 +37,8 @@ def run(args) -> int:
     if args.only:
         faults = [f for f in faults if args.only in f.name]
     if not faults:
-        raise SystemExit(f"heavylift faults: no fault matches {args.only!r}")
+        raise SystemExit(f"heavylift faults: --only {args.only!r} matches no fault of campaign {args.campaign}; "
+                         "expected part of a fault's name (see the campaign's results.md)")
     runner = Campaign(args.seed, payload=args.payload, out=out / "captures", capture=not args.no_capture)
     start = time.perf_counter()
     results = []

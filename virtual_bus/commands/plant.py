@@ -6,6 +6,7 @@ import logging
 import signal
 import threading
 
+from heavylift.gateway.cli_args import SEED, OutputFile, seconds
 from heavylift.gateway.commands.gateway import write_json
 from heavylift.gateway.config import ConfigError, parse_bus_arguments
 from heavylift.virtual_bus.rig.cases import TASK_NAMES
@@ -23,15 +24,15 @@ def register(subparsers) -> None:
     p.add_argument("--task", choices=(*TASK_NAMES, PATROL), default=None,
                    help="an operator performs this task; patrol: the payload's task waypoints there and back, "
                         "in position mode, for as long as the plant runs")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=SEED, default=0)
     p.add_argument("--no-screw-friction", action="store_true",
                    help="the actuator drives without their screw friction feed-forward (the force loop alone)")
     p.add_argument("--realtime", action="store_true",
                    help="pace to the wall clock as a SYNC master (a late cycle slips the schedule) and count overruns")
-    p.add_argument("--duration", type=float, default=None, metavar="S", help="stop after S simulated seconds")
-    p.add_argument("--wait", type=float, default=0.2, metavar="S",
+    p.add_argument("--duration", type=seconds(), default=None, metavar="S", help="stop after S simulated seconds")
+    p.add_argument("--wait", type=seconds(60.0), default=0.2, metavar="S",
                    help="simulated clock: longest wall time to wait for a cycle's setpoints (default 0.2)")
-    p.add_argument("--stats", metavar="FILE.json",
+    p.add_argument("--stats", type=OutputFile("statistics (JSON)", text=True), metavar="FILE.json",
                    help="on exit, write cycles, overruns, slipped seconds, longest cycle (and patrol laps) as JSON")
     p.set_defaults(handler=run)
 

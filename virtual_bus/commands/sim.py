@@ -8,6 +8,7 @@ from pathlib import Path
 
 import dataclasses
 
+from heavylift.gateway.cli_args import SEED, OutputDir, seconds
 from heavylift.virtual_bus.rig.cases import FRICTION_CASES, TASK_NAMES
 
 log = logging.getLogger("heavylift.sim")
@@ -21,9 +22,10 @@ def register(subparsers) -> None:
                         "compensated: paper friction and the full compensation architecture (default)")
     p.add_argument("--task", choices=TASK_NAMES, default=None,
                    help="representative task (default: the payload's own)")
-    p.add_argument("--seed", type=int, default=0, help="seeds sensor noise and friction drift (default 0)")
-    p.add_argument("--duration", type=float, default=None, metavar="S", help="stop after S simulated seconds")
-    p.add_argument("--out", type=Path, default=None, help="output folder (default: a new folder under runs/)")
+    p.add_argument("--seed", type=SEED, default=0, help="seeds sensor noise and friction drift (default 0)")
+    p.add_argument("--duration", type=seconds(1e6), default=None, metavar="S", help="stop after S simulated seconds")
+    p.add_argument("--out", type=OutputDir("run's results"), default=None,
+                   help="output folder (default: a new folder under runs/)")
     p.add_argument("--no-plot", action="store_true", help="skip the tracking-error plot")
     p.add_argument("--no-capture", action="store_true", help="do not write DIR/capture.mcap")
     p.set_defaults(handler=run)

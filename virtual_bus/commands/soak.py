@@ -7,6 +7,9 @@ import json
 import time
 from pathlib import Path
 
+from heavylift.gateway.cli_args import OutputDir, Number, seconds
+from heavylift.gateway.config import LOGICAL_BUSES
+
 HOUR = 3600.0
 
 
@@ -16,18 +19,21 @@ def register(subparsers) -> None:
     kinds = p.add_subparsers(dest="soak_kind", required=True)
     b = kinds.add_parser("bus", help="the bus's DBC schedule plus a lowest-priority filler: no frame lost, "
                                      "arbitration and latency as the timing model predicts, memory flat")
-    b.add_argument("--sim-seconds", type=float, default=HOUR, help="simulated seconds (default 3600)")
-    b.add_argument("--bus", default="base", help="which bus's schedule (default base)")
-    b.add_argument("--out", type=Path, default=None, help="write results.json here (default runs/soak-bus-<bus>)")
+    b.add_argument("--sim-seconds", type=seconds(1e7), default=HOUR, help="simulated seconds (default 3600)")
+    b.add_argument("--bus", choices=LOGICAL_BUSES, default="base", help="which bus's schedule (default base)")
+    b.add_argument("--out", type=OutputDir("soak's results"), default=None,
+                   help="write results.json here (default runs/soak-bus-<bus>)")
     b.set_defaults(handler=run)
     g = kinds.add_parser("gateway", help="buses, plant and gateway as separate processes in real time: overruns "
                                          "against the benchmark, memory flat, capture complete")
-    g.add_argument("--wall-seconds", type=float, default=600.0, help="wall seconds of soak (default 600)")
+    g.add_argument("--wall-seconds", type=seconds(1e6), default=600.0, help="wall seconds of soak (default 600)")
     g.add_argument("--payload", choices=("heavy", "light"), default="heavy")
-    g.add_argument("--out", type=Path, default=None, help="results, capture and logs here (default runs/soak-gateway)")
-    g.add_argument("--bench-seconds", type=float, default=5.0,
+    g.add_argument("--out", type=OutputDir("soak's results"), default=None,
+                   help="results, capture and logs here (default runs/soak-gateway)")
+    g.add_argument("--bench-seconds", type=seconds(3600.0, zero=True), default=5.0,
                    help="simulated seconds of the benchmark's compute measurement first, the reference (0: skip)")
-    g.add_argument("--capture-rotate-seconds", type=float, default=None, metavar="S",
+    # the gateway's [capture] range; the soak's own minimum (MIN_ROTATE_S) is checked when it runs
+    g.add_argument("--capture-rotate-seconds", type=Number("seconds", 1.0, 7 * 24 * 3600.0), default=None, metavar="S",
                    help="the gateway's capture rotation, as deployed: a new capture file every S seconds (default 60, "
                         "or half the memory fit's warm-up in a run under 480 s; at least 1)")
     g.add_argument("--gateway-sched", default=None, metavar="fifo:N|rr:N|none",
@@ -43,8 +49,6 @@ def register(subparsers) -> None:
 def run(args) -> int:
     from heavylift.virtual_bus.rig.soak.bus_soak import soak_bus  # the bus stack loads only when the command runs
 
-    if not args.sim_seconds > 0:
-        raise SystemExit(f"heavylift soak bus: --sim-seconds must be > 0, got {args.sim_seconds}")
     out = args.out or Path("runs") / f"soak-bus-{args.bus}"
     start = time.perf_counter()
 
@@ -93,16 +97,14 @@ def run_gateway(args) -> int:
                                              soak_gateway)
     from heavylift.virtual_bus.rig.soak.gateway_soak_verdict import table
 
-    if not args.wall_seconds > 0:
-        raise SystemExit(f"heavylift soak gateway: --wall-seconds must be > 0, got {args.wall_seconds}")
     if args.capture_rotate_seconds is not None and not args.capture_rotate_seconds >= MIN_ROTATE_S:
-        raise SystemExit(f"heavylift soak gateway: --capture-rotate-seconds must be at least {MIN_ROTATE_S:g}, "
-                         f"got {args.capture_rotate_seconds}")
+        raise SystemExit(f"heavylift soak gateway: --capture-rotate-seconds {args.capture_rotate_seconds:g} is too "
+                         f"short; expected at least {MIN_ROTATE_S:g} seconds")
     gateway_sched, bus_sched = args.gateway_sched or GATEWAY_SCHED, args.bus_sched or BUS_SCHED
     try:
         sched_prefix(gateway_sched), sched_prefix(bus_sched), cpu_split(args.gateway_cpus)
     except ValueError as e:
-        raise SystemExit(f"heavylift soak gateway: {e}")
+        raise SystemExit(f"heavylift soak gateway: {e}") from None
     out = args.out or Path("runs") / "soak-gateway"
     start = time.perf_counter()
     results = soak_gateway(out, payload=args.payload, wall_seconds=args.wall_seconds, bench_seconds=args.bench_seconds,

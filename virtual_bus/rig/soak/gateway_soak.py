@@ -139,10 +139,10 @@ def sched_prefix(sched: str) -> list[str]:
     policy, _, priority = sched.partition(":")
     flag = {"fifo": "-f", "rr": "-r"}.get(policy)
     if flag is None or not priority.isdigit():
-        raise ValueError(f"scheduling {sched!r}: use fifo:PRIORITY, rr:PRIORITY or none")
+        raise ValueError(f"scheduling {sched!r}: expected fifo:PRIORITY, rr:PRIORITY or none")
     chrt = shutil.which("chrt")
     if chrt is None:
-        raise ValueError(f"scheduling {sched!r} needs chrt (util-linux)")
+        raise ValueError(f"scheduling {sched!r} needs chrt (util-linux), not found; expected none without it")
     return [chrt, flag, priority]
 
 
@@ -167,7 +167,7 @@ def cpu_split(gateway_cpus: str) -> tuple[str, str]:
             raise ValueError(f"gateway CPUs {gateway_cpus!r}: use auto, none or a list like 3 or 2-3") from None
     rest = [c for c in allowed if c not in mine]
     if not set(mine) <= set(allowed) or not rest:
-        raise ValueError(f"gateway CPUs {gateway_cpus!r}: need CPUs among {allowed} and at least one left for "
+        raise ValueError(f"gateway CPUs {gateway_cpus!r}: expected CPUs among {allowed} and at least one left for "
                          f"the buses and the plant")
     return ",".join(map(str, mine)), ",".join(map(str, rest))
 
