@@ -6,9 +6,17 @@ from heavylift.gateway.cycle import CycleResult
 
 TOPIC = "/controller/state"
 _VECTOR = {"type": "array", "items": {"type": "number"}}
+# every record has the supervisor's four fields; a cycle that computed commands has all of the rest
+_ALWAYS = ("cycle", "phase", "mode", "faults")
+_COMMANDS = ("q", "q_des", "joint_error", "tracking_error_m", "joint_torque", "friction_torque", "friction_source",
+             "a_hat", "in_contact")
 SCHEMA = {
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
     "title": "heavylift controller state",
     "type": "object",
+    "required": list(_ALWAYS),
+    "dependentRequired": {"q": [k for k in _COMMANDS if k != "q"]},
+    "additionalProperties": False,  # a reader's validation catches a field renamed on one side only
     "properties": {
         "cycle": {"type": "integer", "description": "SYNC cycle computed"},
         "phase": {"type": "string", "description": "supervisor phase"},
