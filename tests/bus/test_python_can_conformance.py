@@ -386,3 +386,26 @@ def test_the_bus_works_as_a_context_manager_and_with_a_notifier(transport):
         finally:
             notifier.stop()
     assert [m.arbitration_id for m in received] == [0x80 + i for i in range(10)]
+
+
+def test_state_listen_only_and_what_lives_only_in_process(transport):
+    a, b = transport.bus("a"), transport.bus("b")
+    assert a.state is can.BusState.ACTIVE
+    a.state = can.BusState.PASSIVE  # listen-only: python-can's PASSIVE
+    with pytest.raises(can.CanOperationError, match="listen-only"):
+        a.send(Message(arbitration_id=0x90, is_extended_id=False))
+    a.state = can.BusState.ACTIVE
+    b.send(Message(arbitration_id=0x91, is_extended_id=False))
+    transport.settle(b, a)
+    assert [m.arbitration_id for m in transport.received(a)] == [0x91]
+    if transport.local:  # the controller (error counters) and the transmit queue are here
+        assert a.error_counters.tec == 0 and a.bus_off is False
+        a.send(Message(arbitration_id=0x92, is_extended_id=False))
+        a.flush_tx_buffer()
+        transport.settle(a, b)
+        assert transport.received(b) == []
+    else:  # the server keeps them
+        with pytest.raises(NotImplementedError, match="kept by the bus server"):
+            a.controller
+        with pytest.raises(NotImplementedError, match="in process only"):
+            a.flush_tx_buffer()
