@@ -36,9 +36,13 @@ def not_running_error(channel: str) -> can.CanInitializationError:
 
 def connect(channel: str) -> socket.socket:
     """A connected socket to the server of `channel`, or CanInitializationError at once."""
+    try:
+        address = wire.socket_address(channel)
+    except ValueError as error:
+        raise can.CanInitializationError(str(error)) from None
     sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     try:
-        sock.connect(wire.socket_address(channel))
+        sock.connect(address)
     except (ConnectionRefusedError, FileNotFoundError):
         sock.close()
         raise not_running_error(channel) from None
@@ -54,7 +58,9 @@ def connect(channel: str) -> socket.socket:
 class RemoteLink:
     """One client connection: frames out, frames and control replies in."""
 
-    filters_applied = False  # the server filters too, but BusABC re-checks for exactness
+    # the server filters as SocketCAN does (Port.accepts), but frames already on their way when
+    # set_filters() changes them are re-checked here by BusABC (HeavyliftBus._matches_filters)
+    filters_applied = False
 
     def __init__(
         self,
@@ -74,8 +80,8 @@ class RemoteLink:
         self._selector.register(self._sock, selectors.EVENT_READ)
         self._inbox = bytearray()
         self._messages: deque[Message] = deque()
-        self._replies: dict[int, deque] = {wire.WELCOME: deque(), wire.STATS: deque()}
-        self._closed = False
+        self._replies: dict[int, deque] = {wire.WELCOME: deque(), wire.STATS: deque(), wire.BYE: deque()}
+        self._closed = False  # the connection is gone (closed here, or lost)
         self._send_all(
             wire.json_record(
                 wire.HELLO,
@@ -145,6 +151,8 @@ class RemoteLink:
         messages = self._messages
         if messages:
             return messages.popleft()
+        if self._closed:  # as send says it; the socket is gone (reading it would be EBADF)
+            raise can.CanOperationError(f"connection to heavylift bus {self.channel!r} is closed")
         self._read_available()
         if messages:
             return messages.popleft()
@@ -249,10 +257,21 @@ class RemoteLink:
             return can.CanOperationError(f"the server of heavylift bus {self.channel!r} went away")
         return can.CanOperationError(f"connection to heavylift bus {self.channel!r} failed: {error}")
 
-    def close(self) -> None:
-        if not self._closed:
-            self._closed = True
+    def close(self, drain_timeout: float = 5.0) -> int | None:
+        """Leave the bus: BYE, then the server sends what this node still has queued (for at most
+        `drain_timeout` s) before it answers with how many frames it had to discard. Returns that
+        number; None when the server did not answer in time (it drains and counts all the same)."""
+        discarded = None
         try:
-            self._selector.close()
+            if not self._closed:
+                self._send_all(wire.json_record(wire.BYE, {"timeout": drain_timeout}), drain_timeout)
+                discarded = int(self._await_reply(wire.BYE, drain_timeout + 1.0)["discarded"])
+        except (can.CanError, wire.ProtocolError, KeyError, TypeError, ValueError):
+            pass  # a lost or slow server: nothing more to learn here
         finally:
-            self._sock.close()
+            self._closed = True
+            try:
+                self._selector.close()
+            finally:
+                self._sock.close()
+        return discarded

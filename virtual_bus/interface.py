@@ -61,6 +61,7 @@ class HeavyliftBus(can.BusABC):
         recovery: str = AUTO,
         bus_error_reporting: bool = True,
         connect_timeout: float = 5.0,
+        shutdown_timeout: float = 5.0,
         **kwargs: object,  # python-can passes generic options (single_handle, timing, ...)
     ):
         if channel is None:
@@ -69,6 +70,8 @@ class HeavyliftBus(can.BusABC):
         self.node = node
         self._listen_only = False
         self._fd = fd
+        self._shutdown_timeout = shutdown_timeout
+        self.tx_discarded: int | None = 0  # after shutdown(): frames sent here that never reached the bus
         if network is not None:
             try:
                 self._check_bitrates(network.medium(channel), bitrate, data_bitrate)
@@ -121,7 +124,12 @@ class HeavyliftBus(can.BusABC):
 
     # -- python-can contract ------------------------------------------------------------
 
+    def _check_open(self) -> None:
+        if self._is_shutdown:
+            raise can.CanOperationError(f"bus {self.channel!r} is shut down")
+
     def send(self, msg: Message, timeout: float | None = None) -> None:
+        self._check_open()
         if self._listen_only:
             raise can.CanOperationError(f"bus {self.channel!r} is in listen-only mode (state PASSIVE); cannot send")
         if msg.is_fd and not self._fd:
@@ -136,6 +144,7 @@ class HeavyliftBus(can.BusABC):
             raise can.CanOperationError(str(error), error_code=errno.ENETDOWN) from error
 
     def recv(self, timeout: float | None = None) -> Message | None:
+        self._check_open()
         rx = self._local_rx
         if rx is not None:
             # in process the port already applied the filters, and waiting is pointless
@@ -154,6 +163,11 @@ class HeavyliftBus(can.BusABC):
         if rx is not None:
             return (rx.popleft() if rx else None), True
         return self._link.recv(timeout), self._link.filters_applied
+
+    def _matches_filters(self, msg: Message) -> bool:
+        # SocketCAN delivers error frames by the error mask (ignore_rx_error_frames), never by the
+        # ID filters; BusABC's re-check (served bus only) must not drop what the server let through
+        return msg.is_error_frame or super()._matches_filters(msg)
 
     def _apply_filters(self, filters) -> None:
         self._link.set_filters(filters)
@@ -180,10 +194,24 @@ class HeavyliftBus(can.BusABC):
         self._listen_only = new_state is BusState.PASSIVE
 
     def shutdown(self) -> None:
+        """Leave the bus. A served bus first sends what this node queued (for at most
+        `shutdown_timeout` s); frames that never reached the bus are counted in `tx_discarded`
+        (None: the server did not say) and logged. In process the bus cannot run on without the
+        simulation, so queued frames are discarded and counted (see docs/virtual_bus.md)."""
         if self._is_shutdown:
             return
         super().shutdown()
-        self._link.close()
+        if self._local_rx is None:
+            self.tx_discarded = self._link.close(self._shutdown_timeout)
+        else:
+            self.tx_discarded = self._link.close()
+        if self.tx_discarded:
+            LOG.warning("bus %r, node %s: %d frames sent were never transmitted (discarded at shutdown)",
+                        self.channel, self.node or "?", self.tx_discarded)
+        elif self.tx_discarded is None:
+            LOG.warning("bus %r, node %s: the server did not confirm within %g s that every frame sent was "
+                        "transmitted; see tx_discarded in `heavylift bus stats`",
+                        self.channel, self.node or "?", self._shutdown_timeout)
 
     @staticmethod
     def _detect_available_configs() -> list[dict]:

@@ -161,6 +161,7 @@ class Medium:
         # statistics, in the cheapest shape to update per frame
         self.frames = 0
         self.error_frames = 0
+        self.tx_discarded = 0  # frames still queued when their port was detached
         self.busy_time = 0.0
         self._recent: deque[tuple[float, float]] = deque()  # (start, end) inside the load window
         self._per_id: dict[int, list] = {}  # filter_key -> [count, bytes, last_end, min_iv, max_iv, max_lat, sum_lat]
@@ -202,17 +203,22 @@ class Medium:
         self._contenders.append(port)
         return port
 
-    def detach(self, port: Port) -> None:
-        """Remove a port; its unsent frames are discarded (as closing a socket does)."""
+    def detach(self, port: Port) -> int:
+        """Remove a port; its unsent frames are discarded (as closing a socket does), counted in
+        `tx_discarded` and returned: a loss at shutdown is never silent (the bus server drains a
+        leaving client's queue before it detaches it)."""
         if port in self.ports:
             self.ports.remove(port)
         if port in self._contenders:
             self._contenders.remove(port)
+        discarded = len(port.tx)
+        self.tx_discarded += discarded
         port.tx.clear()
         port.attached = False
         port.refresh_confinement()
         self.confinement.port_detached(port)
         self._windows.port_detached(port)
+        return discarded
 
     def port_named(self, node: str) -> Port:
         for port in self.ports:
@@ -723,6 +729,7 @@ class Medium:
             frames=self.frames,
             error_frames=self.error_frames,
             busy_time=self.busy_time,
+            tx_discarded=self.tx_discarded,
             faults=dict(self._faults.counts) if self._faults is not None else {},
             per_id=tuple(per_id),
             ports=tuple(port.statistics() for port in self.ports),

@@ -8,7 +8,12 @@ Frame records (FRAME: to or from the bus, ECHO: the receiver's own frame coming
 back) have an 80-byte body: f64 timestamp, then the frame as a SocketCAN
 `struct canfd_frame` (72 bytes, host byte order; CANFD_FDF clear = classic frame,
 see socketcan_frame). Control records (HELLO, WELCOME, FILTERS, STATS_REQUEST,
-STATS, ERROR) carry UTF-8 JSON.
+STATS, ERROR, BYE) carry UTF-8 JSON.
+
+Leaving: a client's shutdown() sends BYE and waits for the server's BYE, which
+comes once the frames this client queued have been sent (or the drain's time
+bound ran out) and says how many were discarded; a client that just closes its
+socket has its queued frames sent all the same, the loss counted either way.
 
 The server listens on a Unix socket in Linux's abstract namespace,
 "\\0heavylift-bus-<channel>": nothing leaves the host, and the name disappears
@@ -29,10 +34,11 @@ FILTERS = 5  # client -> server: python-can filters list, or null
 STATS_REQUEST = 6  # client -> server: {}
 STATS = 7  # server -> client: BusStatistics.to_dict() plus server facts
 ERROR = 8  # server -> client: {"message"}
+BYE = 9  # client -> server: {"timeout"} (seconds the drain may take); server -> client: {"discarded"}
 KIND_NAMES = {HELLO: "HELLO", WELCOME: "WELCOME", FRAME: "FRAME", ECHO: "ECHO", FILTERS: "FILTERS",
-              STATS_REQUEST: "STATS_REQUEST", STATS: "STATS", ERROR: "ERROR"}
+              STATS_REQUEST: "STATS_REQUEST", STATS: "STATS", ERROR: "ERROR", BYE: "BYE"}
 
-PROTOCOL_VERSION = 1
+PROTOCOL_VERSION = 2  # 2: BYE
 HEADER = struct.Struct("=IB")
 FRAME_BODY_SIZE = 8 + 72
 # header, timestamp and canfd_frame in one struct: one pack/unpack per frame
@@ -47,10 +53,26 @@ class ProtocolError(Exception):
     """The peer sent something that is not this wire format."""
 
 
+_SUN_PATH = 108  # bytes of sockaddr_un.sun_path, the leading NUL of an abstract name included
+MAX_CHANNEL_BYTES = _SUN_PATH - 1 - len(ABSTRACT_PREFIX)
+
+
+def check_channel(channel: str) -> str:
+    """`channel` if it can name a served bus, else ValueError saying what a name must be: it becomes
+    part of a socket name (at most 108 bytes) and a field of /proc/net/unix (no white space)."""
+    if not isinstance(channel, str) or not channel or any(c.isspace() or not c.isprintable() or c == "/"
+                                                          for c in channel):
+        raise ValueError(f"bad channel name {channel!r}: expected a non-empty name of printable "
+                         "characters without white space or '/'")
+    size = len(channel.encode())
+    if size > MAX_CHANNEL_BYTES:
+        raise ValueError(f"bad channel name {channel[:20]!r}... ({size} bytes): expected at most "
+                         f"{MAX_CHANNEL_BYTES} bytes (it becomes part of a Unix socket name)")
+    return channel
+
+
 def socket_address(channel: str) -> str:
-    if not channel or "\0" in channel or "/" in channel:
-        raise ValueError(f"bad channel name {channel!r}: expected a non-empty name without '/' or NUL")
-    return "\0" + ABSTRACT_PREFIX + channel
+    return "\0" + ABSTRACT_PREFIX + check_channel(channel)
 
 
 def address_text(channel: str) -> str:

@@ -83,7 +83,7 @@ def test_the_daemon_imports_and_builds_without_mujoco():
         "cycle = GatewayCycle(load_protocol(), machine, config, build_controller(config, machine))\n"
         "GatewayDaemon(cycle, {})\n"
         "print(sorted(m for m in sys.modules if m.startswith('heavylift.virtual_bus')))\n"
-        "cli.build_parser().parse_args(['gateway', '--check-config', 'x.toml'])\n")
+        f"cli.build_parser().parse_args(['gateway', '--check-config', {str(REPO / 'gateway/deploy/heavylift.toml')!r}])\n")
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "[]", out.stdout  # the daemon itself loads nothing of the simulated vessel
 
