@@ -7,58 +7,34 @@
 |                                              |          | latest accepted fit (else frozen  |
 |                                              |          | observer)                         |
 
-Contact forces look like friction to the observer (it would try to cancel
-them), hence the freeze. Contact is |F_contact| above ``contact_on`` and ends
-below ``contact_off`` (hysteresis). In position mode a contact freezes the
-learning (observer, breakaway correction) and nothing else: the direction rules
-stay position mode's. With insertion's sgn(qd) there, a false contact (the heavy
-payload's inertial reaction is hundreds of N) fed a barely moving joint's own
-velocity back as +-L; J4 chattered at 12 Hz, the F/T sensor read the vibration as
-contact, and the contact kept it going (a patrol 16 % of the time in contact, 39 mm).
+Contact forces look like friction to the observer (it would try to cancel them),
+hence the freeze. Contact is |F_contact| above ``contact_on`` and ends below
+``contact_off`` (hysteresis). In position mode a contact freezes the learning and
+nothing else: the direction rules stay position mode's.
 
-Prior model (the paper's architecture has a model-based term): ``prior`` holds a
-nominal eq. (2) model per joint (for J5/J6 the paper's *identified* Table I row,
-i.e. the last fit; J4 the same motor family scaled to its torque rating, or with
-the heavy payload its own fit at that load: control.controller.HEAVY_J4_PRIOR). The
-compensation magnitude is then
+Prior model: ``prior`` holds a nominal eq. (2) model per joint; the compensation
+magnitude is (1 + a1|qd|)(a2 + a3|tau_m| + a4 tau_m^2 + delta_hat), where the observer
+estimates the correction delta_hat online (it sees the applied torque minus the
+prior's friction) and tau_m is the motor torque this very command will ask for,
+compensation included (a fixed point, solved by a few substitutions; it converges while
+a3 (1 + a1|qd|) < 1). Without a prior (None) the observer starts at 0 with a1 = 0: the
+paper's observer.
 
-    (1 + a1|qd|) (a2 + a3|tau_m| + a4 tau_m^2 + delta_hat)
+Sign: the Coulomb part is applied in the direction the joint is *meant* to move,
+s(v_ref) with v_ref = qd_des + lambda (q_des - q), linear inside a zone
+(``_reference_zones``); at rest sgn(qd) = 0 would give no breakaway torque at all. The
+viscous part follows the actual motion, and the observer itself uses sgn(qd) (friction
+opposes actual motion). In insertion a joint sliding faster than ``stuck_speed`` gets
+sgn(qd), as the paper's feed-forward: contact reverses the reference at every wall.
 
-where the observer estimates the correction delta_hat online (it sees the
-applied torque minus the prior's friction) and tau_m is the motor torque this
-very command will ask for, including the compensation itself (a fixed point,
-solved by a few substitutions; it converges while a3 (1 + a1|qd|) < 1, i.e.
-below ~0.4 rad/s). Using the previous measured torque instead leaves the
-compensation short by a3 times itself (~20 %), and a joint whose Kp is of the
-order of its Coulomb level per radian (light J6: 380 N m/rad vs 350 N m) then
-sticks for ~0.1 rad; learning the level from 0 is worse still, because the
-observer cannot learn at rest. Without a prior (None) the observer starts at 0
-with a1 = 0: the paper's observer.
+Breakaway adaptation (``_breakaway``): below the observer's cut-off it learns nothing,
+so a correction b >= 0, applied near rest only, climbs with the lag of a joint stuck
+while its reference moves, until the joint breaks away.
 
-Sign: the friction torque to cancel (its Coulomb part; the viscous part a1 L qd
-follows the actual motion, see ``_compensation``) is applied in the direction the joint is
-*meant* to move, s(v_ref) with v_ref = qd_des + lambda (q_des - q) (linear inside
-a zone, narrow where the push makes up a lag along a moving reference and wide
-elsewhere, see ``_reference_zones``), not sgn(qd): at rest sgn(qd) = 0 gives
-no breakaway torque at all, so a joint sticks until the PID alone overcomes
-stiction. The observer itself uses sgn(qd) (friction opposes actual motion).
-In insertion a joint sliding faster than ``stuck_speed`` gets sgn(qd)
-(the friction of its actual motion, as the paper's feed-forward): contact
-reverses the reference at every wall, and s(v_ref) then braked a sliding joint
-with twice its friction (see ``step``).
-
-Breakaway adaptation (``_breakaway``): below the observer's cut-off it learns
-nothing, and a joint whose model is a few % low (or whose friction at rest has a
-Stribeck breakaway above the sliding level) sticks there until the PID makes up
-the deficit: J4 with the heavy payload, 150 N m against ~20 kN m/rad, 12 mm at
-the payload. A joint stuck while its reference moves says the friction at rest
-is above the compensation; a correction b >= 0, applied near rest only, climbs
-with the lag until the joint breaks away.
-
-Position-mode data are recorded for each joint; every ``refit_period`` seconds a
-new fit is attempted from the recent data and replaces the feed-forward only if
-usable. ``step`` itself never fits (the caller decides where: ``refit_due`` /
-``refit``).
+Position-mode data are recorded for each joint; every ``refit_period`` seconds a new
+fit is attempted from the recent data and replaces the feed-forward only if usable.
+``step`` itself never fits (the caller decides where: ``refit_due`` / ``refit``).
+Why each rule is there, with the runs that showed it: docs/friction.md.
 """
 from __future__ import annotations
 
@@ -99,20 +75,16 @@ class SchedulerConfig:
     # b >= 0 per joint, learned from a joint that sticks while its reference moves and
     # applied with the weight exp(-(qd/static_speed)^2), i.e. where the observer (cut-off
     # 0.02 rad/s) cannot learn. breakaway_gain [1/rad] sets how fast b follows the lag;
-    # b <= breakaway_limit x the prior level. 0 disables it.
-    # static_speed and breakaway_limit: a LuGre joint creeps at 0.01-0.02 rad/s, between
-    # the two, where exp(-(qd/0.01)^2) had left a quarter of b; with b capped at 0.6 x
-    # the level the light J4 crept 35 mrad behind and slipped (27.9 mm). 0.015 rad/s and
-    # 1.2 x: 5.7 mm (paper friction, light: 3.5 -> 4.3 mm; heavy unchanged).
+    # b <= breakaway_limit x the prior level. 0 disables it. static_speed lies inside the
+    # band where a dynamic (LuGre) joint creeps, 0.01-0.02 rad/s, so b still acts there.
     breakaway_gain: float = 1000.0
     stuck_speed: float = 0.003  # rad/s
     static_speed: float = 0.015  # rad/s
     ref_moving_speed: float = 0.001  # rad/s
     breakaway_limit: float = 1.2
     # b is the excess of the level at rest over the model; once the joint slides above the
-    # observer's cut-off the observer has the friction and b relaxes with this time constant.
-    # Kept, b learned from a momentary slowdown (light J4 at 11 mrad/s in a 20 mrad/s move)
-    # pushed the sliding joint on at exp(-(qd/static_speed)^2) ~ 12 % of 124 N m: 2.2 mm.
+    # observer's cut-off the observer has the friction and b relaxes with this time constant
+    # (kept, a b learned from a momentary slowdown would push the sliding joint on).
     breakaway_decay_s: float = 0.05
     # one observer level per direction of sliding (observer.LevelObserver, directional)
     directional_levels: bool = True
@@ -198,10 +170,8 @@ class FrictionScheduler:
         Eq. (2) is (1 + a1|qd|) L(tau_m) sgn(qd) = L sgn(qd) + a1 L qd: a Coulomb part and
         a viscous part. Only the Coulomb part takes the reference's direction s(v_ref)
         (breakaway from rest); the viscous part cancels the viscous friction of the
-        *actual* motion, a1 L qd. Both in s(v_ref), as before, a joint running against
-        its reference (an overshoot) got L (1 + a1|qd|) pushing it back *on top of* the
-        friction braking it: twice the braking at 0.1 rad/s, reversal, and a stick-slip
-        that grew with each swing (light J4 in insertion, +-0.17 rad/s, 6 kN m)."""
+        *actual* motion, a1 L qd: with both in s(v_ref), a joint running against its
+        reference would be braked twice, by its friction and by the compensation."""
         obs = self.observers[i]
         if fitted is not None:
             fp = fitted.params
@@ -237,9 +207,8 @@ class FrictionScheduler:
         direction; default qd); qd_des: the reference velocity (enables the
         breakaway adaptation, with v_ref); learning: False freezes the observer, the
         breakaway correction and the recording whatever the rest says (the controller
-        learns in position mode only: in a hold the drives may be braking, and a
-        braked joint's deceleration read as friction took J5's level from 0.5 to
-        4.3 kN m at one safe hold of the real-time soak, then 370 mm on the next move)."""
+        learns in position mode only: in a hold the drives may be braking, and a braked
+        joint's deceleration is not friction)."""
         if self._last_refit is None:
             self._last_refit = now
         dt = 0.0 if self._last_step is None else now - self._last_step
@@ -251,15 +220,10 @@ class FrictionScheduler:
         zones = self._reference_zones(dt, insertion_mode, qdes_l, toward)
         sign = [_saturated_sign(v, w) for v, w in zip(toward, zones)]
         if v_ref is not None and insertion_mode:
-            # Insertion (the paper's feed-forward follows sgn(qd) there): sliding,
-            # the friction is exactly L sgn(qd), so cancel that; only stuck is it anywhere in
-            # [-L, L] and the reference's direction the one to break away in. Sliding against
-            # its reference (an admittance reversal at a wall), s(v_ref) added L of braking to
-            # the friction's own L: light J4 reversed between the 2 mm slot's floor and
-            # ceiling at 3-4 Hz, +-0.15 rad/s, 2-6 kN of contact, stuck 0.03 m deep. Not in
-            # position mode: there J4 with the heavy payload creeps at 3-10 mrad/s, and
-            # following sgn(qd) through its velocity noise there took the compensated peak
-            # from 3.2 to 11.5 mm.
+            # Insertion (the paper's feed-forward follows sgn(qd) there): sliding, the
+            # friction is exactly L sgn(qd), so cancel that; only stuck is it anywhere in
+            # [-L, L] and the reference's direction the one to break away in. Not in
+            # position mode, where a creeping joint's sgn(qd) is velocity noise.
             moving = self.config.stuck_speed
             sign = [(1.0 if q > 0.0 else -1.0) if abs(q) >= moving else sg
                     for q, sg in zip(np.asarray(qd, dtype=float).tolist(), sign)]
@@ -301,24 +265,16 @@ class FrictionScheduler:
 
         At rest the zone w is a dead band: a stuck joint gets only |v_ref|/w of its level
         and waits for the PID to make up the rest, so with v_ref ~ lambda e (lambda =
-        Kp/Kd: 2.1/s heavy, 3.8/s light) it lags by up to w/lambda. At 2 mrad/s that was
-        the heavy J4 stuck 0.62 mrad behind a reference slowing to a stop (0.71 mm at the
-        payload: 2.27 mm max against 2.03 frictionless). Narrow, the push is also a relay
-        on the position error: at 0.5 mrad/s a tenth of a mrad of e flips the whole level.
-        So only the push that makes up a lag along the reference's last motion gets the
-        narrow zone; a joint ahead of its reference, or a push back against the
+        Kp/Kd) it lags by up to w/lambda. Narrow, the push is a relay on the position
+        error. So only the push that makes up a lag along the reference's last motion gets
+        the narrow zone; a joint ahead of its reference, or a push back against the
         reference's motion, keeps the wide one, and a relay needs both. It widens again
         over hold_widening_s of a hold. Insertion keeps the wide zone: the admittance's
         reference is contact noise around zero there. The narrow zone is per joint
-        (control.controller.MOVING_REFERENCE_SMOOTHING: J4 only).
-
-        With the full push a joint with no stiction to hold it (the light J4 on a LuGre
-        plant) stick-slips, rebounding backwards at 20-30 mrad/s for ~10 ms at a time,
-        and the observer read the rebounds as sliding the other way: that direction's
-        level fell 830 N m below the prior and the joint crept 70 mrad behind its next
-        move (50 mm). Hence, in ``step``, no observer learning while a joint slides
-        against its moving reference (LuGre 1.8 mm; the observer's settle_time, 20 ms,
-        also held LuGre, to 9.3 mm, but took the drift case from 1.5 to 14.8 mm)."""
+        (control.controller.MOVING_REFERENCE_SMOOTHING). A joint that slides against its
+        moving reference is rebounding (stick-slip), not sliding its own way: ``step``
+        does not let the observer learn from it.
+        """
         c = self.config
         if qd_des is None or insertion_mode or c.moving_reference_smoothing is None:
             self._since_moving = [math.inf] * self.n
@@ -349,29 +305,19 @@ class FrictionScheduler:
         that the friction at rest is above the compensation: raise b at a rate
         proportional to the lag along the motion, v_ref - qd_des = (Kp/Kd)(q_des - q).
         Stuck ramps the lag at |qd_des|, so a deficit of a fraction r of the level is
-        made up after sqrt(2 r / (gain (Kp/Kd) |qd_des|)) s (3 %, J4 heavy: ~60 ms,
-        0.6 mrad), and b stops growing at breakaway: it is the static level's excess
-        over the model, a Stribeck breakaway as well as a prior that is too low.
-        It acts with the weight exp(-(qd/static_speed)^2): full at rest, gone where
-        the observer takes over, so a breakaway level above the sliding level does
-        not drive a sliding joint ahead. A joint sliding slowly *ahead* of its
-        reference lowers b (over-estimate); a joint stuck ahead does not: it is
-        waiting for its reference after an overshoot (lowering there made the level
-        hunt between its bounds on the joint of tests/control/test_friction_scheduler.py).
-        A joint that *creeps* behind its reference (stuck_speed <= |qd| < cut-off, slower
-        than qd_des, the lag growing) raises b like a stuck one: dynamic (LuGre) friction
-        has no true stiction, its bristles let a joint slide at a few mrad/s against a
-        Stribeck level g(v) above the sliding one, so the stuck test never fired and
-        the light J4 crept at 5 mrad/s while its lag grew to 90 mrad (470 N m of PID
-        against a 390 N m breakaway deficit; then a slip to 0.34 rad/s, 75 mm).
-        Not the sliding error v_ref - qd: stuck, that is qd_des + (Kp/Kd) e and
-        raises b for a joint that is waiting ahead of its reference. Holds
-        (qd_des ~ 0) are left alone: adapting there would hunt around q_des.
-        A stuck joint shows a deficit only once the compensation pushes the whole
-        modelled level its way (|s(v_ref)| = 1): inside the reference's linear zone the
-        push is partial on purpose, and a start from rest on a slow reference sits there
-        for its first ~0.1 s. Raised there, b reached 61 N m before the light J4 broke
-        away and then pushed it 0.34 mrad ahead (sign: this cycle's s(v_ref)).
+        made up after sqrt(2 r / (gain (Kp/Kd) |qd_des|)) s, and b stops growing at
+        breakaway: it is the static level's excess over the model (a Stribeck breakaway
+        as well as a prior that is too low). It acts with the weight
+        exp(-(qd/static_speed)^2): full at rest, gone where the observer takes over.
+
+        Rules: a joint sliding slowly *ahead* of its reference lowers b; a joint stuck
+        ahead does not (it waits for its reference after an overshoot). A joint that
+        *creeps* behind a reference running away raises b like a stuck one (dynamic
+        friction has no true stiction: its bristles let a joint slide at a few mrad/s).
+        The lag is the reference's, not the sliding error v_ref - qd, which would raise b
+        for a joint waiting ahead. Holds (qd_des ~ 0) are left alone (adapting there
+        hunts around q_des). A stuck joint shows a deficit only once the compensation
+        pushes the whole modelled level its way (|s(v_ref)| = 1).
         """
         c = self.config
         speed = abs(qd)

@@ -1,7 +1,8 @@
 import numpy as np
 import pytest
 
-from heavylift.virtual_bus.plant.base_motion import BaseMotion
+from heavylift.virtual_bus.commands import SEA_STATES as SEA_STATE_NAMES
+from heavylift.virtual_bus.plant.base_motion import SEA_STATES, BaseMotion, ship_motion
 from heavylift.virtual_bus.plant.operator import HumanOperator, PiecewiseLinear
 from heavylift.virtual_bus.plant.physics import Plant
 
@@ -35,6 +36,28 @@ def test_plant_accelerometer_follows_ship_heave():
         t += p.timestep
     acc = p.read_sensors(t).accel
     np.testing.assert_allclose(acc, -bm.gravity(t - p.timestep), atol=2e-3)
+
+
+def test_the_commands_offer_every_sea_state():
+    assert SEA_STATE_NAMES == tuple(SEA_STATES)
+
+
+def test_a_sea_state_is_the_ships_motion_of_the_seed():
+    assert ship_motion("calm", 3) is None
+    rough, again, other = ship_motion("rough", 3), ship_motion("rough", 3), ship_motion("rough", 4)
+    assert rough.moving
+    times = np.linspace(0.0, 30.0, 61)
+    heave = np.array([rough.motion(t)[0] for t in times])
+    assert np.array_equal(heave, np.array([again.motion(t)[0] for t in times]))
+    assert not np.array_equal(heave, np.array([other.motion(t)[0] for t in times]))
+    # the sum of n sinusoids of amplitude A / sqrt(n) each: RMS A / sqrt(2) over many periods
+    long = np.linspace(0.0, 3000.0, 30001)
+    rms = np.sqrt(np.mean([rough.motion(t)[0] ** 2 for t in long], axis=0))
+    state = SEA_STATES["rough"]
+    amplitudes = np.array([state.heave_amplitude, state.roll_amplitude, state.pitch_amplitude])
+    assert rms == pytest.approx(amplitudes / np.sqrt(2), rel=0.1)
+    with pytest.raises(ValueError, match="expected one of calm, moderate, rough"):
+        ship_motion("stormy", 0)
 
 
 def test_piecewise_linear_profile():

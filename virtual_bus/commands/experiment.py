@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 
 from heavylift.gateway.cli_args import SEED, Number, OutputDir
+from heavylift.virtual_bus.commands import add_sea_state
 
 log = logging.getLogger("heavylift.experiment")
 
@@ -26,6 +27,7 @@ def register(subparsers) -> None:
                    help="output folder (default: a new folder under runs/)")
     p.add_argument("--quick", action="store_true", help="reduced forms: shorter tasks, fewer repetitions")
     p.add_argument("--seed", type=SEED, default=0)
+    add_sea_state(p)
     p.add_argument("--jobs", type=Number("worker processes", 1, 64, integer=True), default=min(2, os.cpu_count() or 1),
                    help="closed-loop runs in parallel worker processes (default: up to 2)")
     p.add_argument("--keep-runs", action="store_true", help="also save the runs (runs.pkl) for re-analysis")
@@ -42,7 +44,7 @@ def run(args) -> int:
         log.info("%s: %.1f s simulated in %.1f s wall", res.scenario.key, res.sim_s, res.wall_s)
 
     results = run_experiments(names, out, quick=args.quick, seed=args.seed, jobs=max(1, args.jobs), log=progress,
-                              keep_runs=args.keep_runs)
+                              keep_runs=args.keep_runs, sea_state=args.sea_state)
     print((out / "results.md").read_text(), end="")
     print(f"results in {out}/ ({results['wall_s']:.0f} s wall)")
     return 0

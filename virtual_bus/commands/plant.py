@@ -9,6 +9,7 @@ import threading
 from heavylift.gateway.cli_args import SEED, OutputFile, seconds
 from heavylift.gateway.commands.gateway import write_json
 from heavylift.gateway.config import ConfigError, parse_bus_arguments
+from heavylift.virtual_bus.commands import add_sea_state
 from heavylift.virtual_bus.rig.cases import TASK_NAMES
 
 log = logging.getLogger("heavylift.plant")
@@ -25,6 +26,7 @@ def register(subparsers) -> None:
                    help="an operator performs this task; patrol: the payload's task waypoints there and back, "
                         "in position mode, for as long as the plant runs")
     p.add_argument("--seed", type=SEED, default=0)
+    add_sea_state(p)
     p.add_argument("--no-screw-friction", action="store_true",
                    help="the actuator drives without their screw friction feed-forward (the force loop alone)")
     p.add_argument("--realtime", action="store_true",
@@ -53,6 +55,7 @@ def build_operator(task: str | None, payload: str, plant):
 def run(args) -> int:
     from heavylift.dbc import load_protocol
     from heavylift.gateway.buses import close_buses, exact_id_filters, open_buses
+    from heavylift.virtual_bus.plant.base_motion import ship_motion
     from heavylift.virtual_bus.plant.host import PlantHost
     from heavylift.virtual_bus.plant.physics import Plant
     from heavylift.virtual_bus.plant.process import PlantProcess
@@ -62,7 +65,8 @@ def run(args) -> int:
         specs = parse_bus_arguments(args.bus)
     except ConfigError as e:
         raise SystemExit(f"heavylift plant: {e}")
-    plant = Plant(args.payload, friction=args.friction, seed=args.seed)
+    plant = Plant(args.payload, friction=args.friction, seed=args.seed,
+                  base_motion=ship_motion(args.sea_state, args.seed))
     host = PlantHost(protocol, plant, screw_friction=not args.no_screw_friction)
     operator = build_operator(args.task, args.payload, plant)
     if operator is not None:

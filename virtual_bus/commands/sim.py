@@ -9,6 +9,7 @@ from pathlib import Path
 import dataclasses
 
 from heavylift.gateway.cli_args import SEED, OutputDir, seconds
+from heavylift.virtual_bus.commands import add_sea_state
 from heavylift.virtual_bus.rig.cases import FRICTION_CASES, TASK_NAMES
 
 log = logging.getLogger("heavylift.sim")
@@ -22,7 +23,8 @@ def register(subparsers) -> None:
                         "compensated: paper friction and the full compensation architecture (default)")
     p.add_argument("--task", choices=TASK_NAMES, default=None,
                    help="representative task (default: the payload's own)")
-    p.add_argument("--seed", type=SEED, default=0, help="seeds sensor noise and friction drift (default 0)")
+    p.add_argument("--seed", type=SEED, default=0, help="seeds sensor noise, friction drift and the sea (default 0)")
+    add_sea_state(p)
     p.add_argument("--duration", type=seconds(1e6), default=None, metavar="S", help="stop after S simulated seconds")
     p.add_argument("--out", type=OutputDir("run's results"), default=None,
                    help="output folder (default: a new folder under runs/)")
@@ -35,7 +37,8 @@ def _out_dir(args) -> Path:
     if args.out is not None:
         return args.out
     stamp = time.strftime("%Y%m%d-%H%M%S")
-    base = Path("runs") / f"{stamp}-{args.payload}-{args.friction}-seed{args.seed}"
+    sea = "" if args.sea_state == "calm" else f"-{args.sea_state}"
+    base = Path("runs") / f"{stamp}-{args.payload}-{args.friction}-seed{args.seed}{sea}"
     path, n = base, 1
     while path.exists():
         n += 1
@@ -48,6 +51,7 @@ def run(args) -> int:
     from heavylift.dbc import load_protocol
     from heavylift.gateway.capture import CaptureWriter
     from heavylift.gateway.telemetry import SCHEMA, TOPIC, telemetry_values
+    from heavylift.virtual_bus.plant.base_motion import ship_motion
     from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
     from heavylift.virtual_bus.rig.report import TRACKING_SPEC_M, format_table, plot_tracking, write_summary
     from heavylift.virtual_bus.rig.runner import BUSES, SimSetup, Simulation, maneuver_errors
@@ -65,17 +69,17 @@ def run(args) -> int:
         capture = CaptureWriter(out / "capture.mcap", BUSES, protocol=load_protocol(),
                                 config=dataclasses.asdict(setup),
                                 run={"payload": args.payload, "friction": args.friction, "task": task_name,
-                                     "seed": args.seed, "duration_s": duration},
+                                     "seed": args.seed, "sea_state": args.sea_state, "duration_s": duration},
                                 sources={b: f"heavylift:{b} (in-process simulation)" for b in BUSES})
-    sim = Simulation(setup, operator=None,
+    sim = Simulation(setup, operator=None, base_motion=ship_motion(args.sea_state, args.seed),
                      frame_sink=capture.write_frame if capture else None,
                      on_cycle=(lambda result: capture.add_telemetry(
                          TOPIC, round(sim.cycle.cycle * 1e9 / setup.rate_hz),
                          telemetry_values(result, sim.cycle.cycle), SCHEMA)) if capture else None)
     task = RepresentativeTask(spec, sim.plant)
     sim.attach_operator(task)
-    log.info("running %s task, payload %s, friction %s, seed %d, %.1f s simulated -> %s",
-             task_name, args.payload, args.friction, args.seed, duration, out)
+    log.info("running %s task, payload %s, friction %s, seed %d, %s sea, %.1f s simulated -> %s",
+             task_name, args.payload, args.friction, args.seed, args.sea_state, duration, out)
     start = time.perf_counter()
     sim.run(duration)
     wall = time.perf_counter() - start
@@ -85,7 +89,7 @@ def run(args) -> int:
     insertion = task.insertion_error(sim.plant)
     summary = {
         "payload": args.payload, "friction": args.friction, "task": task_name, "seed": args.seed,
-        "sim_seconds": duration, "wall_seconds": wall, "real_time_factor": duration / wall,
+        "sea_state": args.sea_state, "sim_seconds": duration, "wall_seconds": wall, "real_time_factor": duration / wall,
         "max_tracking_error_m": max_err, "rms_tracking_error_m": rms_err,
         "tracking_ok": bool(max_err <= TRACKING_SPEC_M),
         "insertion_error_m": insertion["lateral_m"], "inserted": insertion["inserted"], "insertion": insertion,

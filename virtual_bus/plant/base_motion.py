@@ -53,6 +53,22 @@ SEA_STATES = {
 }
 
 
+def ship_motion(sea_state: str, seed: int) -> "BaseMotion | None":
+    """The deck's motion in a named sea state; None (a level, still deck) when calm.
+
+    The periods and phases come from their own stream of the run's seed, so a sea state
+    changes the ship and leaves the sensor noise and the friction drift as they were."""
+    if sea_state not in SEA_STATES:
+        raise ValueError(f"sea state {sea_state!r}: expected one of {', '.join(SEA_STATES)}")
+    if sea_state == "calm":
+        return None
+    return BaseMotion(sea_state=sea_state, rng=np.random.default_rng([seed, SHIP_STREAM]))
+
+
+# the ship's stream of a run's seed (numpy's SeedSequence of [seed, this])
+SHIP_STREAM = 0x5EA
+
+
 class BaseMotion:
     """Static tilt plus sinusoidal ship motion. Default: level, still deck.
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from heavylift.virtual_bus.plant.base_motion import ship_motion
 from heavylift.virtual_bus.plant.friction import FrictionConfig
 from heavylift.virtual_bus.plant.friction_drift import DriftConfig
 from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
@@ -43,6 +44,7 @@ class Scenario:
     repetitions: int = 0
     repeat_speed: float = 0.1
     repeat_max_m: float = 0.3
+    sea_state: str = "calm"
 
     @property
     def key(self) -> str:
@@ -51,6 +53,8 @@ class Scenario:
             parts.append(self.plant_form)
         if self.drift is not None:
             parts.append("drift")
+        if self.sea_state != "calm":
+            parts.append(self.sea_state)
         return "-".join(parts)
 
 
@@ -85,7 +89,8 @@ def _plant_friction(sc: Scenario):
 
 def run_scenario(sc: Scenario) -> RunResult:
     sim = Simulation(SimSetup(payload=sc.payload, friction=sc.friction, seed=sc.seed,
-                              plant_friction=_plant_friction(sc)), operator=None)
+                              plant_friction=_plant_friction(sc)), operator=None,
+                     base_motion=ship_motion(sc.sea_state, sc.seed))
     if sc.operator == "task":
         spec = TASKS[sc.payload]()
         operator = RepresentativeTask(spec, sim.plant)

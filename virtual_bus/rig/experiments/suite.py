@@ -3,6 +3,7 @@ once, analyses, and writes results.json, results.md and the figures to one folde
 
 from __future__ import annotations
 
+import dataclasses
 import pickle
 import time
 from pathlib import Path
@@ -21,20 +22,24 @@ EXPERIMENTS = {  # name -> module with scenarios(quick, seed), analyse(runs, out
 
 
 def run_experiments(names, out: Path, *, quick: bool = False, seed: int = 0, jobs: int = 1, log=None,
-                    keep_runs: bool = False) -> dict:
-    """keep_runs: also pickle the runs (runs.pkl) so the analyses can be redone without re-simulating."""
+                    keep_runs: bool = False, sea_state: str = "calm") -> dict:
+    """keep_runs: also pickle the runs (runs.pkl) so the analyses can be redone without re-simulating.
+    sea_state: the deck's motion in every run; the analyses see the runs under their own
+    (calm) scenarios, since the sea is a condition of the whole suite."""
     out.mkdir(parents=True, exist_ok=True)
     wanted = {n: EXPERIMENTS[n].scenarios(quick, seed) for n in names}
     start = time.perf_counter()
-    runs = run_all([sc for scs in wanted.values() for sc in scs], jobs=jobs, log=log)
+    at_sea = {sc: dataclasses.replace(sc, sea_state=sea_state) for scs in wanted.values() for sc in scs}
+    ran = run_all(list(at_sea.values()), jobs=jobs, log=log)
+    runs = {sc: ran[s] for sc, s in at_sea.items()}
     if keep_runs:
         with open(out / "runs.pkl", "wb") as f:
             pickle.dump(runs, f)
-    results = {"quick": quick, "seed": seed, "jobs": jobs, "wall_s": time.perf_counter() - start, "experiments": {},
+    results = {"quick": quick, "seed": seed, "sea_state": sea_state, "jobs": jobs, "wall_s": time.perf_counter() - start, "experiments": {},
                "runs": {sc.key + ("" if sc.duration_s is None else f"-{sc.duration_s}s"): {"sim_s": r.sim_s, "wall_s": r.wall_s}
                         for sc, r in runs.items()}}
     sections = [f"# heavylift experiments{' (reduced, --quick)' if quick else ''}\n",
-                f"Seed {seed}; {len(runs)} closed-loop runs, {results['wall_s']:.0f} s wall with {jobs} worker(s).\n"]
+                f"Seed {seed}, sea state {sea_state}; {len(ran)} closed-loop runs, {results['wall_s']:.0f} s wall with {jobs} worker(s).\n"]
     for name in names:
         module = EXPERIMENTS[name]
         res = module.analyse(runs, out, quick, seed)
