@@ -80,16 +80,19 @@ def run(args) -> int:
     sim.attach_operator(task)
     log.info("running %s task, payload %s, friction %s, seed %d, %s sea, %.1f s simulated -> %s",
              task_name, args.payload, args.friction, args.seed, args.sea_state, duration, out)
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     sim.run(duration)
     wall = time.perf_counter() - start
     sim.close()
     capture_stats = capture.close() if capture is not None else None
+    # the process's CPU (every thread: the capture's writer too) from the run's start to the capture's close
+    cpu = time.process_time() - cpu_start
     max_err, rms_err = maneuver_errors(sim.trace)
     insertion = task.insertion_error(sim.plant)
     summary = {
         "payload": args.payload, "friction": args.friction, "task": task_name, "seed": args.seed,
         "sea_state": args.sea_state, "sim_seconds": duration, "wall_seconds": wall, "real_time_factor": duration / wall,
+        "cpu_seconds": cpu, "cpu_real_time_factor": duration / cpu,
         "max_tracking_error_m": max_err, "rms_tracking_error_m": rms_err,
         "tracking_ok": bool(max_err <= TRACKING_SPEC_M),
         "insertion_error_m": insertion["lateral_m"], "inserted": insertion["inserted"], "insertion": insertion,

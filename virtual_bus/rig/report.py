@@ -58,6 +58,7 @@ def format_table(summary: dict) -> str:
         ("payload / friction / task", f"{summary['payload']} / {summary['friction']} / {summary['task']}"),
         ("simulated / wall time", f"{summary['sim_seconds']:.1f} s / {summary['wall_seconds']:.1f} s "
                                   f"({summary['real_time_factor']:.2f}x real time)"),
+        ("CPU time", f"{summary['cpu_seconds']:.1f} s ({summary['cpu_real_time_factor']:.2f}x real time by CPU)"),
         ("max / RMS tracking error (maneuvering)",
          f"{summary['max_tracking_error_m'] * 1000:.1f} mm / {summary['rms_tracking_error_m'] * 1000:.1f} mm "
          f"(spec {TRACKING_SPEC_M * 1000:.0f} mm: {'ok' if summary['tracking_ok'] else 'NOT MET'})"),
