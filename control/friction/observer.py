@@ -185,8 +185,7 @@ class LevelObserver:
     friction is (1 + a1|qd|) L(tau_m): with a1 = 10 s/rad its magnitude doubles
     between rest and 0.1 rad/s, so a constant-a estimate lags every speed change
     by 1/k and, used as compensation, cancels the (large) viscous part only with
-    that lag, which acts like extra inertia (a1 L / k ~ 70 kg m^2 on the light J6,
-    six times its own). Here the regressor w(qd) = 1 + a1|qd| is known (prior a1)
+    that lag, which acts like extra inertia (a1 L / k). Here the regressor w(qd) = 1 + a1|qd| is known (prior a1)
     and the observer estimates the slowly varying level L only:
 
         J qdd = u - L w(qd) sgn(qd)            u: torque actually applied (net of
@@ -208,11 +207,8 @@ class LevelObserver:
     net of the model's gravity and coupling only, so whatever else the joint
     needs (the PID integrator's share of a model error, a cable, an asymmetric
     seal) the observer reads as friction: +d sliding one way, -d the other. One
-    level then carries the last direction's offset into the next: on the light
-    task J4 slid forward at L + 11 N m and, reversed, was compensated with it
-    against L - 8 (19 N m of push, 2.4 mrad against its 4.7 kN m/rad loop,
-    2.0 mm at the payload). Per direction each slide starts from what that
-    direction last needed (0.46 mm).
+    level would carry the last direction's offset into the next slide; per
+    direction each slide starts from what that direction last needed.
     """
 
     def __init__(self, gains: ObserverGains, velocity_factor: float = 0.0, level0: float = 0.0,
