@@ -45,6 +45,7 @@ import numpy as np  # noqa: E402
 
 from heavylift.control.controller import Controller, ControllerConfig  # noqa: E402
 from heavylift.dbc import load_protocol  # noqa: E402
+from heavylift.dbc.frame_flags import FLAG_FD  # noqa: E402
 from heavylift.dbc.machine import load_machine  # noqa: E402
 from heavylift.gateway.capture import CaptureWriter  # noqa: E402
 from heavylift.gateway.config import Controller as ControllerSection  # noqa: E402
@@ -72,9 +73,9 @@ def cpu_times(sim: Simulation) -> list[float]:
     cycle = sim.gateway.cycle
     on_frame, clock = cycle.on_frame, time.thread_time
 
-    def timed(bus, msg):
+    def timed(bus, *frame):  # on_frame(bus, timestamp, frame_id, data, flags)
         start = clock()
-        result = on_frame(bus, msg)
+        result = on_frame(bus, *frame)
         if result is not None:
             samples.append(clock() - start)
         return result
@@ -116,9 +117,9 @@ class Budget:
 COMPONENTS = (
     "physics (MuJoCo step + plant model)", "drive firmware (6 drives: SYNC, setpoints, loops)",
     "sensor nodes + SYNC master", "operator (task script)", "plant host glue (routing, heartbeats)",
-    "bus timing model (submit, arbitration, delivery)", "gateway: controller",
+    "wire: bus, ports, lockstep loop (plant-side I/O)", "gateway: controller",
     "gateway: cycle (supervise, measurements, frames)", "gateway: input store (decode, E2E)",
-    "gateway: daemon I/O (recv polling, send)", "runner (loop, plant-side recv, trace)",
+    "gateway: daemon I/O (recv polling, send)", "runner (cycle loop, trace)",
 )
 
 
@@ -138,15 +139,14 @@ def instrument(sim: Simulation) -> Budget:
     host.operator = b.wrapped(host.operator, COMPONENTS[3])
     for attr in ("begin_cycle", "physics_step", "on_frame"):
         b.wrap(host, attr, COMPONENTS[4])
-    for channel in sim.network.channels:
-        b.wrap(sim.network.medium(channel), "submit", COMPONENTS[5])
-    b.wrap(sim.network, "run_until", COMPONENTS[5])
-    b.wrap(sim.network, "next_event_time", COMPONENTS[5])
+    # the bus and the lockstep loop are compiled classes (no attributes to wrap): timed at the runner's calls into them
+    for attr in ("_play", "_poll", "_send"):
+        b.wrap(sim, attr, COMPONENTS[5])
     b.wrap(sim.controller, "step", COMPONENTS[6])
     b.wrap(cycle, "run_cycle", COMPONENTS[7])
     b.wrap(cycle, "on_frame", COMPONENTS[8])
     b.wrap(gw, "poll", COMPONENTS[9])
-    for attr in ("step_cycle", "_poll", "_send", "_record"):
+    for attr in ("step_cycle", "_record"):
         b.wrap(sim, attr, COMPONENTS[10])
     return b
 
@@ -174,7 +174,7 @@ def budget(payload: str, seconds: float, plain_wall: float) -> None:
     print(f"  {'total (plain run)':<50} {plain:>7.1f}   real-time factor {seconds / plain_wall:.2f}")
     print(f"  {'(instrumented run)':<50} {wall / ms * 1e6:>7.1f}   real-time factor {seconds / wall:.2f}")
     timing = b.self_time.get(COMPONENTS[5], 0.0) / total * plain_wall
-    print(f"  bus timing model: {timing / max(frames, 1) * 1e6:.1f} us per frame x {frames / ms:.1f} frames/ms;"
+    print(f"  wire (bus + lockstep): {timing / max(frames, 1) * 1e6:.1f} us per frame x {frames / ms:.1f} frames/ms;"
           f" 10x real time allows 100 us per simulated ms for everything")
 
 
@@ -184,13 +184,13 @@ def record_frames(payload: str, seconds: float) -> list[tuple]:
     sim = Simulation(SimSetup(payload=payload, friction="compensated"), None)
     sim.attach_operator(RepresentativeTask(TASKS[payload](), sim.plant))
     frames: list[tuple] = []
-    handle, add = sim.gateway.handle, frames.append
+    handle, add = sim.gateway.handle_raw, frames.append
 
-    def recording(bus, msg):
-        add((bus, msg.arbitration_id, bytes(msg.data), msg.timestamp, msg.is_fd))
-        return handle(bus, msg)
+    def recording(bus, timestamp, frame_id, data, flags):
+        add((bus, frame_id, bytes(data), timestamp, bool(flags & FLAG_FD)))
+        return handle(bus, timestamp, frame_id, data, flags)
 
-    sim.gateway.handle = recording
+    sim.gateway.handle_raw = recording
     sim.run(0.6 + seconds)
     sim.close()
     return frames

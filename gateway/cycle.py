@@ -1,6 +1,7 @@
 """One gateway cycle: received frames in, frames to send out. No I/O.
 
-`on_frame` files every received frame in the input store. A SYNC with a new cycle
+`on_frame` files every received frame, given as its raw fields (flags:
+heavylift.dbc.frame_flags), in the input store (`on_message` takes a Message). A SYNC with a new cycle
 number (from whichever bus carries it first) runs the cycle: the latest valid
 feedback becomes the controller's measurements, the supervisor decides what the
 drives may do, and the result is a list of (bus, can.Message) to send within the
@@ -18,6 +19,7 @@ import numpy as np
 
 from heavylift.control.controller import Commands, Controller, JoystickMode, Measurements, Mode
 from heavylift.dbc import Protocol
+from heavylift.dbc.frame_flags import FLAG_ERROR, FLAG_EXTENDED, FLAG_FD, FLAG_REMOTE, message_flags
 from heavylift.dbc.enums import FrictionMode, ModeRequest, NodeState
 from heavylift.dbc.enums import Mode as StatusMode
 from heavylift.dbc.machine import Machine
@@ -95,12 +97,16 @@ class GatewayCycle:
         self._joystick_max_age = max(self._stale_cycles, round(0.05 * self.rate_hz))
 
     # -- input -----------------------------------------------------------------
-    def on_frame(self, bus: str, msg: can.Message) -> CycleResult | None:
+    def on_message(self, bus: str, msg: can.Message) -> CycleResult | None:
+        """`on_frame` for a python-can Message."""
+        return self.on_frame(bus, msg.timestamp, msg.arbitration_id, bytes(msg.data), message_flags(msg))
+
+    def on_frame(self, bus: str, timestamp: float, frame_id: int, data: bytes, flags: int) -> CycleResult | None:
         """File one received frame; a new SYNC runs the cycle and returns its result."""
         cycle = self.cycle if self.cycle is not None else -1
-        name = self.store.accept(bus, msg.arbitration_id, bytes(msg.data), cycle=cycle, timestamp=msg.timestamp,
-                                 extended=msg.is_extended_id, is_fd=msg.is_fd, error_frame=msg.is_error_frame,
-                                 remote=msg.is_remote_frame)
+        name = self.store.accept(bus, frame_id, data, cycle=cycle, timestamp=timestamp,
+                                 extended=bool(flags & FLAG_EXTENDED), is_fd=bool(flags & FLAG_FD),
+                                 error_frame=bool(flags & FLAG_ERROR), remote=bool(flags & FLAG_REMOTE))
         if name == "ESTOP":
             self._estop_frame = bool(self.store.latest["ESTOP"].values["EStopActive"])
         elif name == "SYNC":

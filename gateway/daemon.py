@@ -2,7 +2,10 @@
 
 The same loop serves `socketcan:can0` on the ship, `socketcan:vcan0` in the HIL
 tests and the `heavylift` virtual bus: it only ever sees `can.BusABC` objects.
-Two ways to drive it:
+Inside, a frame is its raw fields `(timestamp, arbitration_id, flags, data)`
+(flags: heavylift.dbc.frame_flags): a bus that carries them natively (`recv_raw`,
+`send_raw`: the in-process virtual bus) makes no python-can Message at all, any
+other is adapted (raw_bus.py). Two ways to drive it:
 
 - `poll()`: non-blocking, used by an in-process simulation in lockstep with the
   simulated bus;
@@ -23,6 +26,7 @@ holds of a 600 s run. A bus without a file descriptor makes the loop poll it
 
 from __future__ import annotations
 
+import bisect
 import gc
 import logging
 import math
@@ -37,7 +41,9 @@ import numpy as np
 
 from heavylift.dbc.cycle_deadline import compute_deadline_s
 from heavylift.dbc.enums import DriveState
+from heavylift.dbc.frame_flags import message_flags
 from heavylift.gateway.cycle import CycleResult, GatewayCycle
+from heavylift.gateway.raw_bus import raw_view
 from heavylift.gateway.supervision import Phase
 from heavylift.gateway.telemetry import SCHEMA, TOPIC, telemetry_values
 
@@ -71,6 +77,7 @@ class ComputeTimes:
         n = self._DECADES * self.BINS_PER_DECADE
         self._counts = np.zeros(n + 2, dtype=np.int64)  # [0]: below LOW_S, [n + 1]: at or above HIGH_S
         self._edges = self.LOW_S * 10.0 ** (np.arange(n + 1) / self.BINS_PER_DECADE)  # bin i: [edges[i-1], edges[i])
+        self._edge_list = self._edges.tolist()  # the same edges for bisect: a tenth of np.searchsorted's call
         self._n = 0
         self._sum = 0.0
         self._max = 0.0
@@ -78,7 +85,7 @@ class ComputeTimes:
         self.over_budget = 0
 
     def add(self, seconds: float) -> None:
-        self._counts[int(np.searchsorted(self._edges, seconds, side="right"))] += 1
+        self._counts[bisect.bisect_right(self._edge_list, seconds)] += 1
         self._n += 1
         self._sum += seconds
         if seconds > self._max:
@@ -212,7 +219,7 @@ class GatewayDaemon:
         """gc_policy: how run() handles the garbage collector (default GcPolicy(); see there).
         poll() leaves the collector alone unless the caller has started the policy."""
         self.cycle = cycle
-        self.buses = buses
+        self.buses = buses  # also their raw views (see the property)
         self.capture = capture
         self.on_cycle = on_cycle
         # overrun: the setpoints miss the next SYNC (dbc/cycle_deadline.py); the budget is
@@ -227,24 +234,37 @@ class GatewayDaemon:
         self.gc_policy = GcPolicy() if gc_policy is None else gc_policy
         self._rx_retry_at: dict[str, float] = {}  # bus -> monotonic time a failed receive is retried
 
+    @property
+    def buses(self) -> dict[str, can.BusABC]:
+        return self._buses
+
+    @buses.setter
+    def buses(self, buses: dict[str, can.BusABC]) -> None:
+        self._buses = buses
+        self._raw = {name: raw_view(bus) for name, bus in buses.items()}
+
     def handle(self, bus_name: str, msg: can.Message) -> CycleResult | None:
-        self._last_rx_timestamp = msg.timestamp
+        """`handle_raw` for a python-can Message."""
+        return self.handle_raw(bus_name, msg.timestamp, msg.arbitration_id, bytes(msg.data), message_flags(msg))
+
+    def handle_raw(self, bus_name: str, timestamp: float, frame_id: int, data: bytes, flags: int) -> CycleResult | None:
+        """One received frame: to the capture and the cycle; a cycle's frames out to the buses."""
+        self._last_rx_timestamp = timestamp
         self.frames_received[bus_name] += 1
         if self.capture is not None:
             # received, whatever python-can says: SocketCAN flags frames from other local
             # sockets (vcan, a co-located plant) MSG_DONTROUTE, which python-can reports as is_rx=False
-            msg.is_rx = True
-            self.capture.write_frame(bus_name, msg)
+            self.capture.write_raw(bus_name, timestamp, frame_id, data, flags, True)
             self.frames_to_capture[bus_name] += 1
         start = self._clock()
-        result = self.cycle.on_frame(bus_name, msg)
+        result = self.cycle.on_frame(bus_name, timestamp, frame_id, data, flags)
         if result is None:
             return None
         self.compute.add(self._clock() - start)
         for name, out in result.frames:
             self._send(name, out)
         if self.capture is not None:
-            self.capture.add_telemetry(TOPIC, round(msg.timestamp * 1e9), telemetry_values(result, self.cycle.cycle),
+            self.capture.add_telemetry(TOPIC, round(timestamp * 1e9), telemetry_values(result, self.cycle.cycle),
                                        SCHEMA)
         if self.on_cycle is not None:
             self.on_cycle(result)
@@ -252,19 +272,22 @@ class GatewayDaemon:
         return result
 
     def _send(self, bus_name: str, msg: can.Message) -> None:
-        bus = self.buses.get(bus_name)
+        """One frame of a cycle's result (a python-can Message) out, as its raw fields."""
+        self._send_raw(bus_name, msg.arbitration_id, msg.data, message_flags(msg))
+
+    def _send_raw(self, bus_name: str, frame_id: int, data, flags: int) -> None:
+        bus = self._raw.get(bus_name)
         if bus is None:
             return
         try:
-            bus.send(msg)
+            bus.send_raw(frame_id, data, flags)
         except can.CanError as e:  # a full queue or bus-off must not stop the cycle
             self.send_errors += 1
             log.warning("send on %s failed: %s", bus_name, e)
             return
         if self.capture is not None:
-            msg.is_rx = False
-            msg.timestamp = self._last_rx_timestamp
-            self.capture.write_frame(bus_name, msg)
+            # stamped with the SYNC that caused it
+            self.capture.write_raw(bus_name, self._last_rx_timestamp, frame_id, bytes(data), flags, False)
 
     def rx_counters(self) -> dict[str, dict[str, int]]:
         """Per bus: frames received (handled by the daemon) and handed to the capture; equal with a capture."""
@@ -274,9 +297,12 @@ class GatewayDaemon:
     def poll(self) -> int:
         """Handle every frame already received; never blocks."""
         n = 0
-        for name, bus in self.buses.items():
-            while (msg := bus.recv(0)) is not None:
-                self.handle(name, msg)
+        handle = self.handle_raw
+        for name, bus in self._raw.items():
+            recv = bus.recv_raw
+            while (frame := recv(0)) is not None:
+                timestamp, frame_id, flags, data = frame
+                handle(name, timestamp, frame_id, data, flags)
                 n += 1
         return n
 
@@ -321,50 +347,50 @@ class GatewayDaemon:
                 if not frames:
                     self.gc_policy.idle()
                     frames = self._wait(fds, 0.05)
-                for name, msg in frames:
-                    self.handle(name, msg)
+                for name, (timestamp, frame_id, flags, data) in frames:
+                    self.handle_raw(name, timestamp, frame_id, data, flags)
         finally:
             # what the buses still hold is handled (and captured) before run() returns
             gc_summary = self.gc_policy.summary()
             self.gc_policy.stop()  # shutdown is not real-time work: the collector as it was, whatever follows
             drained = 0
             while frames := self._received():
-                for name, msg in frames:
-                    self.handle(name, msg)
+                for name, (timestamp, frame_id, flags, data) in frames:
+                    self.handle_raw(name, timestamp, frame_id, data, flags)
                 drained += len(frames)
             log.info("gateway stopped (%d frames handled after the loop): %s; received %s; garbage collections %s",
                      drained, self.compute.summary(), self.rx_counters(), gc_summary)
 
-    def _received(self) -> list[tuple[str, can.Message]]:
-        """Every frame the buses already hold, in arrival order across the buses (by timestamp;
-        a tie keeps bus order). SYNC n on one bus must not be handled before the other bus's
-        feedback that reached the gateway before it, or the cycle runs on the feedback before."""
+    def _received(self) -> list[tuple[str, tuple]]:
+        """Every frame the buses already hold, as (bus, raw frame), in arrival order across the buses
+        (by timestamp; a tie keeps bus order). SYNC n on one bus must not be handled before the other
+        bus's feedback that reached the gateway before it, or the cycle runs on the feedback before."""
         batch = []
         now = time.monotonic()
-        for name, bus in self.buses.items():
+        for name, bus in self._raw.items():
             if self._rx_retry_at.get(name, 0.0) > now:
                 continue
             try:
-                while (msg := bus.recv(0)) is not None:
-                    batch.append((msg.timestamp, len(batch), name, msg))
+                while (frame := bus.recv_raw(0)) is not None:
+                    batch.append((frame[0], len(batch), name, frame))
             except can.CanError as e:  # a failing bus must not stop the others: retry it in 50 ms
                 log.error("receive on %s failed: %s", name, e)
                 self._rx_retry_at[name] = now + 0.05
         batch.sort(key=_arrival)
-        return [(name, msg) for _t, _k, name, msg in batch]
+        return [(name, frame) for _t, _k, name, frame in batch]
 
-    def _wait(self, fds: list[int] | None, timeout: float) -> list[tuple[str, can.Message]]:
+    def _wait(self, fds: list[int] | None, timeout: float) -> list[tuple[str, tuple]]:
         """Block until a bus has a frame (or timeout); frames a polling wait took are returned."""
         if fds is not None:
             select.select(fds, [], [], timeout)
             return []
-        name, bus = next(iter(self.buses.items()))
+        name, bus = next(iter(self._raw.items()))
         try:
-            msg = bus.recv(min(timeout, 1e-3))
+            frame = bus.recv_raw(min(timeout, 1e-3))
         except can.CanError as e:
             log.error("receive on %s failed: %s", name, e)
             return []
-        return [] if msg is None else [(name, msg)]
+        return [] if frame is None else [(name, frame)]
 
     def _all_drives_disabled(self) -> bool:
         """Every drive out of the setpoint path: disabled, or latched in FAULT or TIMEOUT (braked until

@@ -15,6 +15,12 @@ unless `ignore_rx_error_frames=True` and bypass the ID filters. Unlike
 python-can's socketcan default, FD frames are on (`fd=True`); with `fd=False` a
 node neither sends nor sees FD frames.
 
+Raw frames: besides python-can's `send`/`recv`, `send_raw(arbitration_id, data, flags)`
+and `recv_raw(timeout)` -> `(timestamp, arbitration_id, flags, data)` or None carry a
+frame as its fields (flags: heavylift.dbc.frame_flags). In process no Message is
+made at all; across processes they wrap `send`/`recv`. A program that wants raw
+frames from any python-can bus checks for the two methods and adapts the others.
+
 Error confinement (in process; see virtual_bus/confinement.py): `state` is
 python-can's BusState: ACTIVE (error-active, also error-warning), PASSIVE
 (error-passive, or listen-only set through the setter: python-can uses PASSIVE
@@ -32,6 +38,7 @@ import logging
 import can
 from can import BusState, CanProtocol, Message
 
+from heavylift.dbc.frame_flags import FLAG_FD, message_flags, message_of
 from heavylift.virtual_bus.can_controller import AUTO, BusOffError, Controller, ErrorCounters, ErrorState
 from heavylift.virtual_bus.medium import DEFAULT_RX_LIMIT, DEFAULT_TX_LIMIT, TransmitQueueFull
 from heavylift.virtual_bus.socketcan_frame import FrameFormatError
@@ -129,19 +136,37 @@ class HeavyliftBus(can.BusABC):
             raise can.CanOperationError(f"bus {self.channel!r} is shut down")
 
     def send(self, msg: Message, timeout: float | None = None) -> None:
+        self._check_sending(msg.is_fd)
+        try:
+            self._link.send(msg, timeout)
+        except (FrameFormatError, TransmitQueueFull, BusOffError) as error:
+            raise self._send_error(error) from error
+
+    def send_raw(self, arbitration_id: int, data, flags: int) -> None:
+        """Send a frame given as its fields (flags: heavylift.dbc.frame_flags); fails as `send` does."""
+        self._check_sending(flags & FLAG_FD)
+        try:
+            if self._local_rx is not None:
+                self._link.send_raw(arbitration_id, data, flags)
+            else:
+                self._link.send(message_of(0.0, arbitration_id, flags, data, is_rx=False), None)
+        except (FrameFormatError, TransmitQueueFull, BusOffError) as error:
+            raise self._send_error(error) from error
+
+    def _check_sending(self, fd) -> None:
         self._check_open()
         if self._listen_only:
             raise can.CanOperationError(f"bus {self.channel!r} is in listen-only mode (state PASSIVE); cannot send")
-        if msg.is_fd and not self._fd:
+        if fd and not self._fd:
             raise can.CanOperationError(f"CAN FD frame on bus {self.channel!r} opened with fd=False; open it with fd=True")
-        try:
-            self._link.send(msg, timeout)
-        except FrameFormatError as error:
-            raise can.CanOperationError(f"invalid frame for bus {self.channel!r}: {error}") from error
-        except TransmitQueueFull as error:
-            raise can.CanOperationError(str(error)) from error
-        except BusOffError as error:
-            raise can.CanOperationError(str(error), error_code=errno.ENETDOWN) from error
+
+    def _send_error(self, error: Exception) -> can.CanOperationError:
+        """The python-can error for what the medium raised."""
+        if isinstance(error, FrameFormatError):
+            return can.CanOperationError(f"invalid frame for bus {self.channel!r}: {error}")
+        if isinstance(error, BusOffError):
+            return can.CanOperationError(str(error), error_code=errno.ENETDOWN)
+        return can.CanOperationError(str(error))
 
     def recv(self, timeout: float | None = None) -> Message | None:
         self._check_open()
@@ -150,6 +175,15 @@ class HeavyliftBus(can.BusABC):
             # in process the port already applied the filters, and waiting is pointless
             return rx.popleft() if rx else None
         return super().recv(timeout)
+
+    def recv_raw(self, timeout: float | None = None) -> tuple | None:
+        """The next frame as (timestamp, arbitration_id, flags, data), or None (timeout as for `recv`)."""
+        rx = self._local_rx
+        if rx is not None and not self._is_shutdown:
+            return rx.pop_raw()
+        self._check_open()
+        msg = self.recv(timeout)
+        return None if msg is None else (msg.timestamp, msg.arbitration_id, message_flags(msg), bytes(msg.data))
 
     def fileno(self) -> int:
         """The server connection's socket, for select() (recv(0) until None first: frames already
@@ -249,6 +283,14 @@ class HeavyliftBus(can.BusABC):
         the node was not bus-off."""
         medium = self._link.medium
         return medium.confinement.restart(self.controller, medium.now, immediate=immediate)
+
+    @property
+    def link(self):
+        """In process, the LocalLink this bus talks through (its port, the network's clock): what the
+        simulation's own lockstep loop uses (virtual_bus/rig/lockstep.py)."""
+        if self._local_rx is None:
+            raise NotImplementedError("a served bus has no in-process link")
+        return self._link
 
     @property
     def rx_pending(self) -> int:

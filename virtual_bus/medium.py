@@ -45,18 +45,23 @@ to the frame path are one attribute test per frame (`_counting`) and three per
 `run_until` (`_timeline`, `_babblers`, `faults.can_fail`). The timed loop is used
 only while an event is pending or a rule that fails transmissions (error,
 biterror) is installed.
+
+Frames come in as python-can Messages (`submit`) or as raw fields (`submit_raw`:
+arbitration ID, data, heavylift.dbc.frame_flags bits); either way a frame's shape
+is validated once and later frames of it copy the validated prototype.
 """
 
 from __future__ import annotations
 
 import heapq
 import math
-from collections import deque
+from array import array
 from collections.abc import Callable
 from typing import NamedTuple
 
 from can import Message
 
+from heavylift.dbc.frame_flags import FLAG_BRS, FLAG_ERROR, FLAG_ESI, FLAG_EXTENDED, FLAG_FD, FLAG_REMOTE, message_flags
 from heavylift.dbc.frame_time import FD_LENGTHS, error_frame_bits, frame_seconds
 from heavylift.virtual_bus.confinement import ErrorConfinement
 from heavylift.virtual_bus.fault_injection import CORRUPT, DELAY, DROP, FAILING_KINDS, FaultInjector
@@ -86,17 +91,19 @@ from heavylift.virtual_bus.socketcan_frame import (
 from heavylift.virtual_bus.statistics import BusStatistics, IdStatistics
 from heavylift.virtual_bus.window_faults import WindowFaults
 
-# re-exported: the medium is where callers look for a bus's building blocks
+# re-exported: the medium is where callers look for a bus's building blocks (the Frame and
+# Port classes come from frame and port: a compiled module does not re-export the types it cimports)
 __all__ = [
     "DEFAULT_BITRATE", "DEFAULT_DATA_BITRATE", "DEFAULT_RX_LIMIT", "DEFAULT_TX_LIMIT", "TEMPLATE_IS_REMOTE",
-    "Frame", "Medium", "Port", "TransmissionRecord", "TransmitQueueFull", "frame_from_template",
+    "Medium", "TransmissionRecord", "TransmitQueueFull", "frame_from_template",
 ]
 
 DEFAULT_BITRATE = 1_000_000
 DEFAULT_DATA_BITRATE = 5_000_000
 _FD_LENGTH_SET = frozenset(FD_LENGTHS)
-_TEMPLATE_LIMIT = 16_384  # distinct frame shapes remembered (ID x flags x length)
+_TEMPLATE_LIMIT = 16_384  # distinct frame shapes (ID x flags x length) or IDs remembered
 _INJECTED_ERROR_DATA = bytes(8)
+_KNOWN_FLAGS = FLAG_EXTENDED | FLAG_FD | FLAG_BRS | FLAG_ESI | FLAG_ERROR | FLAG_REMOTE
 
 
 class TransmitQueueFull(Exception):
@@ -116,6 +123,92 @@ class TransmissionRecord(NamedTuple):
     start_time: float
     end_time: float
     fault: str | None  # None, or the fault_injection.* kind that struck
+
+
+class IdCounter:
+    """The per-ID statistics of one filter key, updated per frame (statistics() reads them)."""
+
+    def __init__(self, nbytes: int, end: float, latency: float):
+        self.count = 1
+        self.nbytes = nbytes
+        self.last_end = end
+        self.min_interval = math.inf  # inf/-inf: no interval yet (one frame)
+        self.max_interval = -math.inf
+        self.max_latency = latency
+        self.sum_latency = latency
+
+    def add(self, nbytes: int, end: float, latency: float) -> None:
+        interval = end - self.last_end
+        self.count += 1
+        self.nbytes += nbytes
+        self.last_end = end
+        if interval < self.min_interval:
+            self.min_interval = interval
+        if interval > self.max_interval:
+            self.max_interval = interval
+        if latency > self.max_latency:
+            self.max_latency = latency
+        self.sum_latency += latency
+
+
+class Spans:
+    """(start, end) of the transmissions inside the load window, oldest first: a ring of
+    two float arrays that grows when full."""
+
+    def __init__(self, capacity: int = 256):
+        self._start = array("d", bytes(8 * capacity))
+        self._end = array("d", bytes(8 * capacity))
+        self._first = 0
+        self._count = 0
+
+    def __len__(self) -> int:
+        return self._count
+
+    def append(self, start: float, end: float) -> None:
+        capacity = len(self._start)
+        if self._count == capacity:
+            self._grow()
+            capacity = len(self._start)
+        i = self._first + self._count
+        if i >= capacity:
+            i -= capacity
+        self._start[i] = start
+        self._end[i] = end
+        self._count += 1
+
+    def drop_ended_before(self, horizon: float) -> None:
+        """Forget the oldest spans while they end before `horizon`."""
+        capacity = len(self._start)
+        while self._count and self._end[self._first] < horizon:
+            self._first += 1
+            if self._first == capacity:
+                self._first = 0
+            self._count -= 1
+
+    def busy_between(self, since: float, until: float) -> float:
+        """Busy time inside [since, until], summed oldest first."""
+        busy = 0.0
+        capacity = len(self._start)
+        i = self._first
+        for _ in range(self._count):
+            start, end = self._start[i], self._end[i]
+            if end > since and start < until:
+                busy += min(end, until) - max(start, since)
+            i += 1
+            if i == capacity:
+                i = 0
+        return busy
+
+    def _grow(self) -> None:
+        capacity = len(self._start)
+        starts, ends = array("d", bytes(16 * capacity)), array("d", bytes(16 * capacity))
+        i = self._first
+        for k in range(self._count):
+            starts[k], ends[k] = self._start[i], self._end[i]
+            i += 1
+            if i == capacity:
+                i = 0
+        self._start, self._end, self._first = starts, ends, 0
 
 
 class Medium:
@@ -141,30 +234,31 @@ class Medium:
         self.data_bitrate = float(data_bitrate)
         self.stuffing = stuffing
         self._faults = None
-        self.start_time = start_time
-        self.now = start_time
+        self.start_time = float(start_time)
+        self.now = self.start_time
         self.load_window = load_window
         self.ports: list[Port] = []
         self._durations: dict[int, float] = {}
-        self._templates: dict[tuple, tuple] = {}  # validated frame shapes: submit skips re-deriving them
+        self._shapes: dict[int, Frame] = {}  # arbitration ID -> its last validated frame: submit copies it
+        self._templates: dict[tuple, tuple] = {}  # the bus server's validated wire shapes (template, remember_shape)
         self._error_frame_seconds = error_frame_bits().seconds(self.bitrate, self.bitrate)
         # the frame on the wire, if any
         self._current: Frame | None = None
         self._current_start = 0.0
         self._current_end = 0.0
         self._current_fault = None
-        self._bus_free_at = start_time
+        self._bus_free_at = self.start_time
         self._delayed: list[tuple[float, int, Frame, bytes]] = []  # heap of delayed deliveries
         self._delayed_seq = 0
-        self._last_delayed_delivery = start_time
+        self._last_delayed_delivery = self.start_time
         self._monitors: list[Callable[[TransmissionRecord], None]] = []
         # statistics, in the cheapest shape to update per frame
         self.frames = 0
         self.error_frames = 0
         self.tx_discarded = 0  # frames still queued when their port was detached
         self.busy_time = 0.0
-        self._recent: deque[tuple[float, float]] = deque()  # (start, end) inside the load window
-        self._per_id: dict[int, list] = {}  # filter_key -> [count, bytes, last_end, min_iv, max_iv, max_lat, sum_lat]
+        self._recent = Spans()  # (start, end) inside the load window
+        self._per_id: dict[int, IdCounter] = {}  # filter_key -> its counters
         self._contenders: list[Port] = []  # ports whose FIFO heads arbitrate (not unplugged, not suspended)
         self._timeline: list[tuple] = []  # heap: (time, seq, kind, payload, owner); see the module docstring
         self._timeline_seq = 0
@@ -312,19 +406,28 @@ class Medium:
 
     def submit(self, port: Port, msg: Message, t: float) -> None:
         """Queue `msg` (snapshotted now) in `port`'s transmit FIFO, submitted at time `t`."""
-        data = msg.data
-        shape = (
-            msg.arbitration_id, msg.is_extended_id, msg.is_remote_frame, msg.is_error_frame,
-            msg.is_fd, msg.bitrate_switch, msg.error_state_indicator, len(data), msg.dlc,
-        )
-        template = self._templates.get(shape)
-        if template is None:
-            # first frame of this shape: validate it in full, remember the derived fields
-            frame = self.make_frame(*shape[:7], bytes(data), msg.dlc, t)
-            self.remember_shape(shape, frame)
-        else:
-            frame = frame_from_template(template, bytes(data), t)
-        self.submit_frame(port, frame)
+        self.submit_frame(port, self._snapshot(msg.arbitration_id, bytes(msg.data), message_flags(msg), msg.dlc, t))
+
+    def submit_raw(self, port: Port, arbitration_id: int, data, flags: int, t: float) -> None:
+        """Queue a raw frame (heavylift.dbc.frame_flags `flags`; a remote frame requests 0 bytes)."""
+        self.submit_frame(port, self._snapshot(arbitration_id, bytes(data), flags, 0, t))
+
+    def _snapshot(self, arbitration_id: int, data: bytes, flags: int, dlc: int, t: float) -> Frame:
+        # the last validated shape of this ID, if the frame has it (an ID sent in several shapes is
+        # validated again at each change: correct, only slower)
+        length = len(data)
+        remote = flags & FLAG_REMOTE
+        prototype = self._shapes.get(arbitration_id)
+        if (prototype is not None and prototype.flags == flags and prototype.dlc == (dlc if remote else length)
+                and not (remote and length)):
+            return prototype.with_data(data, t)
+        if flags & ~_KNOWN_FLAGS:
+            raise FrameFormatError("flags", f"unknown flag bits 0x{flags & ~_KNOWN_FLAGS:X} (see heavylift.dbc.frame_flags)")
+        frame = self.make_frame(arbitration_id, bool(flags & FLAG_EXTENDED), bool(remote), bool(flags & FLAG_ERROR),
+                                bool(flags & FLAG_FD), bool(flags & FLAG_BRS), bool(flags & FLAG_ESI), data, dlc, t)
+        if prototype is not None or len(self._shapes) < _TEMPLATE_LIMIT:
+            self._shapes[arbitration_id] = frame.with_data(data, t)
+        return frame
 
     def remember_shape(self, shape: tuple, frame: Frame) -> None:
         """Cache the fields `frame`'s shape determines, for frame_from_template."""
@@ -351,8 +454,9 @@ class Medium:
                 f"transmit queue of {port.node!r} on bus {self.channel!r} is full ({port.tx_limit} frames); "
                 "the bus is overloaded or the node sends faster than it can carry"
             )
-        if tx and tx[-1].submit_time > frame.submit_time:
-            raise ValueError(f"submit times on port {port.node!r} must not decrease ({tx[-1].submit_time!r} > {frame.submit_time!r})")
+        last = tx[len(tx) - 1] if tx else None  # (no negative index: compiled without wraparound)
+        if last is not None and last.submit_time > frame.submit_time:
+            raise ValueError(f"submit times on port {port.node!r} must not decrease ({last.submit_time!r} > {frame.submit_time!r})")
         frame.port = port
         tx.append(frame)
 
@@ -569,11 +673,12 @@ class Medium:
         return delivered
 
     def _start(self, frame: Frame, start: float) -> None:
-        frame.port.tx.popleft()
+        sender = frame.port
+        sender.tx.popleft()
         fault = None
         faults = self._faults
         if faults is not None and not frame.is_error_frame:
-            fault = faults.decide(frame.arbitration_id, frame.port.node, start)
+            fault = faults.decide(frame.arbitration_id, sender.node, start)
         self._current = frame
         self._current_start = start
         self._current_fault = fault
@@ -584,31 +689,29 @@ class Medium:
 
     def _finish(self) -> int:
         frame = self._current
+        sender = frame.port
         start, end, fault = self._current_start, self._current_end, self._current_fault
         self._current = None
         self._bus_free_at = end
         self.busy_time += end - start
-        recent = self._recent
-        recent.append((start, end))
-        horizon = end - self.load_window
-        while recent[0][1] < horizon:
-            recent.popleft()
+        self._recent.append(start, end)
+        self._recent.drop_ended_before(end - self.load_window)
         if self._monitors:
             record = TransmissionRecord(
-                self.channel, frame.port.node, frame.arbitration_id, frame.is_extended_id, frame.is_error_frame,
+                self.channel, sender.node, frame.arbitration_id, frame.is_extended_id, frame.is_error_frame,
                 frame.dlc, frame.submit_time, start, end, None if fault is None else fault.kind,
             )
             for monitor in self._monitors:
                 monitor(record)
         if frame.is_error_frame:
             self.error_frames += 1
-            frame.port.tx_frames += 1
-            return self._deliver(frame, end, frame.data, include_sender=True)
+            sender.tx_frames += 1
+            return self._deliver(frame, end, frame.data, True)
         if fault is not None and fault.kind in FAILING_KINDS:
             self.error_frames += 1
             return self.confinement.transmission_failed(frame, end, fault.kind)
         self.frames += 1
-        frame.port.tx_frames += 1
+        sender.tx_frames += 1
         self._count(frame, start, end)
         if self._counting:  # some error counter is not zero: TEC/REC -1 per success
             self.confinement.transmission_succeeded(frame, end)
@@ -616,7 +719,6 @@ class Medium:
             # the common case, inlined: every other port, and the sender if it asked
             delivered = 0
             data = frame.data
-            sender = frame.port
             for port in self.ports:
                 if port is not sender or port.receive_own_messages:
                     delivered += port.deliver(frame, end, data, port is sender)
@@ -634,7 +736,7 @@ class Medium:
             return delivered + self._deliver_others(frame, end, self._faults.corrupt(frame.data, fault.bits))
         raise AssertionError(f"unhandled fault kind {kind!r}")
 
-    def _deliver(self, frame: Frame, timestamp: float, data: bytes, *, include_sender: bool) -> int:
+    def _deliver(self, frame: Frame, timestamp: float, data: bytes, include_sender: bool) -> int:
         sender = frame.port
         delivered = 0
         for port in self.ports:
@@ -655,26 +757,20 @@ class Medium:
 
     def _deliver_others(self, frame: Frame, timestamp: float, data: bytes) -> int:
         sender = frame.port
-        return sum(port.deliver(frame, timestamp, data, False) for port in self.ports if port is not sender)
+        delivered = 0
+        for port in self.ports:
+            if port is not sender:
+                delivered += port.deliver(frame, timestamp, data, False)
+        return delivered
 
     def _count(self, frame: Frame, start: float, end: float) -> None:
         latency = start - frame.submit_time
-        entry = self._per_id.get(frame.filter_key)
-        if entry is None:
-            self._per_id[frame.filter_key] = [1, frame.dlc if not frame.is_remote_frame else 0, end, None, None, latency, latency]
-            return
-        interval = end - entry[2]
-        entry[0] += 1
-        if not frame.is_remote_frame:
-            entry[1] += frame.dlc
-        entry[2] = end
-        if entry[3] is None or interval < entry[3]:
-            entry[3] = interval
-        if entry[4] is None or interval > entry[4]:
-            entry[4] = interval
-        if latency > entry[5]:
-            entry[5] = latency
-        entry[6] += latency
+        nbytes = 0 if frame.is_remote_frame else frame.dlc
+        counter = self._per_id.get(frame.filter_key)
+        if counter is None:
+            self._per_id[frame.filter_key] = IdCounter(nbytes, end, latency)
+        else:
+            counter.add(nbytes, end, latency)
 
     # -- observing -----------------------------------------------------------------------
 
@@ -686,10 +782,7 @@ class Medium:
         self._monitors.remove(monitor)
 
     def _busy_between(self, since: float, until: float) -> float:
-        busy = 0.0
-        for start, end in self._recent:
-            if end > since and start < until:
-                busy += min(end, until) - max(start, since)
+        busy = self._recent.busy_between(since, until)
         if self._current is not None and self._current_start < until:
             busy += min(self._current_end, until) - max(self._current_start, since)
         return busy
@@ -714,10 +807,12 @@ class Medium:
     def statistics(self) -> BusStatistics:
         per_id = []
         for key in sorted(self._per_id):
-            count, nbytes, _, min_iv, max_iv, max_lat, sum_lat = self._per_id[key]
-            per_id.append(
-                IdStatistics(key & CAN_EFF_MASK, bool(key & EXTENDED_KEY), count, nbytes, min_iv, max_iv, max_lat, sum_lat / count)
-            )
+            c = self._per_id[key]
+            intervals = c.count > 1
+            per_id.append(IdStatistics(
+                key & CAN_EFF_MASK, bool(key & EXTENDED_KEY), c.count, c.nbytes, c.min_interval if intervals else None,
+                c.max_interval if intervals else None, c.max_latency, c.sum_latency / c.count,
+            ))
         return BusStatistics(
             channel=self.channel,
             now=self.now,

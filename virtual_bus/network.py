@@ -24,17 +24,22 @@ Time rules:
   to t in turn is the same as interleaving them in time order.
 - `recv` never blocks here: nothing can arrive while a node waits, since time
   moves only in `run_until`.
+
+Besides Messages, a node may send and receive raw frames (`HeavyliftBus.send_raw`,
+`recv_raw`: arbitration ID, data, heavylift.dbc.frame_flags bits), which skip the
+Message altogether; `play` runs the loop above in one call, a callback per delivery.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 
 from can import Message
 
 from heavylift.virtual_bus.clock import SimulatedClock
 from heavylift.virtual_bus.fault_injection import FaultInjector
-from heavylift.virtual_bus.medium import DEFAULT_BITRATE, DEFAULT_DATA_BITRATE, Medium, Port
+from heavylift.virtual_bus.medium import DEFAULT_BITRATE, DEFAULT_DATA_BITRATE, Medium
+from heavylift.virtual_bus.port import Port
 from heavylift.virtual_bus.statistics import BusStatistics
 
 
@@ -52,6 +57,13 @@ class LocalLink:
     def send(self, msg: Message, timeout: float | None = None) -> None:
         # timeout is moot: submitting never waits, a full FIFO raises at once
         self.medium.submit(self.port, msg, self._clock.now() + self.reaction_delay)
+
+    def send_raw(self, arbitration_id: int, data, flags: int) -> None:
+        self.medium.submit_raw(self.port, arbitration_id, data, flags, self._clock.now() + self.reaction_delay)
+
+    def recv_raw(self):
+        """The oldest received frame as (timestamp, arbitration_id, flags, data), or None."""
+        return self.rx.pop_raw()
 
     def set_filters(self, filters) -> None:
         self.port.set_filters(filters)
@@ -80,6 +92,7 @@ class Network:
         self.clock = SimulatedClock(start_time)
         self._defaults = {"bitrate": bitrate, "data_bitrate": data_bitrate, "stuffing": stuffing}
         self._media: dict[str, Medium] = {}
+        self._playing: list[Medium] = []  # the media in channel order, for the loop
         self._buses: list = []  # the buses made by bus(), for close()
         faults = dict(faults or {})
         for channel in channels:
@@ -108,6 +121,7 @@ class Network:
             start_time=self.clock.now(),
         )
         self._media[channel] = medium
+        self._playing.append(medium)
         return medium
 
     @property
@@ -173,7 +187,7 @@ class Network:
     def next_event_time(self) -> float | None:
         """Earliest next delivery on any bus, given what is queued now; None when all are idle."""
         earliest = None
-        for medium in self._media.values():
+        for medium in self._playing:
             t = medium.next_event_time()
             if t is not None and (earliest is None or t < earliest):
                 earliest = t
@@ -184,10 +198,23 @@ class Network:
         if t < self.clock.now():
             raise ValueError(f"the network is at t={self.clock.now()!r} s; run_until({t!r}) would go back in time")
         delivered = 0
-        for medium in self._media.values():
+        for medium in self._playing:
             delivered += medium.run_until(t)
         self.clock.advance_to(t)
         return delivered
+
+    def play(self, before: float, after_delivery: Callable[[], None]) -> int:
+        """The lockstep loop: while the next delivery on any bus is due before `before`, run
+        to it and call `after_delivery()` (the nodes react; what they send counts from then
+        on). Returns the deliveries it stopped at."""
+        stops = 0
+        while True:
+            t = self.next_event_time()
+            if t is None or not t < before:
+                return stops
+            self.run_until(t)
+            after_delivery()
+            stops += 1
 
     def statistics(self) -> dict[str, BusStatistics]:
         return {channel: medium.statistics() for channel, medium in self._media.items()}

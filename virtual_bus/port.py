@@ -7,6 +7,7 @@ from typing import Protocol
 
 from can import Message
 
+from heavylift.dbc.frame_flags import message_of
 from heavylift.virtual_bus.can_controller import AUTO, Controller
 from heavylift.virtual_bus.frame import EXTENDED_KEY, Frame
 from heavylift.virtual_bus.socketcan_frame import CAN_EFF_MASK, CAN_SFF_MASK
@@ -14,8 +15,77 @@ from heavylift.virtual_bus.statistics import PortStatistics
 
 DEFAULT_RX_LIMIT = 65_536  # frames a port's receive queue holds before it counts drops
 DEFAULT_TX_LIMIT = 1_024  # frames a port's transmit FIFO holds before send fails
+_COMPACT_AT = 1_024  # entries already read that a receive queue keeps before it drops them
 
-_new_message = Message.__new__  # Port.deliver fills the slots directly: a third of Message(...)'s cost
+
+class ReceiveQueue:
+    """A port's received frames, oldest first, as raw frames.
+
+    Each entry is `(timestamp, arbitration_id, flags, data)` (heavylift.dbc.frame_flags),
+    with `(dlc, own)` appended where they are not implied: a remote frame's requested
+    length, a sender's own frame (python-can's is_rx=False). Raw readers take the
+    4-tuples (`pop_raw`), python-can readers Messages (`popleft`, iteration): a
+    Message is made only for a reader that asks for one.
+    """
+
+    def __init__(self, channel):
+        self.channel = channel
+        self._entries: list[tuple] = []
+        self._head = 0  # entries before it were read (a list read from the front, compacted now and then)
+
+    def __len__(self) -> int:
+        return len(self._entries) - self._head
+
+    def __bool__(self) -> bool:
+        return len(self._entries) > self._head
+
+    def __iter__(self):
+        """Messages of the frames waiting, oldest first (reads nothing)."""
+        return iter([self._message(entry) for entry in self._entries[self._head:]])
+
+    def push(self, entry: tuple) -> None:
+        self._entries.append(entry)
+
+    def clear(self) -> None:
+        self._entries.clear()
+        self._head = 0
+
+    def pop_raw(self):
+        """The oldest frame as `(timestamp, arbitration_id, flags, data)`, or None."""
+        entries = self._entries
+        head = self._head
+        if head == len(entries):
+            return None
+        entry = entries[head]
+        self._advance(head)
+        return entry if len(entry) == 4 else entry[:4]
+
+    def popleft(self) -> Message:
+        """The oldest frame as a fresh python-can Message; IndexError when empty (as deque's)."""
+        entries = self._entries
+        head = self._head
+        if head == len(entries):
+            raise IndexError("pop from an empty receive queue")
+        entry = entries[head]
+        self._advance(head)
+        return self._message(entry)
+
+    def _advance(self, head: int) -> None:
+        head += 1
+        entries = self._entries
+        if head == len(entries):
+            entries.clear()
+            head = 0
+        elif head >= _COMPACT_AT and 2 * head >= len(entries):
+            del entries[:head]
+            head = 0
+        self._head = head
+
+    def _message(self, entry: tuple) -> Message:
+        if len(entry) == 4:
+            return message_of(entry[0], entry[1], entry[2], entry[3], channel=self.channel)
+        return message_of(entry[0], entry[1], entry[2], entry[3], dlc=entry[4], channel=self.channel,
+                          is_rx=not entry[5])
 
 
 class Bus(Protocol):
@@ -29,10 +99,10 @@ class Bus(Protocol):
 
 
 class Port:
-    """One node's attachment: a transmit FIFO and a receive queue of Messages.
+    """One node's attachment: a transmit FIFO of Frames and a `ReceiveQueue`.
 
     Subclasses may override `deliver` (the bus server packs frames for its socket
-    there instead of making Messages).
+    there instead of queueing them).
     """
 
     def __init__(
@@ -57,7 +127,7 @@ class Port:
         self.rx_limit = rx_limit
         self.tx_limit = tx_limit
         self.tx: deque[Frame] = deque()
-        self.rx: deque[Message] = deque()
+        self.rx = ReceiveQueue(self.channel)
         self.tx_frames = 0
         self.rx_frames = 0
         self.rx_dropped = 0
@@ -145,21 +215,11 @@ class Port:
         if len(rx) >= self.rx_limit:
             self.rx_dropped += 1
             return 0
-        # a fresh Message per receiver: nodes never share mutable data
-        msg = _new_message(Message)
-        msg.timestamp = timestamp
-        msg.arbitration_id = frame.arbitration_id
-        msg.is_extended_id = frame.is_extended_id
-        msg.is_remote_frame = frame.is_remote_frame
-        msg.is_error_frame = frame.is_error_frame
-        msg.channel = self.channel
-        msg.dlc = frame.dlc
-        msg.data = bytearray(data)
-        msg.is_fd = frame.is_fd
-        msg.is_rx = not own
-        msg.bitrate_switch = frame.bitrate_switch
-        msg.error_state_indicator = frame.error_state_indicator
-        rx.append(msg)
+        # received frames are immutable tuples: receivers never share mutable data
+        if own or frame.dlc != len(data):
+            rx.push((timestamp, frame.arbitration_id, frame.flags, data, frame.dlc, own))
+        else:
+            rx.push((timestamp, frame.arbitration_id, frame.flags, data))
         self.rx_frames += 1
         return 1
 

@@ -39,11 +39,11 @@ from heavylift.virtual_bus.medium import (
     DEFAULT_BITRATE,
     DEFAULT_DATA_BITRATE,
     Medium,
-    Port,
     TEMPLATE_IS_REMOTE,
     TransmitQueueFull,
     frame_from_template,
 )
+from heavylift.virtual_bus.port import Port
 from heavylift.virtual_bus.socketcan_frame import CANFD_BRS, CANFD_ESI, CANFD_FDF, FrameFormatError, split_can_id
 from heavylift.virtual_bus.statistics import PortStatistics
 

@@ -56,6 +56,7 @@ from pathlib import Path
 
 import can
 
+from heavylift.dbc.frame_flags import message_of
 from heavylift.gateway.capture import raw_frame, topics
 from heavylift.gateway.capture.metadata import CONFIG_RECORD, PRODUCT_RECORD, RUN_RECORD, as_record, heavylift_version, product_record
 from heavylift.gateway.capture.segment import (Attachment, ChannelSpec, Segment, next_rotated_index, rotated_path,
@@ -241,6 +242,12 @@ class CaptureWriter:
             q.append((_FRAME, bus, msg))
         else:
             self._refuse(frames=1)
+
+    def write_raw(self, bus: str, timestamp: float, frame_id: int, data, flags: int, rx: bool) -> None:
+        """Queue one raw frame (flags: heavylift.dbc.frame_flags; timestamp in seconds, as
+        msg.timestamp; rx: received rather than sent). For now a Message made here, queued
+        as `write_frame` queues it."""
+        self.write_frame(bus, message_of(timestamp, frame_id, flags, data, is_rx=rx))
 
     def write_frame_ns(self, bus: str, timestamp_ns: int, msg: can.Message) -> None:
         """Like `write_frame`, with an integer-nanosecond bus timestamp that

@@ -88,7 +88,7 @@ class FakeCycle:
         self.stop_requested = False
         self.frames = 0
 
-    def on_frame(self, bus, msg):
+    def on_frame(self, bus, timestamp, frame_id, data, flags):
         self.frames += 1
         return None
 
@@ -100,8 +100,8 @@ class FakeCapture:
     def __init__(self):
         self.frames = []
 
-    def write_frame(self, bus, msg):
-        self.frames.append((bus, msg.arbitration_id, bytes(msg.data)))
+    def write_raw(self, bus, timestamp, frame_id, data, flags, rx):
+        self.frames.append((bus, frame_id, bytes(data)))
 
 
 def test_run_hands_every_received_frame_to_the_capture_before_it_returns():
@@ -150,8 +150,8 @@ class RecordingCycle(FakeCycle):
         super().__init__()
         self.order = []
 
-    def on_frame(self, bus, msg):
-        self.order.append((bus, msg.arbitration_id))
+    def on_frame(self, bus, timestamp, frame_id, data, flags):
+        self.order.append((bus, frame_id))
         return None
 
 
@@ -204,7 +204,7 @@ class HoldingCycle(FakeCycle):
         self.hold_cycles = hold_cycles
         self._held = 0
 
-    def on_frame(self, bus, msg):
+    def on_frame(self, bus, timestamp, frame_id, data, flags):
         self.cycle += 1
         if self.stop_requested:
             self._held += 1

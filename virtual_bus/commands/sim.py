@@ -68,7 +68,7 @@ def run(args) -> int:
                                      "seed": args.seed, "duration_s": duration},
                                 sources={b: f"heavylift:{b} (in-process simulation)" for b in BUSES})
     sim = Simulation(setup, operator=None,
-                     frame_sink=capture.write_frame if capture else None,
+                     raw_sink=capture.write_raw if capture else None,
                      on_cycle=(lambda result: capture.add_telemetry(
                          TOPIC, round(sim.cycle.cycle * 1e9 / setup.rate_hz),
                          telemetry_values(result, sim.cycle.cycle), SCHEMA)) if capture else None)

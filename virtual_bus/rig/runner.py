@@ -1,12 +1,13 @@
 """`heavylift sim`: the plant host and the gateway daemon in lockstep over the timed virtual bus.
 
-Both sides talk only through python-can buses of the in-process `Network`, exactly
-the frames, IDs and timing they would exchange on the ship; the simulation only
-decides when time moves. Per control cycle:
+Both sides talk only through the in-process `Network`, exactly the frames, IDs and
+timing they would exchange on the ship; the simulation only decides when time
+moves. The gateway daemon sees python-can buses; the plant side and the taps read
+and write their ports' raw frames (lockstep.py). Per control cycle:
 
     t_k: the plant emits SYNC and every node's answer; the physics steps to t_k+1
-    the network carries frames in time order; after each delivery every node polls
-    its buses and reacts (the gateway's reaction delay models its compute time)
+    the network carries frames in time order; after each delivery every node
+    handles what it received (the gateway's reaction delay models its compute time)
 
 The run is a pure function of its arguments and seed: the same seed gives the
 same frames, bit for bit.
@@ -16,7 +17,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import can
 import numpy as np
@@ -28,36 +29,103 @@ from heavylift.gateway.config import GatewayConfig
 from heavylift.gateway.controller_setup import build_controller
 from heavylift.gateway.cycle import CycleResult, GatewayCycle
 from heavylift.gateway.daemon import GatewayDaemon
-from heavylift.gateway.frames import make_message
 from heavylift.gateway.supervision import ControlMode
 from heavylift.virtual_bus.network import Network
 from heavylift.virtual_bus.plant.host import PlantHost
 from heavylift.virtual_bus.plant.physics import Plant
 from heavylift.virtual_bus.plant.seams import TransmitFilter
 from heavylift.virtual_bus.rig.cases import FRICTION_CASES
+from heavylift.virtual_bus.rig.lockstep import Lockstep, RawSink
 
 BUSES = ("base", "end", "tool")
 PLANT_REACTION_S = 20e-6  # drive and sensor firmware answer SYNC within 20 us
 GATEWAY_COMPUTE_S = 150e-6  # the gateway's per-cycle compute budget, modelled as its reaction delay
 
 
-@dataclass
-class Trace:
-    """Per-cycle record of the run, for the summary, the plot and the experiments."""
+class _Rows:
+    """A Trace field: its rows written so far (a view of the field's array)."""
 
-    t: list[float] = field(default_factory=list)
-    mode: list[str] = field(default_factory=list)
-    tracking_error: list[float] = field(default_factory=list)  # true payload vs desired, m
-    payload: list[np.ndarray] = field(default_factory=list)
-    q: list[np.ndarray] = field(default_factory=list)
-    q_des: list[np.ndarray] = field(default_factory=list)
-    a_hat: list[np.ndarray] = field(default_factory=list)
-    friction_true: list[np.ndarray] = field(default_factory=list)
-    qd: list[np.ndarray] = field(default_factory=list)
-    motor_torque: list[np.ndarray] = field(default_factory=list)
+    def __set_name__(self, owner, name: str) -> None:
+        self.array = "_" + name
+
+    def __get__(self, trace, owner=None):
+        if trace is None:
+            return self
+        return getattr(trace, self.array)[: trace.rows]
+
+
+class Trace:
+    """Per-cycle record of the run (each cycle that computed commands), for the summary, the
+    plot and the experiments.
+
+    Each field is an array sized for the run's cycles (`reserve`, or doubled when a run
+    steps past it), written by index; it reads as the rows so far.
+    """
+
+    VECTORS = ("payload", "q", "q_des", "a_hat", "friction_true", "qd", "motor_torque")
+    FIELDS = ("t", "mode", "tracking_error", *VECTORS)
+
+    t = _Rows()
+    mode = _Rows()  # the mode while running, else the phase (str)
+    tracking_error = _Rows()  # true payload position against the commanded one, m
+    payload = _Rows()
+    q = _Rows()
+    q_des = _Rows()
+    a_hat = _Rows()
+    friction_true = _Rows()
+    qd = _Rows()
+    motor_torque = _Rows()
+
+    def __init__(self, capacity: int = 0):
+        self.rows = 0
+        self._capacity = capacity
+        self._t = np.empty(capacity)
+        self._mode = np.empty(capacity, dtype=object)
+        self._tracking_error = np.empty(capacity)
+        for name in self.VECTORS:  # widths set by the first row
+            setattr(self, "_" + name, np.empty((capacity, 0)))
+
+    def __len__(self) -> int:
+        return self.rows
+
+    def reserve(self, rows: int) -> None:
+        """Room for `rows` more rows."""
+        if self.rows + rows > self._capacity:
+            self._resize(self.rows + rows)
+
+    def append(self, t: float, mode: str, tracking_error: float, **vectors) -> None:
+        """One row; `vectors` by the names in VECTORS (copied in)."""
+        i = self.rows
+        if i == self._capacity:
+            self._resize(max(64, 2 * self._capacity))
+        if i == 0:
+            for name in self.VECTORS:
+                setattr(self, "_" + name, np.empty((self._capacity, len(vectors[name]))))
+        self._t[i] = t
+        self._mode[i] = mode
+        self._tracking_error[i] = tracking_error
+        self._payload[i] = vectors["payload"]
+        self._q[i] = vectors["q"]
+        self._q_des[i] = vectors["q_des"]
+        self._a_hat[i] = vectors["a_hat"]
+        self._friction_true[i] = vectors["friction_true"]
+        self._qd[i] = vectors["qd"]
+        self._motor_torque[i] = vectors["motor_torque"]
+        self.rows = i + 1
+
+    def _resize(self, capacity: int) -> None:
+        for name in self.FIELDS:
+            old = getattr(self, "_" + name)
+            new = np.empty((capacity, *old.shape[1:]), dtype=old.dtype)
+            new[: self.rows] = old[: self.rows]
+            setattr(self, "_" + name, new)
+        self._capacity = capacity
 
     def arrays(self) -> dict[str, np.ndarray]:
-        return {k: np.asarray(v) for k, v in self.__dict__.items()}
+        """Every field, copied; mode as a str array."""
+        out = {name: np.array(getattr(self, name)) for name in self.FIELDS}
+        out["mode"] = np.array(self.mode.tolist(), dtype=str)
+        return out
 
 
 @dataclass(frozen=True)
@@ -75,10 +143,12 @@ class Simulation:
 
     def __init__(self, setup: SimSetup, operator, *, protocol: Protocol | None = None,
                  machine: Machine | None = None,
-                 frame_sink: Callable[[str, can.Message], None] | None = None, base_motion=None,
-                 on_cycle: Callable[[CycleResult], None] | None = None,
+                 frame_sink: Callable[[str, can.Message], None] | None = None, raw_sink: RawSink | None = None,
+                 base_motion=None, on_cycle: Callable[[CycleResult], None] | None = None,
                  controller_overrides: dict | None = None):
-        """controller_overrides: ControllerConfig fields set beyond what the gateway's
+        """Every frame on the wires goes to raw_sink(bus, timestamp, frame_id, data, flags, rx)
+        (a capture's write_raw) or, as a python-can Message, to frame_sink(bus, msg): one of them.
+        controller_overrides: ControllerConfig fields set beyond what the gateway's
         configuration gives (experiments that vary the control law)."""
         if setup.friction not in FRICTION_CASES:
             raise ValueError(f"friction must be one of {list(FRICTION_CASES)}, got {setup.friction!r}")
@@ -101,16 +171,36 @@ class Simulation:
         self.cycle = GatewayCycle(self.protocol, self.machine, self.config, self.controller)
         # a listen-only node per bus, like candump on the ship: it sees every frame on the wire
         self.frame_sink = frame_sink
-        self.tap_buses = ({b: self.network.bus(b, node="tap") for b in BUSES} if frame_sink is not None else {})
+        tapped = frame_sink is not None or raw_sink is not None
+        self.tap_buses = {b: self.network.bus(b, node="tap") for b in BUSES} if tapped else {}
+        self.wire = Lockstep(self.network, self.host, self.plant_buses, tap_buses=self.tap_buses,
+                             raw_sink=raw_sink, frame_sink=frame_sink)
         self.trace = Trace()
         self._on_cycle = on_cycle
         self._last_result: CycleResult | None = None
         self.gateway = GatewayDaemon(self.cycle, gateway_buses, on_cycle=self.record_result)
         self.period = 1.0 / setup.rate_hz
         self.load_peak = {b: 0.0 for b in BUSES}
-        self.plant_send_errors = 0
-        self.transmit_filters: list[TransmitFilter] = []  # the plant side's frames out (seams.py)
         self.k = 0
+
+    @property
+    def gateway(self):
+        """The gateway node on the network (a fault campaign may kill or restart it)."""
+        return self.wire.gateway
+
+    @gateway.setter
+    def gateway(self, gateway) -> None:
+        self.wire.attach_gateway(gateway)
+
+    @property
+    def transmit_filters(self) -> list[TransmitFilter]:
+        """The plant side's frames on their way out (seams.py): append and remove filters here."""
+        return self.wire.transmit_filters
+
+    @property
+    def plant_send_errors(self) -> int:
+        """Plant-side frames the bus refused (bus-off, a full queue): lost, as on the wire."""
+        return self.wire.send_errors
 
     def attach_operator(self, operator) -> None:
         """Set the operator after construction (a task needs the plant to place it)."""
@@ -132,34 +222,19 @@ class Simulation:
         self._send(self.host.start(0.0))
 
     def _send(self, frames) -> None:
-        if self.transmit_filters:
-            now = self.network.now
-            for transmit_filter in self.transmit_filters:
-                frames = transmit_filter(now, frames)
-        buses = self.plant_buses
-        for bus, frame in frames:
-            try:
-                # = frame.to_message(): a standard-ID CAN FD frame with BRS, built slot by slot
-                buses[bus].send(make_message(frame.frame_id, frame.data, False, True, True))
-            except can.CanError:  # bus-off or a full queue: the frame is lost, as on the wire
-                self.plant_send_errors += 1
+        self.wire.send(frames)
 
     def _poll(self) -> None:
-        now = self.network.now
-        for bus_name, bus in self.tap_buses.items():
-            while (msg := bus.recv(0)) is not None:
-                self.frame_sink(bus_name, msg)
-        for bus_name, bus in self.plant_buses.items():
-            while (msg := bus.recv(0)) is not None:
-                if msg.is_error_frame:
-                    continue
-                self._send(self.host.on_frame(now, bus_name, msg.arbitration_id, bytes(msg.data), msg.is_fd))
-        self.gateway.poll()
+        self.wire.poll()
+
+    def _play(self, before: float) -> None:
+        self.wire.play(before)
 
     def run(self, duration_s: float) -> Trace:
         n = int(round(duration_s / self.period))
         if self.k == 0:
             self.start()
+        self.trace.reserve(n)
         for _ in range(n):
             self.step_cycle()
         return self.trace
@@ -171,9 +246,7 @@ class Simulation:
         self._poll()
         self._send(self.host.begin_cycle(t))
         self.host.physics_step(t)
-        while (te := self.network.next_event_time()) is not None and te < t_end - 1e-12:
-            self.network.run_until(te)
-            self._poll()
+        self._play(t_end - 1e-12)  # every delivery before the next cycle, the nodes reacting to each
         self.k += 1
         self._record(t)
         if self.k % 100 == 0:
@@ -184,27 +257,23 @@ class Simulation:
         result, self._last_result = self._last_result, None
         if result is None or result.commands is None:
             return
-        tr = self.trace
         truth_pos = self.plant.payload_pose()[0]
-        c = result.commands
-        x_des = self.controller.model.frame_position(c.q_des)
-        tr.t.append(t)
-        tr.mode.append(result.supervisor.mode.value if result.supervisor.phase.value == "running"
-                       else result.supervisor.phase.value)
-        tr.tracking_error.append(float(np.linalg.norm(x_des - truth_pos)))
-        tr.payload.append(truth_pos.copy())
-        tr.q.append(result.measurements.q.copy())
-        tr.q_des.append(np.asarray(c.q_des).copy())
-        tr.qd.append(result.measurements.qd.copy())
-        tr.a_hat.append(np.asarray(c.a_hat).copy())
-        tr.motor_torque.append(result.measurements.motor_torques.copy())
-        tr.friction_true.append(self.plant.friction.coulomb[3:].copy() if hasattr(self.plant.friction, "coulomb")
-                                else np.zeros(3))
+        c, sup, meas = result.commands, result.supervisor, result.measurements
+        miss = self.controller.model.frame_position(c.q_des) - truth_pos
+        friction = self.plant.friction
+        self.trace.append(
+            t, sup.mode.value if sup.phase.value == "running" else sup.phase.value,
+            math.sqrt(miss.dot(miss)),  # = np.linalg.norm(miss), bit for bit: norm is that on a vector
+            payload=truth_pos, q=meas.q, q_des=c.q_des, qd=meas.qd, a_hat=c.a_hat, motor_torque=meas.motor_torques,
+            friction_true=friction.coulomb[3:] if hasattr(friction, "coulomb") else _NO_FRICTION)
+
+
+_NO_FRICTION = np.zeros(3)  # the trace's friction_true of a plant without Coulomb friction
 
 
 def maneuver_errors(trace: Trace) -> tuple[float, float]:
     """Max and RMS payload tracking error while maneuvering (position mode)."""
-    err = np.array([e for e, m in zip(trace.tracking_error, trace.mode) if m == ControlMode.POSITION.value])
+    err = trace.tracking_error[trace.mode == ControlMode.POSITION.value]
     if not len(err):
         return math.nan, math.nan
     return float(err.max()), float(np.sqrt(np.mean(err ** 2)))

@@ -73,7 +73,7 @@ class Monitor:
     def _desired(self) -> np.ndarray | None:
         """Payload position of the last desired joints (computed only when a cycle had no command)."""
         tr = self.sim.trace
-        if not tr.q_des:
+        if not len(tr.q_des):
             return None
         if self._x_des_of != len(tr.q_des):
 
