@@ -72,7 +72,7 @@ def run(args) -> int:
                                      "seed": args.seed, "sea_state": args.sea_state, "duration_s": duration},
                                 sources={b: f"heavylift:{b} (in-process simulation)" for b in BUSES})
     sim = Simulation(setup, operator=None, base_motion=ship_motion(args.sea_state, args.seed),
-                     frame_sink=capture.write_frame if capture else None,
+                     raw_sink=capture.write_raw if capture else None,
                      on_cycle=(lambda result: capture.add_telemetry(
                          TOPIC, round(sim.cycle.cycle * 1e9 / setup.rate_hz),
                          telemetry_values(result, sim.cycle.cycle), SCHEMA)) if capture else None)
