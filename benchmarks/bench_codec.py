@@ -41,7 +41,7 @@ def main() -> None:
     rng = random.Random(1)
     picked = {}
     for codec in proto.messages:  # one message per layout
-        picked.setdefault(codec.struct_format, codec)
+        picked.setdefault(codec.layout.split(":", 1)[1].replace(codec.name, ""), codec)
     rows, enc_ratios, dec_ratios = [], [], []
     for codec in picked.values():
         message = proto.db.get_message_by_name(codec.name)

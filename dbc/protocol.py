@@ -1,7 +1,7 @@
 """The heavylift protocol, loaded from `dbc/heavylift.dbc`.
 
 `load_protocol()` parses the DBC with cantools in strict mode and builds one
-generated `MessageCodec` per message, plus the schedule attributes the DBC
+`MessageCodec` per message (its generated functions: generated_codec.py), plus the schedule attributes the DBC
 carries (which buses a message is on, how it is triggered, its cycle time).
 Callers keep the returned `Protocol`; there is no module-level instance.
 """
@@ -111,11 +111,16 @@ class Protocol:
         return Decoded(DecodeStatus.OK, codec, codec.decode(data))
 
 
-def load_protocol(path: str | Path | None = None) -> Protocol:
-    """Parse the DBC (strict) and generate its codecs."""
+def load_database(path: str | Path | None = None) -> cantools.database.can.Database:
+    """Parse the DBC (strict), default the packaged heavylift.dbc."""
     path = Path(path) if path is not None else DEFAULT_DBC
     try:
-        db = cantools.database.load_file(str(path), database_format="dbc", strict=True)
+        return cantools.database.load_file(str(path), database_format="dbc", strict=True)
     except FileNotFoundError:
         raise FileNotFoundError(f"DBC file not found: {path}") from None
-    return Protocol(db, path)
+
+
+def load_protocol(path: str | Path | None = None) -> Protocol:
+    """Parse the DBC (strict) and build its codecs."""
+    path = Path(path) if path is not None else DEFAULT_DBC
+    return Protocol(load_database(path), path)

@@ -1,11 +1,16 @@
 """One gateway cycle: received frames in, frames to send out. No I/O.
 
-`on_frame` files every received frame in the input store. A SYNC with a new cycle
-number (from whichever bus carries it first) runs the cycle: the latest valid
-feedback becomes the controller's measurements, the supervisor decides what the
-drives may do, and the result is a list of (bus, can.Message) to send within the
-cycle. The gateway's clock is the SYNC cycle count, so simulated and real runs
-compute identically and tests need no sleeps.
+`on_frame` (or `receive`, the same from the frame's raw fields) files every
+received frame in the input store. A SYNC with a new cycle number (from whichever
+bus carries it first) runs the cycle: the latest valid feedback becomes the
+controller's measurements, the supervisor decides what the drives may do, and the
+result is a list of (bus, can.Message) to send within the cycle. The gateway's
+clock is the SYNC cycle count, so simulated and real runs compute identically and
+tests need no sleeps.
+
+The signals a cycle reads are read in place from each stream's latest bytes
+(`Field`s, looked up once by the names the machine description gives), into the
+measurement vector and the supervisor's inputs, both kept from cycle to cycle.
 """
 
 from __future__ import annotations
@@ -23,7 +28,7 @@ from heavylift.dbc.enums import Mode as StatusMode
 from heavylift.dbc.machine import Machine
 from heavylift.gateway.config import GatewayConfig
 from heavylift.gateway.frames import FrameBuilder
-from heavylift.gateway.inputs import InputStore
+from heavylift.gateway.inputs import BRS, ERROR_FRAME, ESI, EXTENDED, FD, REMOTE, InputStore
 from heavylift.gateway.joystick_interlock import ZeroPositionInterlock
 from heavylift.gateway.supervision import ControlMode, Phase, Supervisor, SupervisorInputs, SupervisorOutputs
 
@@ -45,12 +50,19 @@ class CycleStats:
     events: list[tuple[float, str]] = field(default_factory=list)
 
 
-@dataclass(frozen=True)
 class CycleResult:
-    frames: list[tuple[str, can.Message]]
-    supervisor: SupervisorOutputs
-    commands: Commands | None
-    measurements: Measurements | None
+    """What one cycle decided: the frames to send, the supervisor's outputs, the controller's in and out."""
+
+    def __init__(self, frames: list[tuple[str, can.Message]], supervisor: SupervisorOutputs, commands: Commands | None,
+                 measurements: Measurements | None):
+        self.frames = frames
+        self.supervisor = supervisor
+        self.commands = commands
+        self.measurements = measurements
+
+    def __repr__(self) -> str:
+        return (f"CycleResult(frames={len(self.frames)}, phase={self.supervisor.phase.value}, "
+                f"commands={self.commands is not None})")
 
 
 class GatewayCycle:
@@ -81,30 +93,55 @@ class GatewayCycle:
         self._collisions_seen = 0
         self._collision_cycle: int | None = None
         self.interlock = ZeroPositionInterlock()
-        # stream names per cycle input, spelled once (no f-strings in the 1 kHz path)
-        self._heartbeat_streams = tuple((n, f"HB_{n}") for n in self._nodes)
-        # each drive's state, and the joints' encoders: J1..J6 in the order the controller takes them
-        self._drive_streams = tuple((d.name, d.feedback) for d in machine.drives)
-        self._encoder_streams = machine.encoder_feedback
-        self._effort_streams = tuple((d.feedback, d.effort_signal) for d in machine.drives)
+        store = self.store
+        # the streams a cycle reads and their signals, looked up once: nodes' heartbeats, each
+        # drive's feedback, and the joints' encoders J1..J6 in the order the controller takes them
+        self._node_names = list(self._nodes)
+        self._heartbeats = [store.stream(f"HB_{n}") for n in self._nodes]
+        self._drive_names = [d.name for d in machine.drives]
+        self._feedback = [store.stream(d.feedback) for d in machine.drives]
+        self._drive_state = [s.field("DriveState") for s in self._feedback]
         self._zero_setpoints = (0.0,) * len(machine.drives)
-        if len(self._encoder_streams) != 6:
+        if len(machine.encoder_feedback) != 6:
             raise ValueError(f"the controller takes six joints; {machine.source.name} has {machine.joint_names}")
-        self._imu_stream, self._joystick_stream, self._handle_stream, self._ft_stream = (
-            machine.sensor(n).message for n in ("IMU", "JOYSTICK", "HANDLE", "FTS"))
+        imu, joystick, handle, ft = (store.stream(machine.sensor(n).message) for n in ("IMU", "JOYSTICK", "HANDLE", "FTS"))
+        self._imu, self._joystick, self._handle, self._ft = imu, joystick, handle, ft
         self._joystick_max_age = max(self._stale_cycles, round(0.05 * self.rate_hz))
+        self._sync, self._estop = store.stream("SYNC"), store.stream("ESTOP")
+        self._sync_cycle, self._estop_active = self._sync.field("SyncCycle"), self._estop.field("EStopActive")
+        self._joystick_buttons = [joystick.field(n) for n in ("EStopButton", "ModeRequest", "ControlSpace", "DeadMan")]
+        # the measurement vector, in its order (see _build_measurements): one field per element
+        encoders = [store.stream(k) for k in machine.encoder_feedback]
+        self._measured = ([s.field("Position") for s in encoders] + [s.field("Velocity") for s in encoders]
+                          + [store.stream(d.feedback).field(d.effort_signal) for d in machine.drives]
+                          + [imu.field(n) for n in ("AccelX", "AccelY", "AccelZ")])
+        self._ft_fields, self._handle_fields = (
+            [s.field(n) for n in ("ForceX", "ForceY", "ForceZ", "TorqueX", "TorqueY", "TorqueZ")] for s in (ft, handle))
+        self._axes = [joystick.field(n) for n in ("LinVelX", "LinVelY", "LinVelZ", "AngVelX", "AngVelY", "AngVelZ")]
+        # the supervisor's inputs, updated in place every cycle
+        self._inputs = SupervisorInputs(now=0.0, nodes_alive=dict.fromkeys(self._nodes, False),
+                                        drive_states=dict.fromkeys(self._drive_names), feedback_fresh=dict.fromkeys(
+                                            self._drive_names, False), estop=False,
+                                        sensors_fresh={imu.name: False})
 
     # -- input -----------------------------------------------------------------
     def on_frame(self, bus: str, msg: can.Message) -> CycleResult | None:
         """File one received frame; a new SYNC runs the cycle and returns its result."""
+        flags = ((EXTENDED if msg.is_extended_id else 0) | (FD if msg.is_fd else 0) | (BRS if msg.bitrate_switch else 0)
+                 | (ESI if msg.error_state_indicator else 0) | (ERROR_FRAME if msg.is_error_frame else 0)
+                 | (REMOTE if msg.is_remote_frame else 0))
+        return self.receive(bus, msg.timestamp, msg.arbitration_id, msg.data, flags)
+
+    def receive(self, bus: str, timestamp: float, frame_id: int, data, flags: int) -> CycleResult | None:
+        """on_frame from the frame's raw fields (flags: inputs.EXTENDED | FD | BRS | ESI | ERROR_FRAME | REMOTE)."""
         cycle = self.cycle if self.cycle is not None else -1
-        name = self.store.accept(bus, msg.arbitration_id, bytes(msg.data), cycle=cycle, timestamp=msg.timestamp,
-                                 extended=msg.is_extended_id, is_fd=msg.is_fd, error_frame=msg.is_error_frame,
-                                 remote=msg.is_remote_frame)
-        if name == "ESTOP":
-            self._estop_frame = bool(self.store.latest["ESTOP"].values["EStopActive"])
-        elif name == "SYNC":
-            number = self.store.latest["SYNC"].values["SyncCycle"]
+        latest = self.store.receive(bus, timestamp, frame_id, data, flags, cycle)
+        if latest is None:
+            return None
+        if latest is self._estop:
+            self._estop_frame = self._estop_active.integer_value() != 0
+        elif latest is self._sync:
+            number = self._sync_cycle.integer_value()
             if self.cycle is None or number > self.cycle:
                 if self.cycle is not None and number > self.cycle + 1:
                     self.stats.missed_cycles += number - self.cycle - 1
@@ -116,32 +153,28 @@ class GatewayCycle:
     def run_cycle(self, number: int) -> CycleResult:
         now = number / self.rate_hz
         self.stats.cycles += 1
-        latest = self.store.latest
-        get = latest.get
         stale = self._stale_cycles
-        joy = get(self._joystick_stream)
-        joystick = joy.values if joy is not None and number - joy.cycle <= self._joystick_max_age else None
-        pressed = bool(joystick and joystick["EStopButton"])
-        hb = self._heartbeat_cycles
-        nodes_alive = {n: (x := get(k)) is not None and number - x.cycle <= hb for n, k in self._heartbeat_streams}
-        feedback = [get(k) for _, k in self._drive_streams]
-        drive_states, feedback_fresh = {}, {}
-        for (d, _), x in zip(self._drive_streams, feedback):
-            if x is None:
-                drive_states[d], feedback_fresh[d] = None, False
+        joystick = self._joystick.fresh(number, self._joystick_max_age)
+        estop_button, mode_request, _, _ = self._joystick_buttons
+        pressed = joystick and estop_button.integer_value() != 0
+        inputs = self._inputs
+        alive = inputs.nodes_alive
+        for name, heartbeat in zip(self._node_names, self._heartbeats):
+            alive[name] = heartbeat.fresh(number, self._heartbeat_cycles)
+        states, fresh = inputs.drive_states, inputs.feedback_fresh
+        complete = True  # every drive's feedback heard
+        for name, feedback, state in zip(self._drive_names, self._feedback, self._drive_state):
+            if feedback.received == 0:
+                states[name], fresh[name] = None, False
+                complete = False
             else:
-                drive_states[d], feedback_fresh[d] = x.values["DriveState"], number - x.cycle <= stale
-        imu = get(self._imu_stream)
-        inputs = SupervisorInputs(
-            now=now,
-            nodes_alive=nodes_alive,
-            drive_states=drive_states,
-            feedback_fresh=feedback_fresh,
-            estop=self._estop_frame or pressed,
-            mode_request=joystick["ModeRequest"] if joystick else ModeRequest.NONE,
-            sensors_fresh={self._imu_stream: imu is not None and number - imu.cycle <= stale},
-            id_collision=self._collision_recent(number),
-        )
+                states[name], fresh[name] = state.integer_value(), number - feedback.cycle <= stale
+        imu = self._imu
+        inputs.sensors_fresh[imu.name] = imu.fresh(number, stale)
+        inputs.now = now
+        inputs.estop = self._estop_frame or pressed
+        inputs.mode_request = mode_request.integer_value() if joystick else ModeRequest.NONE
+        inputs.id_collision = self._collision_recent(number)
         if self.stop_requested:
             self.supervisor.force_safe_hold(now)
         sup = self.supervisor.step(inputs)
@@ -152,18 +185,19 @@ class GatewayCycle:
             self.stats.events.append((now, warning))
             log.warning("cycle %d: %s", number, warning)
 
-        meas = None if imu is None or None in feedback else self._build_measurements(number, sup, joystick, imu)
+        meas = self._build_measurements(number, sup, joystick) if imu.received > 0 and complete else None
         commands = None
+        state_request = int(sup.state_request)
         if meas is not None:
             if sup.phase is not Phase.RUNNING:
                 self.controller.restart(meas.q)  # braked or re-enabling: bumpless when it runs again
             commands = self.controller.step(now, meas)
             frames = self.frames.setpoint_frames(
-                commands.actuator_forces.tolist() + commands.motor_torques.tolist(), sup.state_request,
+                commands.actuator_forces.tolist() + commands.motor_torques.tolist(), state_request,
                 commands.actuator_velocity_refs.tolist())
         else:
             self.stats.not_computed += 1
-            frames = self.frames.setpoint_frames(self._zero_setpoints, sup.state_request)
+            frames = self.frames.setpoint_frames(self._zero_setpoints, state_request)
 
         if pressed or self._estop_relayed:
             frames += self._relay_estop(number, pressed)
@@ -202,43 +236,45 @@ class GatewayCycle:
 
     def drive_states(self) -> dict[str, int | None]:
         """Each drive's last reported DriveState (None: no feedback yet)."""
-        get = self.store.get
-        return {d: (None if (x := get(k)) is None else x.values["DriveState"]) for d, k in self._drive_streams}
+        return {name: (state.integer_value() if feedback.received else None)
+                for name, feedback, state in zip(self._drive_names, self._feedback, self._drive_state)}
 
-    def _build_measurements(self, number: int, sup: SupervisorOutputs, joystick: dict | None, imu) -> Measurements:
-        """From the latest feedback of every drive (all present) and imu, the latest IMU_ACCEL."""
-        get = self.store.latest.get
+    def _build_measurements(self, number: int, sup: SupervisorOutputs, joystick: bool) -> Measurements:
+        """From the latest feedback of every drive (all heard) and IMU_ACCEL, the wrenches and the joystick."""
         stale = self._stale_cycles
-        ft = get(self._ft_stream)
-        ft = ft.values if ft is not None and number - ft.cycle <= stale else None
-        handle = get(self._handle_stream)
-        handle = handle.values if handle is not None and number - handle.cycle <= stale else None
-        encoders = [get(k).values for k in self._encoder_streams]
-        a = imu.values
-        # every vector in one array (one conversion), the fields are views of it: positions and
-        # velocities J1..J6, then each drive's effort (load cells J1-J3, motor torques J4-J6)
-        flat = [v["Position"] for v in encoders]
-        flat += [v["Velocity"] for v in encoders]
-        flat += [get(k).values[signal] for k, signal in self._effort_streams]
-        flat += [a["AccelX"], a["AccelY"], a["AccelZ"]]
-        flat += _ZERO6 if ft is None else _wrench_list(ft)
-        flat += _ZERO6 if handle is None else _wrench_list(handle)
+        ft_fresh = self._ft.fresh(number, stale)
+        handle_fresh = self._handle.fresh(number, stale)
+        # every vector in one array, the fields are views of it: positions and velocities J1..J6,
+        # each drive's effort (load cells J1-J3, motor torques J4-J6), the IMU's specific force,
+        # then the F/T sensor's and the handle's wrenches and the joystick's axes (zero when stale)
+        x = np.empty(_MEASURED)
+        k = 0
+        for signal in self._measured:
+            x[k] = signal.value()
+            k += 1
+        for signals, heard in ((self._ft_fields, ft_fresh), (self._handle_fields, handle_fresh)):
+            for signal in signals:
+                x[k] = signal.value() if heard else 0.0
+                k += 1
         space = JoystickMode.CARTESIAN
         deadman = False
         mode = _CONTROL_MODE[sup.mode]
-        if mode is Mode.INSERTION and (ft is None or handle is None):
+        if mode is Mode.INSERTION and not (ft_fresh and handle_fresh):
             mode = Mode.HOLD  # no insertion on stale contact or operator forces
-        if joystick is not None:
-            axes = (joystick["LinVelX"], joystick["LinVelY"], joystick["LinVelZ"],
-                    joystick["AngVelX"], joystick["AngVelY"], joystick["AngVelZ"])
-            flat += axes
-            space = JoystickMode.JOINT if joystick["ControlSpace"] else JoystickMode.CARTESIAN
+        if joystick:
+            axes = tuple([signal.value() for signal in self._axes])
+            for a in axes:
+                x[k] = a
+                k += 1
+            _, _, control_space, deadman_button = self._joystick_buttons
+            space = JoystickMode.JOINT if control_space.integer_value() else JoystickMode.CARTESIAN
             deadman = self._lever_released(number, sup.phase is Phase.RUNNING and mode is Mode.POSITION
-                                           and bool(joystick["DeadMan"]), axes)
+                                           and deadman_button.integer_value() != 0, axes)
         else:
-            flat += _ZERO6
+            for _ in range(6):
+                x[k] = 0.0
+                k += 1
             self._lever_released(number, False, None)
-        x = np.array(flat, dtype=float)
         return Measurements(
             q=x[0:6],
             qd=x[6:12],
@@ -291,9 +327,4 @@ class GatewayCycle:
         }
 
 
-_ZERO6 = (0.0,) * 6
-
-
-def _wrench_list(values: dict) -> tuple:
-    return (values["ForceX"], values["ForceY"], values["ForceZ"],
-            values["TorqueX"], values["TorqueY"], values["TorqueZ"])
+_MEASURED = 39  # the measurement vector: q, qd (6 each), efforts (6), accel (3), two wrenches, the joystick (6 each)

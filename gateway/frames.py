@@ -12,7 +12,10 @@ from collections import Counter
 
 import can
 
-from heavylift.dbc import AliveCounter, Protocol
+from heavylift.dbc import Protocol
+from heavylift.dbc.codec import COUNTER_SIGNAL
+from heavylift.dbc.e2e import AliveCounter
+from heavylift.dbc.generated_codec import seal
 from heavylift.dbc.machine import Machine
 
 _new_message = can.Message.__new__  # make_message fills the slots directly: a third of Message(...)'s cost
@@ -46,17 +49,14 @@ class FrameBuilder:
                                  for d in machine.drives}
         self._command_messages = {d.name: d.command for d in machine.drives}
         self._codecs: dict[str, object] = {}
-        # the 1 kHz path, per drive in the machine's order: what setpoint_frames needs,
-        # with a straight-line encoder and the same alive counter as _message uses
+        # the 1 kHz path, per drive in the machine's order: what setpoint_frames needs, with the
+        # same alive counter as _message uses
         self._setpoint_plan = []
         for drive, (codec, signal, reference) in self._setpoint_codecs.items():
             bus = codec.buses[0]
             counter = self._counters.setdefault((codec.name, bus), AliveCounter())
-            names = (signal, "StateRequest") if reference is None else (signal, reference, "StateRequest")
-            # (index into the references, clamp-counter name, limit), or None
             ref = None if reference is None else (self.reference_drives.index(drive), *self._reference_limits[drive])
-            self._setpoint_plan.append((drive, self._limits[drive], codec.encoder(names), counter,
-                                        codec.frame_id, codec.is_extended, codec.is_fd, codec.brs, bus, ref))
+            self._setpoint_plan.append(_Setpoint(drive, self._limits[drive], codec, signal, reference, counter, bus, ref))
 
     def _clamp(self, name: str, value: float, limit: float) -> float:
         if -limit <= value <= limit:  # False for NaN
@@ -102,21 +102,15 @@ class FrameBuilder:
         if references is None:
             references = self._no_references
         frames = []
-        append = frames.append
-        clamp = self._clamp
-        for (drive, limit, encode, counter, frame_id, extended, fd, brs, bus, ref), value in zip(self._setpoint_plan,
-                                                                                                  values):
-            if not -limit <= value <= limit:  # also catches NaN
-                value = clamp(drive, value, limit)
-            if ref is None:
-                data = encode(counter.next(), value, state_request)
-            else:
-                index, name, ref_limit = ref
-                reference = references[index]
-                if not -ref_limit <= reference <= ref_limit:
-                    reference = clamp(name, reference, ref_limit)
-                data = encode(counter.next(), value, reference, state_request)
-            append((bus, make_message(frame_id, data, extended, fd, brs)))
+        for plan, value in zip(self._setpoint_plan, values):
+            if not -plan.limit <= value <= plan.limit:  # also catches NaN
+                value = self._clamp(plan.drive, value, plan.limit)
+            reference = 0.0
+            if plan.reference_index >= 0:
+                reference = references[plan.reference_index]
+                if not -plan.reference_limit <= reference <= plan.reference_limit:
+                    reference = self._clamp(plan.reference_name, reference, plan.reference_limit)
+            frames.append((plan.bus, plan.frame(value, reference, state_request)))
         return frames
 
     def drive_command(self, drive: str, command: int) -> tuple[str, can.Message]:
@@ -138,6 +132,37 @@ class FrameBuilder:
         codec = self.protocol.by_name("ESTOP")
         return [self._message(codec.name, {"EStopActive": int(active), "EStopSource": source_node}, bus)
                 for bus in codec.buses]
+
+
+class _Setpoint:
+    """One drive's setpoint frame: its codec's encoder with the arguments in the DBC's order, and its counter."""
+
+    def __init__(self, drive: str, limit: float, codec, signal: str, reference: str | None, counter: AliveCounter,
+                 bus: str, ref):
+        self.drive = drive
+        self.limit = limit
+        self.encode_args = codec.encode_args
+        self.args = [0] * len(codec.encode_order)  # filled per frame; Counter and CRC kept apart
+        order = codec.encode_order
+        self.at_value, self.at_state = order.index(signal), order.index("StateRequest")
+        self.at_reference = order.index(reference) if reference is not None else -1
+        self.at_counter = order.index(COUNTER_SIGNAL)
+        self.counter = counter
+        self.crc_bytes, self.crc_seed = codec.length - 2, codec.crc_seed
+        self.frame_id, self.extended, self.fd, self.brs = codec.frame_id, codec.is_extended, codec.is_fd, codec.brs
+        self.bus = bus
+        # (index into the references, clamp-counter name, limit), or none
+        self.reference_index, self.reference_name, self.reference_limit = ref if ref is not None else (-1, "", 0.0)
+
+    def frame(self, value: float, reference: float, state_request: int) -> can.Message:
+        args = self.args
+        args[self.at_value] = value
+        args[self.at_state] = state_request
+        if self.at_reference >= 0:
+            args[self.at_reference] = reference
+        args[self.at_counter] = self.counter.next()
+        data = seal(self.encode_args(*args), self.crc_bytes, self.crc_seed)
+        return make_message(self.frame_id, data, self.extended, self.fd, self.brs)
 
 
 def make_message(frame_id: int, data, extended: bool, fd: bool, brs: bool) -> can.Message:

@@ -40,8 +40,10 @@ class ControlMode(enum.Enum):
     INSERTION = "insertion"
 
 
-@dataclass(frozen=True)
+@dataclass
 class SupervisorInputs:
+    """What the supervisor is told each cycle (the gateway cycle keeps one and updates it in place)."""
+
     now: float
     nodes_alive: dict[str, bool]
     drive_states: dict[str, int | None]
