@@ -229,7 +229,7 @@ class GatewayCycle:
     # -- helpers -------------------------------------------------------------------
     def _collision_recent(self, number: int) -> bool:
         """An ID collision heard within the last second (the intruder may still be there)."""
-        total = self.store.collisions.total()
+        total = self.store.collision_count
         if total != self._collisions_seen:
             self._collisions_seen, self._collision_cycle = total, number
         return self._collision_cycle is not None and number - self._collision_cycle < self.rate_hz
@@ -248,31 +248,34 @@ class GatewayCycle:
         # each drive's effort (load cells J1-J3, motor torques J4-J6), the IMU's specific force,
         # then the F/T sensor's and the handle's wrenches and the joystick's axes (zero when stale)
         x = np.empty(_MEASURED)
+        out = x  # written element by element (in the compiled module: through a typed view)
         k = 0
         for signal in self._measured:
-            x[k] = signal.value()
+            out[k] = signal.value()
             k += 1
-        for signals, heard in ((self._ft_fields, ft_fresh), (self._handle_fields, handle_fresh)):
-            for signal in signals:
-                x[k] = signal.value() if heard else 0.0
-                k += 1
+        for signal in self._ft_fields:
+            out[k] = signal.value() if ft_fresh else 0.0
+            k += 1
+        for signal in self._handle_fields:
+            out[k] = signal.value() if handle_fresh else 0.0
+            k += 1
         space = JoystickMode.CARTESIAN
         deadman = False
         mode = _CONTROL_MODE[sup.mode]
         if mode is Mode.INSERTION and not (ft_fresh and handle_fresh):
             mode = Mode.HOLD  # no insertion on stale contact or operator forces
         if joystick:
-            axes = tuple([signal.value() for signal in self._axes])
-            for a in axes:
-                x[k] = a
+            for signal in self._axes:
+                out[k] = signal.value()
                 k += 1
+            axes = tuple(x[33:39].tolist())
             _, _, control_space, deadman_button = self._joystick_buttons
             space = JoystickMode.JOINT if control_space.integer_value() else JoystickMode.CARTESIAN
             deadman = self._lever_released(number, sup.phase is Phase.RUNNING and mode is Mode.POSITION
                                            and deadman_button.integer_value() != 0, axes)
         else:
-            for _ in range(6):
-                x[k] = 0.0
+            while k < _MEASURED:
+                out[k] = 0.0
                 k += 1
             self._lever_released(number, False, None)
         return Measurements(
@@ -313,14 +316,16 @@ class GatewayCycle:
         else:
             mode = STATUS_MODE[sup.mode]
         f = sup.faults
-        source = commands.friction_source[-1] if commands is not None and commands.friction_source else "none"
+        # the last joint's source (no negative index: the compiled module does not wrap indices around)
+        sources = commands.friction_source if commands is not None else ()
+        source = sources[len(sources) - 1] if sources else "none"
         tracking = min(commands.tracking_error, 6.5535) if commands is not None else 0.0
         return {
             "Mode": mode, "Cycle": number & 0xFFFFFFFF,
             "FaultStaleFeedback": int("stale_feedback" in f), "FaultHeartbeat": int("heartbeat" in f),
-            "FaultEStop": int("estop" in f), "FaultE2E": int(self.store.dropped.total() > 0),
+            "FaultEStop": int("estop" in f), "FaultE2E": int(any(self.store.dropped.values())),
             "FaultDrive": int("drive" in f), "FaultOverrun": 0,
-            "FaultLimit": int(commands is not None and bool(np.any(commands.saturated))),
+            "FaultLimit": int(commands is not None and any(commands.saturated.tolist())),
             "FaultContact": int(commands is not None and commands.in_contact),
             "FrictionMode": FRICTION_MODE.get(str(source), FrictionMode.NONE),
             "TrackingError": tracking,

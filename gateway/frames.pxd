@@ -45,4 +45,5 @@ cdef class _Setpoint:
     cpdef object frame(self, double value, double reference, int state_request)
 
 
+cdef object _call(object function, list args)
 cpdef object make_message(object frame_id, object data, bint extended, bint fd, bint brs)

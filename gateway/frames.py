@@ -161,8 +161,18 @@ class _Setpoint:
         if self.at_reference >= 0:
             args[self.at_reference] = reference
         args[self.at_counter] = self.counter.next()
-        data = seal(self.encode_args(*args), self.crc_bytes, self.crc_seed)
+        data = seal(_call(self.encode_args, args), self.crc_bytes, self.crc_seed)
         return make_message(self.frame_id, data, self.extended, self.fd, self.brs)
+
+
+def _call(function, args: list):
+    """function(*args) for the setpoint messages' arities, without building an argument tuple."""
+    n = len(args)
+    if n == 4:
+        return function(args[0], args[1], args[2], args[3])
+    if n == 5:
+        return function(args[0], args[1], args[2], args[3], args[4])
+    return function(*args)
 
 
 def make_message(frame_id: int, data, extended: bool, fd: bool, brs: bool) -> can.Message:

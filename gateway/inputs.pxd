@@ -50,6 +50,7 @@ cdef class InputStore:
     cdef public object dropped
     cdef public object lost_by_counter
     cdef public object collisions
+    cdef readonly long long collision_count
     cdef dict _streams
     cdef dict _receivers
     cdef set _own_ids

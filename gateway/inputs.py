@@ -119,6 +119,7 @@ class InputStore:
         self.dropped: Counter[str] = Counter()
         self.lost_by_counter: Counter[str] = Counter()
         self.collisions: Counter[str] = Counter()
+        self.collision_count = 0  # collisions.total(), kept as it counts (read every cycle)
         self._streams = {c.name: Latest(c) for c in protocol.messages}
         self._receivers: dict[tuple[str, int], E2EReceiver] = {}  # extended IDs (the generic path)
         # IDs only this node may send: hearing one means another node collides with us
@@ -180,6 +181,7 @@ class InputStore:
         if inlet.own:
             # a second node sending with our IDs: detected, never obeyed
             self.collisions[inlet.name] += 1
+            self.collision_count += 1
             self.dropped["id_collision"] += 1
             return None
         if inlet.e2e:

@@ -42,7 +42,7 @@ class ZeroPositionInterlock:
             self.released = self.waiting = False
             return False
         if not self.released:
-            if max(abs(a) for a in axes) <= self.neutral_band:
+            if max([abs(a) for a in axes]) <= self.neutral_band:
                 self.released, self.waiting = True, False
             else:
                 self.waiting = True

@@ -54,39 +54,77 @@ class SupervisorInputs:
     id_collision: bool = False  # another node sends with the gateway's IDs: drives may obey it
 
 
-@dataclass(frozen=True)
 class SupervisorOutputs:
-    phase: Phase
-    mode: ControlMode
-    state_request: int
-    drive_commands: tuple[tuple[str, int], ...]
-    faults: frozenset[str]
-    events: tuple[str, ...] = ()
-    warnings: tuple[str, ...] = ()  # what an operator must see (a start-up that does not finish)
+    """What the supervisor decided this cycle (read-only)."""
+
+    def __init__(self, phase: Phase, mode: ControlMode, state_request: int, drive_commands: tuple[tuple[str, int], ...],
+                 faults: frozenset[str], events: tuple[str, ...] = (), warnings: tuple[str, ...] = ()):
+        self.phase = phase
+        self.mode = mode
+        self.state_request = state_request
+        self.drive_commands = drive_commands
+        self.faults = faults
+        self.events = events
+        self.warnings = warnings  # what an operator must see (a start-up that does not finish)
+
+    def _fields(self) -> tuple:
+        return (self.phase, self.mode, self.state_request, self.drive_commands, self.faults, self.events, self.warnings)
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, SupervisorOutputs) and self._fields() == other._fields()
+
+    def __hash__(self) -> int:
+        return hash(self._fields())
+
+    def __repr__(self) -> str:
+        return (f"SupervisorOutputs(phase={self.phase}, mode={self.mode}, state_request={self.state_request!r}, "
+                f"drive_commands={self.drive_commands!r}, faults={self.faults!r}, events={self.events!r}, "
+                f"warnings={self.warnings!r})")
 
 
-@dataclass
+# what the drives are asked to be in each phase, and the control mode each operator request selects
+_STATE_REQUEST = {
+    Phase.WAIT_NODES: StateRequest.DISABLE,
+    Phase.ENABLING: StateRequest.OPERATE,
+    Phase.RUNNING: StateRequest.OPERATE,
+    Phase.SAFE_HOLD: StateRequest.HOLD,
+    Phase.DISABLED: StateRequest.DISABLE,
+}
+_OPERATOR_MODE = {ModeRequest.POSITION: ControlMode.POSITION, ModeRequest.INSERTION: ControlMode.INSERTION,
+                  ModeRequest.HOLD: ControlMode.HOLD}
+_NO_FAULTS = frozenset()
+
+
 class Supervisor:
-    drive_buses: dict[str, str]  # every drive the gateway enables, and the bus it is on
-    hold_before_disable_s: float = 0.5
-    startup_timeout_s: float = 10.0
-    recovery_s: float = 0.5
-    command_retry_s: float = 0.05
-    phase: Phase = Phase.WAIT_NODES
-    mode: ControlMode = ControlMode.HOLD
-    estop_latched: bool = False
-    _since: float = 0.0
-    _comms_ok_since: float | None = None
-    stable_s: float = 10.0  # running this long without a fault resets the recovery back-off
-    _held_since: float = 0.0
-    _running_since: float | None = None
-    _backoff: float = 1.0
-    _recoveries: int = 0  # recoveries since the machine last ran stable_s without a fault
-    _last_command: dict[str, float] = field(default_factory=dict)
-    _operator_asked: bool = False
-    shutting_down: bool = False
-    _pending_events: list[str] = field(default_factory=list)  # from force_safe_hold, for the next step's outputs
-    _startup_reported: int = 0  # start-up timeouts reported since entering the phase
+    """drive_buses: every drive the gateway enables, and the bus it is on."""
+
+    def __init__(self, drive_buses: dict[str, str], hold_before_disable_s: float = 0.5, startup_timeout_s: float = 10.0,
+                 recovery_s: float = 0.5, command_retry_s: float = 0.05, phase: Phase = Phase.WAIT_NODES,
+                 mode: ControlMode = ControlMode.HOLD, estop_latched: bool = False, stable_s: float = 10.0,
+                 shutting_down: bool = False):
+        self.drive_buses = drive_buses
+        self.hold_before_disable_s = hold_before_disable_s
+        self.startup_timeout_s = startup_timeout_s
+        self.recovery_s = recovery_s
+        self.command_retry_s = command_retry_s
+        self.phase = phase
+        self.mode = mode
+        self.estop_latched = estop_latched
+        self.stable_s = stable_s  # running this long without a fault resets the recovery back-off
+        self.shutting_down = shutting_down
+        self._since = 0.0
+        self._comms_ok_since = None
+        self._held_since = 0.0
+        self._running_since = None
+        self._backoff = 1.0
+        self._recoveries = 0  # recoveries since the machine last ran stable_s without a fault
+        self._last_command = {}
+        self._operator_asked = False
+        self._pending_events = []  # from force_safe_hold, for the next step's outputs
+        self._startup_reported = 0  # start-up timeouts reported since entering the phase
+
+    def __repr__(self) -> str:
+        return f"Supervisor(phase={self.phase}, mode={self.mode}, estop_latched={self.estop_latched})"
 
     def force_safe_hold(self, now: float) -> None:
         """Shutdown: hold, then disable, and never recover. Its transition is reported by the next `step`."""
@@ -120,7 +158,7 @@ class Supervisor:
         elif self.phase is Phase.ENABLING:
             if faults - {"drive"}:
                 self._enter(Phase.SAFE_HOLD, inp.now, events, faults)
-            elif all(inp.drive_states.get(d) == DriveState.ENABLED for d in self.drive_buses):
+            elif self._all_enabled(inp):
                 self._enter(Phase.RUNNING, inp.now, events)
                 self.mode = ControlMode.HOLD
             else:
@@ -141,15 +179,9 @@ class Supervisor:
                 self._enter(Phase.ENABLING, inp.now, events)
 
         warnings = self._startup_warning(inp)
-        request = {
-            Phase.WAIT_NODES: StateRequest.DISABLE,
-            Phase.ENABLING: StateRequest.OPERATE,
-            Phase.RUNNING: StateRequest.OPERATE,
-            Phase.SAFE_HOLD: StateRequest.HOLD,
-            Phase.DISABLED: StateRequest.DISABLE,
-        }[self.phase]
         mode = self.mode if self.phase is Phase.RUNNING else ControlMode.HOLD
-        return SupervisorOutputs(self.phase, mode, request, tuple(commands), frozenset(faults), tuple(events), warnings)
+        return SupervisorOutputs(self.phase, mode, _STATE_REQUEST[self.phase], tuple(commands),
+                                 frozenset(faults) if faults else _NO_FAULTS, tuple(events), warnings)
 
     def _startup_warning(self, inp: SupervisorInputs) -> tuple[str, ...]:
         if self.phase not in (Phase.WAIT_NODES, Phase.ENABLING):
@@ -175,7 +207,7 @@ class Supervisor:
             faults.add("stale_feedback")
         if not all(inp.nodes_alive.values()):
             faults.add("heartbeat")
-        if any(inp.drive_states.get(d) in (DriveState.FAULT, DriveState.TIMEOUT) for d in self.drive_buses):
+        if self._any_drive_faulted(inp):
             faults.add("drive")
         if inp.estop:
             faults.add("estop")
@@ -184,6 +216,18 @@ class Supervisor:
         if inp.id_collision:
             faults.add("id_collision")
         return faults
+
+    def _all_enabled(self, inp: SupervisorInputs) -> bool:
+        for d in self.drive_buses:
+            if inp.drive_states.get(d) != DriveState.ENABLED:
+                return False
+        return True
+
+    def _any_drive_faulted(self, inp: SupervisorInputs) -> bool:
+        for d in self.drive_buses:
+            if inp.drive_states.get(d) in (DriveState.FAULT, DriveState.TIMEOUT):
+                return True
+        return False
 
     def _enter(self, phase: Phase, now: float, events: list[str], faults=None) -> None:
         why = f" ({', '.join(sorted(faults))})" if faults else ""
@@ -219,8 +263,7 @@ class Supervisor:
         return self._comms_ok_since is not None and inp.now - self._comms_ok_since >= wait
 
     def _follow_operator(self, request: int, events: list[str]) -> None:
-        wanted = {ModeRequest.POSITION: ControlMode.POSITION, ModeRequest.INSERTION: ControlMode.INSERTION,
-                  ModeRequest.HOLD: ControlMode.HOLD}.get(request)
+        wanted = _OPERATOR_MODE.get(request)
         if wanted is not None and wanted is not self.mode:
             events.append(f"mode {self.mode.value} -> {wanted.value}")
             self.mode = wanted
