@@ -1,6 +1,6 @@
 """Per-message codecs: the generated straight-line functions behind one interface.
 
-cantools parses the DBC (the one definition of the protocol); generate_codec.py
+cantools parses the DBC (the one definition of the protocol); codegen.py
 turns each message into straight-line decode and encode functions, checked in as
 generated_codec.py and compiled. A `MessageCodec` is one message's functions plus
 its schedule attributes. Nothing here is hand-copied from the DBC: a message whose
@@ -21,7 +21,7 @@ import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-from heavylift.dbc import generate_codec, generated_codec
+from heavylift.dbc import codegen, generated_codec
 from heavylift.dbc.codec_errors import EncodeError, LayoutError, show
 
 __all__ = ["COUNTER_SIGNAL", "CRC_SIGNAL", "EncodeError", "LayoutError", "MessageCodec", "SignalSpec", "signal_spec"]
@@ -86,9 +86,9 @@ def signal_spec(signal) -> SignalSpec:
 
 def _functions(name: str, frame_id: int, length: int, signals: tuple[SignalSpec, ...]) -> dict:
     """The message's generated functions: the compiled module's when its layout is this one, else generated now."""
-    if generated_codec.LAYOUTS.get(name) == generate_codec.layout(frame_id, length, signals):
+    if generated_codec.LAYOUTS.get(name) == codegen.layout(frame_id, length, signals):
         return vars(generated_codec)
-    source, _ = generate_codec.message_source(name, frame_id, length, signals)
+    source, _ = codegen.message_source(name, frame_id, length, signals)
     namespace = dict(vars(generated_codec))  # crc16, seal, the error helpers
     exec(compile(source, f"<codec {name}>", "exec"), namespace)
     return namespace
@@ -125,8 +125,8 @@ class MessageCodec:
             counter, crc = self._spec[COUNTER_SIGNAL], self._spec[CRC_SIGNAL]
             if counter.start != 8 * (self.length - 3) or counter.length != 8 or crc.start != 8 * (self.length - 2) or crc.length != 16:
                 raise LayoutError(f"{self.name}: E2E needs Counter in byte {self.length - 3} and CRC in the last two bytes")
-        self.layout = generate_codec.layout(self.frame_id, self.length, self.signals)
-        self.crc_seed = generate_codec.data_id_seed(self.frame_id)  # the CRC of the data ID: where a frame's starts
+        self.layout = codegen.layout(self.frame_id, self.length, self.signals)
+        self.crc_seed = codegen.data_id_seed(self.frame_id)  # the CRC of the data ID: where a frame's starts
         functions = _functions(self.name, self.frame_id, self.length, self.signals)
         self.decode = functions[f"decode_{self.name}"]
         self.encode = functions[f"encode_{self.name}"]

@@ -9,7 +9,7 @@ from heavylift.dbc.generated_codec cimport seal
 cdef class FrameBuilder:
     cdef readonly object protocol
     cdef dict _counters
-    cdef dict _limits
+    cdef readonly dict _limits  # read by the fuzz checks
     cdef readonly tuple reference_drives
     cdef tuple _no_references
     cdef dict _reference_limits
@@ -20,7 +20,7 @@ cdef class FrameBuilder:
     cdef dict _codecs
     cdef list _setpoint_plan
 
-    cpdef double _clamp(self, str name, double value, double limit)
+    cpdef double _clamp(self, str name, object value, double limit)  # value: any number, as in the pure path
     @cython.locals(plan=_Setpoint, value=double, reference=double)
     cpdef list setpoint_frames(self, object values, int state_request, object references=*)
 

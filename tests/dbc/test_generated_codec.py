@@ -1,11 +1,14 @@
 """The generated codec module: what the generator writes from the DBC, its CRC table, and the
 fallback for a message whose layout is not the generated one."""
 
+import binascii
+
 import pytest
 
 from heavylift.dbc import EncodeError, generated_codec, load_protocol
 from heavylift.dbc.codec import MessageCodec
-from heavylift.dbc.generate_codec import MODULE, PXD, crc_table, dbc_messages, render
+from heavylift.dbc.codegen import MODULE, PXD, crc_table, render
+from heavylift.dbc.generate_codec import dbc_messages
 from heavylift.dbc.protocol import load_database
 
 
@@ -14,13 +17,9 @@ def proto():
     return load_protocol()
 
 
-def crc16_bitwise(data: bytes, crc: int = 0xFFFF) -> int:
-    for byte in data:
-        crc ^= byte << 8
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1021) if crc & 0x8000 else crc << 1
-            crc &= 0xFFFF
-    return crc
+def crc16_reference(data: bytes, crc: int = 0xFFFF) -> int:
+    """An implementation independent of the table: the standard library's CRC-CCITT (poly 0x1021, MSB first)."""
+    return binascii.crc_hqx(data, crc)
 
 
 def test_the_generated_module_and_its_pxd_are_what_the_generator_writes_from_the_dbc():
@@ -30,12 +29,13 @@ def test_the_generated_module_and_its_pxd_are_what_the_generator_writes_from_the
 
 
 def test_the_crc_table_is_crc16_ccitt_false():
-    assert crc_table() == tuple(crc16_bitwise(bytes([b]), 0) for b in range(256))  # one byte from a zero register
+    assert crc_table() == tuple(crc16_reference(bytes([b]), 0) for b in range(256))  # one byte from a zero register
+    assert crc16_reference(b"123456789") == 0x29B1
     assert generated_codec.crc16(b"123456789", 9, 0xFFFF) == 0x29B1  # the check value
     data = bytes(range(40, 80))
     for n in (0, 1, 7, 40):
         for kind in (bytes, bytearray, memoryview):
-            assert generated_codec.crc16(kind(data), n, 0x1D0F) == crc16_bitwise(data[:n], 0x1D0F)
+            assert generated_codec.crc16(kind(data), n, 0x1D0F) == crc16_reference(data[:n], 0x1D0F)
     with pytest.raises(ValueError):
         generated_codec.crc16(data, 41, 0xFFFF)
 
@@ -47,7 +47,7 @@ def test_every_message_of_the_packaged_dbc_uses_the_generated_functions(proto):
         assert generated_codec.LAYOUTS[codec.name] == codec.layout
         if codec.e2e:
             assert codec.crc_ok is getattr(generated_codec, f"crc_ok_{codec.name}")
-            assert codec.crc_seed == crc16_bitwise(codec.frame_id.to_bytes(2, "little"))
+            assert codec.crc_seed == crc16_reference(codec.frame_id.to_bytes(2, "little"))
 
 
 def test_a_message_the_module_was_not_generated_from_is_generated_at_load(proto):

@@ -92,3 +92,48 @@ def test_status_and_heartbeat_go_on_every_bus_with_own_counters(proto):
     codec = proto.by_name("CTRL_STATUS")
     assert [codec.counter_of(bytes(m.data)) for _, m in first] == [0, 0, 0]
     assert [codec.counter_of(bytes(m.data)) for _, m in second] == [1, 1, 1]
+
+
+def test_receive_takes_the_raw_fields_and_flags_and_checks_them_in_the_same_order(proto):
+    from heavylift.gateway.inputs import ERROR_FRAME, EXTENDED, FD, REMOTE
+
+    store = InputStore(proto)
+    fid, data = feedback(proto, 4)
+    latest = store.receive("end", 2.5, fid, bytearray(data), FD, 7)
+    assert latest is store.get("FB_DD_J5") and latest.cycle == 7 and latest.timestamp == 2.5 and latest.received == 1
+    assert type(latest.data) is bytes and latest.data == data
+    assert store.receive("end", 0.0, fid, feedback(proto, 5)[1], 0, 8) is None  # classic frame where FD is defined
+    assert store.receive("end", 0.0, fid, data, FD | ERROR_FRAME, 8) is None
+    assert store.receive("end", 0.0, fid, data, FD | REMOTE, 8) is None
+    assert store.receive("end", 0.0, fid, data, FD | EXTENDED, 8) is None  # no extended ID in the DBC
+    assert store.dropped == {"wrong_format": 1, "error_frame": 1, "remote_frame": 1, "unknown_id": 1}
+    assert store.get("FB_DD_J5").cycle == 7
+    assert store.counters()["received"] == {"FB_DD_J5": 1}
+
+
+def test_a_stream_is_read_in_place_as_the_codec_decodes_it(proto):
+    """Field reads each signal from the latest bytes: the decoded value, bit for bit, for every signal."""
+    import random
+
+    store = InputStore(proto)
+    rng = random.Random(5)
+    for codec in proto.messages:
+        latest = store.stream(codec.name)
+        fields = [latest.field(s.name) for s in codec.signals]
+        for _ in range(20):
+            latest.data = bytes(rng.getrandbits(8) for _ in range(codec.length))
+            decoded = codec.decode(latest.data)
+            assert latest.values == decoded
+            for f, s in zip(fields, codec.signals):
+                assert f.value() == float(decoded[s.name]), (codec.name, s.name)
+                if s.is_integer_valued:
+                    assert f.integer_value() == decoded[s.name]
+
+
+def test_every_collision_is_counted_where_the_cycle_reads_it(proto):
+    store = InputStore(proto)
+    codec = proto.by_name("SP_LA_A")
+    data = codec.encode_e2e({"ForceSetpoint": 5.0, "StateRequest": 1, "StrokeVelocityRef": 0.0}, 0)
+    for _ in range(3):
+        store.accept("base", codec.frame_id, data, cycle=0, timestamp=0)
+    assert store.collision_count == store.collisions.total() == 3
