@@ -34,16 +34,24 @@ class MotorModelConfig:
             raise ValueError(f"MotorModelConfig.ripple_fraction must be in [0, 1), got {self.ripple_fraction}")
 
 
-@dataclass(frozen=True)
 class MotorOutput:
-    torque: float  # delivered to the joint, ripple included [N m]
-    measured_torque: float  # what the current measurement reports [N m]
-    limited: bool  # the command exceeded max_torque
+    """torque: delivered to the joint, ripple included [N m]; measured_torque: what the
+    current measurement reports [N m]; limited: the command exceeded max_torque."""
+
+    def __init__(self, torque: float, measured_torque: float, limited: bool):
+        self.torque = torque
+        self.measured_torque = measured_torque
+        self.limited = limited
 
 
 class MotorModel:
     def __init__(self, config: MotorModelConfig):
         self.config = config
+        # the configuration's numbers, read once (this runs every physics step)
+        self._max_torque = config.max_torque
+        self._time_constant_s = config.time_constant_s
+        self._ripple_fraction = config.ripple_fraction
+        self._ripple_periods = config.ripple_periods
         self._torque = 0.0
 
     @property
@@ -54,13 +62,13 @@ class MotorModel:
         self._torque = 0.0
 
     def step(self, dt: float, torque_command: float, rotor_angle: float = 0.0) -> MotorOutput:
-        c = self.config
-        limited = abs(torque_command) > c.max_torque
-        target = max(-c.max_torque, min(c.max_torque, torque_command))
+        max_torque = self._max_torque
+        limited = abs(torque_command) > max_torque
+        target = max(-max_torque, min(max_torque, torque_command))
         if dt > 0:
-            alpha = 1.0 if c.time_constant_s == 0 else 1.0 - math.exp(-dt / c.time_constant_s)
+            alpha = 1.0 if self._time_constant_s == 0 else 1.0 - math.exp(-dt / self._time_constant_s)
             self._torque += alpha * (target - self._torque)
         delivered = self._torque
-        if c.ripple_fraction:
-            delivered += c.ripple_fraction * self._torque * math.sin(c.ripple_periods * rotor_angle)
+        if self._ripple_fraction:
+            delivered += self._ripple_fraction * self._torque * math.sin(self._ripple_periods * rotor_angle)
         return MotorOutput(delivered, self._torque, limited)

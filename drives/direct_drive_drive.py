@@ -62,14 +62,15 @@ class DirectDriveDrive(DriveNode):
         return self.motor.measured_torque
 
     def control_step(self, now: float, sensors: DirectDriveSensors) -> ActuatorCommand:
-        dt = self._begin_step(now, sensors)
-        self._check_encoder(now, dt, sensors)
+        s = sensors  # the record, with its fields typed when compiled
+        dt = self._begin_step(now, s)
+        self._check_encoder(now, dt, s)
         if self.machine.follows_setpoint and self.setpoint is not None:
             self._start_following()
             wanted, brake = self.setpoint, False
         else:
-            wanted, brake = self._safe_effort(sensors, sensors.position, sensors.velocity, self.motor.measured_torque)
-        out = self.motor.step(dt, wanted, sensors.position if sensors.finite else 0.0)
+            wanted, brake = self._safe_effort(s.position, s.velocity, self.motor.measured_torque)
+        out = self.motor.step(dt, wanted, s.position if s.finite else 0.0)
         self._flag_overload |= out.limited
         self._command = ActuatorCommand(out.torque, brake)
         return self._command

@@ -28,6 +28,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+NO_READING = float("nan")  # the last encoder reading before there was one
+
 
 @dataclass(frozen=True)
 class EncoderCheckConfig:
@@ -42,20 +44,22 @@ class EncoderCheckConfig:
 class EncoderCheck:
     def __init__(self, config: EncoderCheckConfig | None = None):
         self.config = config or EncoderCheckConfig()
+        self._tolerance = self.config.tolerance_rad
+        self._leak_s = self.config.leak_s
         self.gap = 0.0  # rad: motor travel minus encoder travel, leaky
-        self._last_position: float | None = None
+        self._last_position = NO_READING  # a reading kept here is always finite
 
     def reset(self) -> None:
         self.gap = 0.0
-        self._last_position = None
+        self._last_position = NO_READING
 
     def step(self, dt: float, encoder_position: float, motor_velocity: float) -> bool:
         """One control step; True when encoder and motor disagree beyond the tolerance."""
         if not (math.isfinite(encoder_position) and math.isfinite(motor_velocity)):
             return False  # a non-finite reading is the sensor check's business
         last, self._last_position = self._last_position, encoder_position
-        if last is None or dt <= 0:
+        if math.isnan(last) or dt <= 0:
             return False
         self.gap += motor_velocity * dt - (encoder_position - last)
-        self.gap -= self.gap * min(1.0, dt / self.config.leak_s)
-        return abs(self.gap) > self.config.tolerance_rad
+        self.gap -= self.gap * min(1.0, dt / self._leak_s)
+        return abs(self.gap) > self._tolerance

@@ -133,14 +133,20 @@ class ForceLoopConfig:
         return self.bandwidth_hz * math.sqrt(0.5 / (r2 - 0.5))
 
 
-@dataclass(frozen=True)
 class ForceLoopOutput:
-    torque: float  # motor torque command [N m]
-    reference: float  # filtered force setpoint [N]
-    error: float  # reference - load cell [N]
-    force_limited: bool  # setpoint clipped to max_force
-    torque_limited: bool  # command clipped to max_torque
-    rate_limited: bool  # command slew-limited
+    """One step's result: torque, the motor torque command [N m]; reference, the filtered
+    force setpoint [N]; error, reference - load cell [N]; force_limited, the setpoint was
+    clipped to max_force; torque_limited, the command clipped to max_torque;
+    rate_limited, the command slew-limited."""
+
+    def __init__(self, torque: float, reference: float, error: float, force_limited: bool, torque_limited: bool,
+                 rate_limited: bool):
+        self.torque = torque
+        self.reference = reference
+        self.error = error
+        self.force_limited = force_limited
+        self.torque_limited = torque_limited
+        self.rate_limited = rate_limited
 
 
 class ForceLoop:
@@ -150,8 +156,19 @@ class ForceLoop:
         self.config = config
         self._ki = config.ki
         self._w_ref = 2.0 * math.pi * config.reference_corner_hz
+        # the configuration's numbers, read once (the loop runs every physics step)
+        self._max_force = config.max_force
+        self._max_torque = config.max_torque
+        self._max_torque_rate = config.max_torque_rate
+        self._torque_per_newton = config.torque_per_newton
+        self._integral_limit = config.integral_limit
+        self._kp = config.kp
+        self._viscous = config.viscous_compensation
+        self._filtered = config.reference_filter
+        self._feedforward = config.feedforward
         self._integral = 0.0  # force contribution ki * int(e) [N]
-        self._reference: float | None = 0.0  # None: take the next setpoint (after reset)
+        self._reference = 0.0
+        self._restart = False  # the next step takes its setpoint as the reference (after reset)
         self._torque = 0.0  # last output, state of the rate limiter
 
     @property
@@ -174,11 +191,10 @@ class ForceLoop:
         setpoint). Started there, the reference model carried it to the setpoint in
         ~30 ms, rang the 5 Hz flex mode +-3 kN and J2 sagged 0.88 mrad (5 mm at the
         payload; 24.7 mm in the real-time soak); from the setpoint, 0.21 mrad."""
-        c = self.config
-        force = max(-c.max_force, min(c.max_force, load_cell_force))
+        force = max(-self._max_force, min(self._max_force, load_cell_force))
         self._integral = 0.0
-        self._reference = None
-        self._torque = max(-c.max_torque, min(c.max_torque, force * c.torque_per_newton))
+        self._restart = True
+        self._torque = max(-self._max_torque, min(self._max_torque, force * self._torque_per_newton))
 
     def step(self, dt: float, force_setpoint: float, load_cell_force: float, velocity: float = 0.0,
              nut_feedforward: float = 0.0) -> ForceLoopOutput:
@@ -186,13 +202,14 @@ class ForceLoop:
         friction (drives/screw_friction.py); the integrator then carries only what it misses."""
         if not dt > 0:
             raise ValueError(f"ForceLoop dt must be > 0 s, got {dt}")
-        c = self.config
-        force_limited = abs(force_setpoint) > c.max_force
-        setpoint = max(-c.max_force, min(c.max_force, force_setpoint))
+        max_force, max_torque = self._max_force, self._max_torque
+        force_limited = abs(force_setpoint) > max_force
+        setpoint = max(-max_force, min(max_force, force_setpoint))
 
-        if self._reference is None:  # the first step after reset(): start at the setpoint
+        if self._restart:  # the first step after reset(): start at the setpoint
             self._reference = setpoint
-        elif c.reference_filter:
+            self._restart = False
+        elif self._filtered:
             # exact discretisation of wb/(s+wb), valid for any dt
             alpha = 1.0 - math.exp(-self._w_ref * dt)
             self._reference += alpha * (setpoint - self._reference)
@@ -201,14 +218,14 @@ class ForceLoop:
         error = self._reference - load_cell_force
 
         candidate = self._integral + self._ki * error * dt
-        candidate = max(-c.integral_limit, min(c.integral_limit, candidate))
-        reference_ff = self._reference if c.feedforward else 0.0
-        force_cmd = reference_ff + c.kp * error + candidate + c.viscous_compensation * velocity + nut_feedforward
-        wanted = force_cmd * c.torque_per_newton
+        candidate = max(-self._integral_limit, min(self._integral_limit, candidate))
+        reference_ff = self._reference if self._feedforward else 0.0
+        force_cmd = reference_ff + self._kp * error + candidate + self._viscous * velocity + nut_feedforward
+        wanted = force_cmd * self._torque_per_newton
 
-        torque = max(-c.max_torque, min(c.max_torque, wanted))
+        torque = max(-max_torque, min(max_torque, wanted))
         torque_limited = torque != wanted
-        step_max = c.max_torque_rate * dt
+        step_max = self._max_torque_rate * dt
         slewed = max(self._torque - step_max, min(self._torque + step_max, torque))
         rate_limited = slewed != torque
 

@@ -79,6 +79,8 @@ class LinearActuatorDrive(DriveNode):
         super().__init__(drive, protocol, config.node, hold)
         self.config = config
         self.loop = ForceLoop(config.force_loop)
+        self._torque_per_newton = config.force_loop.torque_per_newton
+        self._max_torque = config.force_loop.max_torque
         n = config.stuck_load_cell_samples
         self.load_cell_check = StuckSignal(n) if n else None
         self.friction = ScrewFriction(config.screw_friction) if config.screw_friction is not None else None
@@ -89,28 +91,28 @@ class LinearActuatorDrive(DriveNode):
         return self._sensors.load_cell_force if self._sensors is not None else 0.0
 
     def control_step(self, now: float, sensors: LinearActuatorSensors) -> ActuatorCommand:
-        dt = self._begin_step(now, sensors)
-        self._check_load_cell(now, sensors)
+        s = sensors  # the record, with its fields typed when compiled
+        dt = self._begin_step(now, s)
+        self._check_load_cell(now, s)
         if self.machine.follows_setpoint and self.setpoint is not None:
             if self._start_following():
-                self.loop.reset(sensors.load_cell_force)
+                self.loop.reset(s.load_cell_force)
             if dt > 0:
                 friction = 0.0
                 if self.friction is not None:
                     # a limited output leaves the integrator short of the friction: nothing to learn
-                    friction = self.friction.step(dt, sensors.stroke_velocity, self.reference, sensors.load_cell_force,
+                    friction = self.friction.step(dt, s.stroke_velocity, self.reference, s.load_cell_force,
                                                   self.loop.integral_force, learning=not self._loop_limited)
-                out = self.loop.step(dt, self.setpoint, sensors.load_cell_force, sensors.stroke_velocity, friction)
+                out = self.loop.step(dt, self.setpoint, s.load_cell_force, s.stroke_velocity, friction)
                 self._loop_limited = out.torque_limited or out.rate_limited
                 self._flag_overload |= out.force_limited or out.torque_limited
                 self._flag_rate |= out.rate_limited
             self._command = ActuatorCommand(self.loop.torque, False)
             return self._command
-        force, brake = self._safe_effort(sensors, sensors.stroke, sensors.stroke_velocity, sensors.load_cell_force)
-        c = self.config.force_loop
-        torque = force * c.torque_per_newton
-        self._flag_overload |= abs(torque) > c.max_torque
-        torque = max(-c.max_torque, min(c.max_torque, torque))
+        force, brake = self._safe_effort(s.stroke, s.stroke_velocity, s.load_cell_force)
+        torque = force * self._torque_per_newton
+        self._flag_overload |= abs(torque) > self._max_torque
+        torque = max(-self._max_torque, min(self._max_torque, torque))
         self._command = ActuatorCommand(torque, brake)
         return self._command
 

@@ -31,7 +31,7 @@ from heavylift.dbc.enums import Command, DriveState, StateRequest
 from heavylift.dbc.machine import Drive
 from heavylift.drives.diagnostics import DriveDiagnostics
 from heavylift.drives.heartbeat import Heartbeat
-from heavylift.drives.io import Frame
+from heavylift.drives.io import ActuatorCommand, DriveSensors, Frame
 from heavylift.drives.reception import FrameGate, Received
 from heavylift.drives.safe_action import PositionHold, PositionHoldConfig, SafeAction
 from heavylift.drives.state_machine import COMMAND_EVENTS, REQUEST_EVENTS, DriveStateMachine, Event, Transition
@@ -61,7 +61,7 @@ class DriveNode:
     signals it takes (setpoint, and a motion reference applied with it where its kind
     has one) and reports (its measured effort)."""
 
-    KIND: str  # the machine description's drive kind a subclass implements
+    # KIND, set by each subclass: the machine description's drive kind it implements
 
     def __init__(self, drive: Drive, protocol: Protocol, node: NodeConfig, hold: PositionHoldConfig):
         if drive.kind != self.KIND:
@@ -71,13 +71,21 @@ class DriveNode:
         self.reference_signal = drive.reference_signal
         self.effort_signal = drive.effort_signal
         self.node_config = node
+        self._brakes = node.safe_action is SafeAction.BRAKE
         self.diagnostics = DriveDiagnostics()
         self.diagnostics.transitions = type(self.diagnostics.transitions)(maxlen=node.event_log_size)
         self.machine = DriveStateMachine()
         self.watchdog = SetpointWatchdog(node.watchdog)
         self._gate = FrameGate(protocol, drive, self.diagnostics, node.e2e_max_delta)
-        self._fb = protocol.by_name(drive.feedback)
-        self._fb_range = {x.name: (x.minimum, x.maximum) for x in self._fb.signals}  # for _clamped, per SYNC
+        fb = protocol.by_name(drive.feedback)
+        # FB_x's signals in the order _feedback_signals gives them (Counter and CRC excluded)
+        self._fb_names = ("Position", "Velocity", self.effort_signal, "DriveState") + _FAULT_BITS
+        self._fb_id = fb.frame_id
+        self._fb_encode = fb.encoder(self._fb_names)
+        ranges = {x.name: (x.minimum, x.maximum) for x in fb.signals}  # for _clamped, per SYNC
+        self._position_min, self._position_max = ranges["Position"]
+        self._velocity_min, self._velocity_max = ranges["Velocity"]
+        self._effort_min, self._effort_max = ranges[self.effort_signal]
         self._fb_counter = 0
         self._heartbeat = Heartbeat(protocol.by_name(f"HB_{name}"), node.heartbeat_period_s)
         self._hold = PositionHold(hold)
@@ -131,12 +139,12 @@ class DriveNode:
         return self._heartbeat.boot(now)
 
     def poll(self, now: float) -> list[Frame]:
-        return self._heartbeat.poll(now, self.state)
+        return self._heartbeat.poll(now, self.machine.state)
 
     def on_frame(self, now: float, frame_id: int, data: bytes, sensors=None, is_fd: bool | None = None) -> list[Frame]:
         received = self._gate.receive(frame_id, data, is_fd)
-        if self.diagnostics.rejected_total != self._rejected_seen:
-            self._rejected_seen = self.diagnostics.rejected_total
+        if self._gate.rejections != self._rejected_seen:
+            self._rejected_seen = self._gate.rejections
             self._flag_e2e = True
         if received is None:
             return []
@@ -144,23 +152,24 @@ class DriveNode:
 
     def _dispatch(self, now: float, rx: Received, sensors) -> list[Frame]:
         v = rx.values
-        if rx.kind == "SYNC":
+        kind = rx.kind
+        if kind == "SYNC":
             return self._on_sync(now, int(v["SyncCycle"]), sensors)
-        if rx.kind == "ESTOP":
-            active = v["EStopActive"] == 1
-            self.machine.estop_active = active
-            if active:
-                self._event(now, Event.ESTOP)
-        elif rx.kind == "CMD":
-            self._event(now, COMMAND_EVENTS[Command(v["Command"])])
-        elif rx.kind == "SP":
+        if kind == "SP":
             self.watchdog.setpoint_valid(now)
             self.pending_setpoint = float(v[self.setpoint_signal])
             if self.reference_signal is not None:
                 self.pending_reference = float(v[self.reference_signal])
-            request = StateRequest(v["StateRequest"])
-            if request is not StateRequest.OPERATE or self.state is DriveState.HOLD:
-                self._event(now, REQUEST_EVENTS[request])
+            request = v["StateRequest"]  # one of StateRequest's values (the gate checked)
+            if request != StateRequest.OPERATE or self.machine.state is DriveState.HOLD:
+                self._event(now, REQUEST_EVENTS[StateRequest(request)])
+        elif kind == "ESTOP":
+            active = v["EStopActive"] == 1
+            self.machine.estop_active = active
+            if active:
+                self._event(now, Event.ESTOP)
+        elif kind == "CMD":
+            self._event(now, COMMAND_EVENTS[Command(v["Command"])])
         return []
 
     def _on_sync(self, now: float, cycle: int, sensors) -> list[Frame]:
@@ -175,45 +184,47 @@ class DriveNode:
         return [self.feedback_frame()]
 
     # ---- feedback ------------------------------------------------------------
-    def _clamped(self, values: dict, signal: str, value: float) -> None:
-        minimum, maximum = self._fb_range[signal]
+    def _clamped(self, value: float, minimum: float, maximum: float) -> float:
+        """A reading as FB_x can carry it: within the signal's range (flagged), 0 if not a number."""
         if not math.isfinite(value):
-            value, self._flag_range = 0.0, True
-        elif not minimum <= value <= maximum:
-            value, self._flag_range = min(maximum, max(minimum, value)), True
-        values[signal] = value
+            self._flag_range = True
+            return 0.0
+        if not minimum <= value <= maximum:
+            self._flag_range = True
+            return min(maximum, max(minimum, value))
+        return value
 
     def measured_effort(self) -> float:
         raise NotImplementedError
 
+    def _feedback_signals(self) -> tuple:
+        """The FB_x frame's signals now, in the order of _fb_names."""
+        s = self._sensors
+        position = self._clamped(s.position if s is not None else 0.0, self._position_min, self._position_max)
+        velocity = self._clamped(s.velocity if s is not None else 0.0, self._velocity_min, self._velocity_max)
+        effort = self._clamped(self.measured_effort(), self._effort_min, self._effort_max)
+        m = self.machine
+        # the _FAULT_BITS, in that order
+        return (position, velocity, effort, int(m.state), int(m.watchdog_latched), int(self._flag_e2e),
+                int(self._flag_overload), int(self._flag_rate), int(m.sensor_latched or self._flag_range or s is None),
+                int(m.estop_latched), 0, 0)
+
     def feedback_values(self) -> dict:
         """Signal values of the FB_x frame now (Counter and CRC excluded)."""
-        values: dict = {}
-        s = self._sensors
-        self._clamped(values, "Position", s.position if s is not None else 0.0)
-        self._clamped(values, "Velocity", s.velocity if s is not None else 0.0)
-        self._clamped(values, self.effort_signal, self.measured_effort())
-        values["DriveState"] = int(self.state)
-        m = self.machine
-        # the _FAULT_BITS, in that order, without a dict of flags to copy from
-        values["FaultWatchdog"] = int(m.watchdog_latched)
-        values["FaultE2E"] = int(self._flag_e2e)
-        values["FaultOverload"] = int(self._flag_overload)
-        values["FaultRateLimit"] = int(self._flag_rate)
-        values["FaultSensor"] = int(m.sensor_latched or self._flag_range or s is None)
-        values["FaultEStop"] = int(m.estop_latched)
-        values["FaultOverTemp"] = 0
-        values["FaultInternal"] = 0
-        return values
+        return dict(zip(self._fb_names, self._feedback_signals()))
 
     def feedback_frame(self) -> Frame:
-        data = self._fb.encode_e2e(self.feedback_values(), self._fb_counter)
+        data = bytes(self._fb_encode(self._fb_counter, *self._feedback_signals()))
         self._fb_counter = (self._fb_counter + 1) & 0xFF
         self._flag_e2e = self._flag_overload = self._flag_rate = self._flag_range = False
-        return Frame(self._fb.frame_id, data)
+        return Frame(self._fb_id, data)
 
     # ---- control side --------------------------------------------------------
-    def _begin_step(self, now: float, sensors) -> float:
+    def control_step(self, now: float, sensors) -> ActuatorCommand:
+        """One physics step of the drive's inner loop on `sensors`: the command to the actuator."""
+        raise NotImplementedError
+
+    def _begin_step(self, now: float, sensors: DriveSensors) -> float:
         """Common start of control_step: dt, sensor plausibility, watchdog backstop."""
         dt = 0.0 if self._last_step is None else now - self._last_step
         self._last_step = now
@@ -224,10 +235,10 @@ class DriveNode:
             self._event(now, Event.WATCHDOG)
         return max(dt, 0.0)
 
-    def _safe_effort(self, sensors, position: float, velocity: float, bias: float) -> tuple[float, bool]:
+    def _safe_effort(self, position: float, velocity: float, bias: float) -> tuple[float, bool]:
         """(effort, brake) of the safe action; captures the hold anchor on entry."""
         self._following = False
-        if self.node_config.safe_action is SafeAction.BRAKE:
+        if self._brakes:
             self._hold.release()
             return 0.0, True
         if self._hold.anchor is None:

@@ -15,9 +15,8 @@ RESET through while the stop is really active.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
-from heavylift.dbc import DecodeStatus, E2EReceiver, E2EStatus, Protocol
+from heavylift.dbc import DecodeStatus, Protocol
+from heavylift.dbc.e2e import E2EReceiver, E2EStatus
 from heavylift.dbc.enums import Command, StateRequest
 from heavylift.dbc.machine import Drive
 from heavylift.drives.diagnostics import DriveDiagnostics, RejectReason
@@ -29,10 +28,27 @@ _DECODE_REASONS = {DecodeStatus.WRONG_LENGTH: RejectReason.WRONG_LENGTH,
 _COUNTER_REASONS = {E2EStatus.REPEATED: RejectReason.REPEATED, E2EStatus.WRONG_SEQUENCE: RejectReason.WRONG_SEQUENCE}
 
 
-@dataclass(frozen=True)
 class Received:
-    kind: str  # "SYNC", "ESTOP", "SP", "CMD"
-    values: dict
+    """An accepted frame: its kind ("SYNC", "ESTOP", "SP", "CMD") and decoded values."""
+
+    def __init__(self, kind: str, values: dict):
+        self.kind = kind
+        self.values = values
+
+
+class _Stream:
+    """What the gate knows of one message it consumes: its kind, its codec's checks and
+    decoder, and the sender's alive counter (None for SYNC, which carries no E2E)."""
+
+    def __init__(self, kind: str, codec, counter: E2EReceiver | None):
+        self.kind = kind
+        self.name = codec.name
+        self.length = codec.length
+        self.is_fd = codec.is_fd
+        self.e2e = codec.e2e
+        self.crc_ok = codec.crc_ok
+        self.decode = codec.decode
+        self.counter = counter
 
 
 class FrameGate:
@@ -42,9 +58,12 @@ class FrameGate:
         sp, cmd = protocol.by_name(drive.setpoint), protocol.by_name(drive.command)
         estop, sync = protocol.by_name("ESTOP"), protocol.by_name("SYNC")
         self._kinds = {sync.frame_id: "SYNC", estop.frame_id: "ESTOP", sp.frame_id: "SP", cmd.frame_id: "CMD"}
-        self._codecs = {c.frame_id: c for c in (sync, estop, sp, cmd) if not c.is_extended}
         self._counters = {fid: E2EReceiver(max_delta=max_delta) for fid in (estop.frame_id, sp.frame_id, cmd.frame_id)}
+        # standard-ID messages are checked here in Protocol.decode_frame's order; others go through it
+        self._streams = {c.frame_id: _Stream(self._kinds[c.frame_id], c, self._counters.get(c.frame_id))
+                         for c in (sync, estop, sp, cmd) if not c.is_extended}
         self._max_delta = max_delta
+        self.rejections = 0  # frames of its own rejected so far: = diagnostics.rejected_total, kept as one count
 
     @property
     def frame_ids(self) -> frozenset[int]:
@@ -55,53 +74,59 @@ class FrameGate:
         for r in self._counters.values():
             r.reset()
 
+    def _reject(self, message: str | None, reason: RejectReason) -> None:
+        self.rejections += 1
+        self._diag.reject(message, reason)
+
     def receive(self, frame_id: int, data: bytes, is_fd: bool | None = None) -> Received | None:
-        kind = self._kinds.get(frame_id)
-        if kind is None:
-            if self._protocol.by_id(frame_id) is None:
-                self._diag.reject(None, RejectReason.UNKNOWN_ID)
-            else:
-                self._diag.ignored += 1
-            return None
-        codec = self._codecs.get(frame_id)
-        if codec is not None:
+        stream = self._streams.get(frame_id)
+        if stream is not None:
             # Protocol.decode_frame's checks, in its order, without a Decoded record
-            name = codec.name
+            kind, name = stream.kind, stream.name
             if type(data) is not bytes:
                 data = bytes(data)
-            if len(data) != codec.length:
-                self._diag.reject(name, RejectReason.WRONG_LENGTH)
+            if len(data) != stream.length:
+                self._reject(name, RejectReason.WRONG_LENGTH)
                 return None
-            if is_fd is not None and is_fd != codec.is_fd:
-                self._diag.reject(name, RejectReason.WRONG_FORMAT)
+            if is_fd is not None and is_fd != stream.is_fd:
+                self._reject(name, RejectReason.WRONG_FORMAT)
                 return None
-            if codec.e2e and not codec.crc_ok(data):
-                self._diag.reject(name, RejectReason.CRC)
+            if stream.e2e and not stream.crc_ok(data):
+                self._reject(name, RejectReason.CRC)
                 return None
-            values = codec.decode(data)
+            values = stream.decode(data)
+            counter = stream.counter
         else:
+            kind = self._kinds.get(frame_id)
+            if kind is None:
+                if self._protocol.by_id(frame_id) is None:
+                    self._reject(None, RejectReason.UNKNOWN_ID)
+                else:
+                    self._diag.ignored += 1
+                return None
             decoded = self._protocol.decode_frame(frame_id, bytes(data), is_fd=is_fd)
             name = decoded.codec.name if decoded.codec else None
             if not decoded.ok:
-                self._diag.reject(name, _DECODE_REASONS.get(decoded.status, RejectReason.UNKNOWN_ID))
+                self._reject(name, _DECODE_REASONS.get(decoded.status, RejectReason.UNKNOWN_ID))
                 return None
             values = decoded.values
-        if frame_id in self._counters:
-            status = self._counters[frame_id].check(int(values["Counter"]))
+            counter = self._counters.get(frame_id)
+        if counter is not None:
+            status = counter.check(int(values["Counter"]))
             if not status.accepted:
-                self._diag.reject(name, _COUNTER_REASONS[status])
+                self._reject(name, _COUNTER_REASONS[status])
                 if not (kind == "ESTOP" and values["EStopActive"] == 1):
                     return None
-        if not self._values_ok(kind, values):
-            self._diag.reject(name, RejectReason.BAD_VALUE)
+        if not _values_ok(kind, values):
+            self._reject(name, RejectReason.BAD_VALUE)
             return None
         self._diag.accepted[name] += 1
         return Received(kind, values)
 
-    @staticmethod
-    def _values_ok(kind: str, values: dict) -> bool:
-        if kind == "SP":
-            return values["StateRequest"] in StateRequest._value2member_map_
-        if kind == "CMD":
-            return values["Command"] in Command._value2member_map_
-        return True
+
+def _values_ok(kind: str, values: dict) -> bool:
+    if kind == "SP":
+        return values["StateRequest"] in StateRequest._value2member_map_
+    if kind == "CMD":
+        return values["Command"] in Command._value2member_map_
+    return True

@@ -41,6 +41,8 @@ class PositionHoldConfig:
 class PositionHold:
     def __init__(self, config: PositionHoldConfig):
         self.config = config
+        self._stiffness = config.stiffness
+        self._damping = config.damping
         self.anchor: float | None = None
         self.bias = 0.0
 
@@ -54,5 +56,4 @@ class PositionHold:
     def effort(self, position: float, velocity: float) -> float:
         if self.anchor is None:
             raise RuntimeError("PositionHold.effort before capture")
-        c = self.config
-        return self.bias - c.stiffness * (position - self.anchor) - c.damping * velocity
+        return self.bias - self._stiffness * (position - self.anchor) - self._damping * velocity

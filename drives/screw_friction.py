@@ -89,16 +89,29 @@ class ScrewFriction:
 
     def __init__(self, config: ScrewFrictionConfig):
         self.config = config
+        # the configuration's numbers, read once (this runs every physics step)
+        self._adaptation_time_s = config.adaptation_time_s
+        self._learn_speed = config.learn_speed
+        self._rest_speed = config.rest_speed
+        self._reference_speed = config.reference_speed
+        self._force_scale = config.force_scale
+        self._speed_scale = config.speed_scale
+        self._max_level = config.max_level
+        self._residual_limit_n = config.residual_limit_n
+        self._regressor_limit = config.regressor_limit
+        self._breakaway_ratio = config.breakaway_ratio
+        self._centring_time_s = config.centring_time_s
         self.c0 = config.coulomb_n  # N
         self.c1 = config.load_slope  # N per N of load-cell force
         self.cv = config.viscous_ns_per_m  # N s/m
         # where the sliding data sit (running means of |F_lc| and |v|): see _learn
-        self._load_centre: float | None = None
-        self._speed_centre: float | None = None
+        self._centred = False  # no sliding data yet
+        self._load_centre = 0.0
+        self._speed_centre = 0.0
 
     def level(self, load_cell_force: float) -> float:
         """Sliding Coulomb level at this load (N, >= 0)."""
-        return min(max(self.c0 + self.c1 * abs(load_cell_force), 0.0), self.config.max_level)
+        return min(max(self.c0 + self.c1 * abs(load_cell_force), 0.0), self._max_level)
 
     def _learn(self, dt: float, velocity: float, speed: float, load: float, residual: float) -> None:
         """Gradient step on the residual, in centred coordinates.
@@ -115,34 +128,33 @@ class ScrewFriction:
         usual speed. Unbounded, a slot-wall contact in the light insertion (integrator
         -3.4 kN in 15 ms, stroke at 0.1-0.3 m/s) took J3's cv from 3.9e3 to 7.3e4 N s/m in
         0.75 s, and that feed-forward then drove the stroke it was learning from."""
-        c = self.config
-        alpha = min(dt / c.centring_time_s, 1.0)
-        if self._load_centre is None:
+        alpha = min(dt / self._centring_time_s, 1.0)
+        if not self._centred:
             self._load_centre, self._speed_centre = load, speed
+            self._centred = True
         else:
             self._load_centre += alpha * (load - self._load_centre)
             self._speed_centre += alpha * (speed - self._speed_centre)
         fc, vc = self._load_centre, self._speed_centre
         s = 1.0 if velocity > 0 else -1.0
-        residual = min(max(residual, -c.residual_limit_n), c.residual_limit_n)
-        gain = dt / c.adaptation_time_s * residual * s
+        residual = min(max(residual, -self._residual_limit_n), self._residual_limit_n)
+        gain = dt / self._adaptation_time_s * residual * s
         mean_level = self.c0 + self.c1 * fc + self.cv * vc + gain
-        bound = c.regressor_limit
-        load_x = min(max((load - fc) / c.force_scale, -bound), bound)
-        speed_x = min(max((speed - vc) / c.speed_scale, -bound), bound)
-        self.c1 = max(self.c1 + gain * load_x / c.force_scale, 0.0)
-        self.cv = max(self.cv + gain * speed_x / c.speed_scale, 0.0)
-        self.c0 = min(max(mean_level - self.c1 * fc - self.cv * vc, 0.0), c.max_level)
+        bound = self._regressor_limit
+        load_x = min(max((load - fc) / self._force_scale, -bound), bound)
+        speed_x = min(max((speed - vc) / self._speed_scale, -bound), bound)
+        self.c1 = max(self.c1 + gain * load_x / self._force_scale, 0.0)
+        self.cv = max(self.cv + gain * speed_x / self._speed_scale, 0.0)
+        self.c0 = min(max(mean_level - self.c1 * fc - self.cv * vc, 0.0), self._max_level)
 
     def step(self, dt: float, velocity: float, velocity_ref: float, load_cell_force: float,
              integral_force: float, learning: bool = True) -> float:
-        c = self.config
         speed = abs(velocity)
-        if learning and speed > c.learn_speed:
+        if learning and speed > self._learn_speed:
             self._learn(dt, velocity, speed, abs(load_cell_force), integral_force)
         level = self.level(load_cell_force)
         sliding = 1.0 if velocity > 0 else (-1.0 if velocity < 0 else 0.0)
-        at_rest = math.exp(-speed / c.rest_speed)
-        intended = max(-1.0, min(1.0, velocity_ref / c.reference_speed))
-        direction = at_rest * c.breakaway_ratio * intended + (1.0 - at_rest) * sliding
+        at_rest = math.exp(-speed / self._rest_speed)
+        intended = max(-1.0, min(1.0, velocity_ref / self._reference_speed))
+        direction = at_rest * self._breakaway_ratio * intended + (1.0 - at_rest) * sliding
         return level * direction + self.cv * velocity

@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import math
 
+NO_READING = float("nan")  # the last reading before there was one: equal to no reading
+
 
 class StuckSignal:
     def __init__(self, samples: int = 10):
@@ -23,11 +25,11 @@ class StuckSignal:
             raise ValueError(f"StuckSignal needs samples >= 2, got {samples}")
         self.samples = samples
         self.repeats = 0
-        self._last: float | None = None
+        self._last = NO_READING
 
     def reset(self) -> None:
         self.repeats = 0
-        self._last = None
+        self._last = NO_READING
 
     def step(self, value: float) -> bool:
         """One reading; True once the last `samples` readings were all the same."""

@@ -39,6 +39,8 @@ class WatchdogConfig:
 class SetpointWatchdog:
     def __init__(self, config: WatchdogConfig):
         self.config = config
+        self._cycles = config.cycles
+        self._backstop_s = config.backstop_s
         self.armed = False
         self.missed = 0  # consecutive SYNC cycles without a valid setpoint
         self._fresh = False  # a valid setpoint arrived since the last SYNC
@@ -69,8 +71,8 @@ class SetpointWatchdog:
         if not self.armed:
             return False
         self.missed = 0 if fresh else self.missed + 1
-        return self.missed >= self.config.cycles
+        return self.missed >= self._cycles
 
     def check_time(self, now: float) -> bool:
         """Backstop for a lost SYNC: True when no valid setpoint for backstop_s."""
-        return self.armed and now - self._last_valid > self.config.backstop_s
+        return self.armed and now - self._last_valid > self._backstop_s

@@ -39,6 +39,11 @@ def frame_id(sim, name: str) -> int:
     return sim.protocol.by_name(name).frame_id
 
 
+def patched(obj) -> dict:
+    """What was put on the object itself (a compiled class has no instance dict: nothing can be)."""
+    return getattr(obj, "__dict__", {})
+
+
 def test_sensor_filters_alter_what_the_host_reads_and_come_out_again(build):
     sim, _ = build(noise=False)
     calls = []
@@ -66,7 +71,7 @@ def test_sensor_tamper_is_a_filter_and_patches_nothing(build):
     sim, _ = build()
     tamper = hooks.SensorTamper(sim, "q", 4, "freeze", seed=0)
     tamper.install()
-    assert sim.host.sensor_filters == [tamper] and "read_sensors" not in vars(sim.plant)
+    assert sim.host.sensor_filters == [tamper] and "read_sensors" not in patched(sim.plant)
     frozen = sim.host.read_sensors(sim.plant.time).q[4]
     for _ in range(5):
         sim.step_cycle()
@@ -81,7 +86,7 @@ def test_a_muted_drive_hears_and_sends_nothing_and_answers_again_when_unmuted(bu
     drive = sim.host.drives["DD_J5"]
     fb, hb = frame_id(sim, "FB_DD_J5"), frame_id(sim, "HB_DD_J5")
     hooks.mute_drive(sim, "DD_J5")
-    assert "on_frame" not in vars(drive) and "poll" not in vars(drive)
+    assert "on_frame" not in patched(drive) and "poll" not in patched(drive)
     cycle = drive.sync_cycle
     for _ in range(250):  # longer than a heartbeat period
         sim.step_cycle()
