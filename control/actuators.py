@@ -18,13 +18,16 @@ Screw transmission (paper): F_loadcell = tau_motor * 2 pi R_g / L.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import math
+from array import array
+from dataclasses import dataclass
 
 import numpy as np
 
 from .rigid_model import RigidModel, read_fixed_site_pose
+from .vecmath import matrix_to_numpy, read_matrix, read_vector, to_numpy, zeros
+
+INF = float("inf")
 
 
 class ActuatorGeometryError(ValueError):
@@ -54,96 +57,141 @@ class BaseActuators:
     """Geometry of the base pair (J1, J2) and the j3 actuator.
 
     attachments: each base actuator's (base site, boom site), the pair's order;
-    joints: the two model joints the pair moves (yaw, pitch)."""
+    joints: the two model joints the pair moves (yaw, pitch), the first two of the model's.
+
+    The moment-arm matrix A (2x2) is a row-major buffer of 4 in the *_into methods, which
+    the control cycle calls on its buffers; the others take and return arrays."""
 
     def __init__(self, model: RigidModel, attachments, joints, max_condition: float = 1e3):
         if len(attachments) != 2 or len(joints) != 2:
             raise ValueError(f"the base pair is two actuators on two joints, got {attachments} on {joints}")
         self.model = model
         self.max_condition = max_condition
-        q0 = model.nominal_q
         # base sites are on the base body (fixed); pinocchio drops them, read the file
         self._base_points = [read_fixed_site_pose(model.path, b)[0] for b, _ in attachments]
-        self._boom_names = [m for _, m in attachments]
-        self._boom_ids = [model.frame_id(m) for m in self._boom_names]
-        self._cols = [model.joint_names.index(j) for j in joints]
+        self._base = zeros(6)
+        for i in range(2):
+            for k in range(3):
+                self._base[3 * i + k] = self._base_points[i][k]
+        self.boom_frames = tuple(m for _, m in attachments)
+        self._boom_ids = [model.frame_id(m) for m in self.boom_frames]
+        self._c1, self._c2 = (model.joint_names.index(j) for j in joints)
 
     def lengths(self, q) -> np.ndarray:
-        booms = self.model.frame_points(q, self._boom_names)
+        booms = self.model.frame_points(q, self.boom_frames)
         return np.array([np.linalg.norm(b - a) for a, b in zip(self._base_points, booms)])
 
     def moment_arms(self, q, *, kinematics_done: bool = False) -> np.ndarray:
         """A[i, j] = dL_i / dq_j, i in (la_a, la_b), j in (j1, j2); metres per radian.
         kinematics_done: the model's data already holds the joint Jacobians at q
-        (RigidModel.joint_jacobians(q) this cycle): no second kinematics pass."""
+        (RigidModel.joint_jacobians(q)): no second kinematics pass."""
         m = self.model
         if not kinematics_done:
             m.joint_jacobians(q)
-        a = np.empty((2, 2))
-        c1, c2 = self._cols
-        for i, (base, fid) in enumerate(zip(self._base_points, self._boom_ids)):
-            boom = m.frame_placement(fid).translation
-            jac = m.frame_jacobian_computed(fid)
-            d = boom - base
-            # = d / np.sqrt(d @ d) and u @ jac[:3, c]: the same sqrt and the same dot routine
-            # (matmul of two 1-D arrays is np.dot's), without the ufunc dispatch
-            u = d / math.sqrt(d.dot(d))
-            a[i, 0] = u.dot(jac[:3, c1])
-            a[i, 1] = u.dot(jac[:3, c2])
-        return a
+        n = m.n
+        boom, jac, arms = zeros(3), zeros(6 * n), zeros(4)
+        for i in range(2):
+            read_vector(m.frame_placement(self._boom_ids[i]).translation, boom, 3)
+            read_matrix(m.frame_jacobian_computed(self._boom_ids[i]), jac, 6, n)
+            self._arm_row(i, boom, 0, jac, 0, n, arms)
+        return matrix_to_numpy(arms, 2, 2)
 
-    def _checked(self, a: np.ndarray) -> np.ndarray:
+    def moment_arms_into(self, positions, at_a: int, at_b: int, jacobians, jac_a: int, jac_b: int, n: int,
+                         arms) -> None:
+        """A into arms from the boom sites' positions (3 at at_a, at_b) and LOCAL_WORLD_ALIGNED
+        Jacobians (6 x n row-major at jac_a, jac_b), as a rigid_model.ModelPass holds them."""
+        self._arm_row(0, positions, at_a, jacobians, jac_a, n, arms)
+        self._arm_row(1, positions, at_b, jacobians, jac_b, n, arms)
+
+    def _arm_row(self, i: int, boom, at_p: int, jac, at_j: int, n: int, arms) -> None:
+        """Row i of A: u^T J_p[:, (j1, j2)], u the unit vector from the base site to the boom site."""
+        d0, d1, d2 = boom[at_p] - self._base[3 * i], boom[at_p + 1] - self._base[3 * i + 1], \
+            boom[at_p + 2] - self._base[3 * i + 2]
+        length = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+        u0, u1, u2 = d0 / length, d1 / length, d2 / length
+        c1, c2 = self._c1, self._c2
+        arms[2 * i] = u0 * jac[at_j + c1] + u1 * jac[at_j + n + c1] + u2 * jac[at_j + 2 * n + c1]
+        arms[2 * i + 1] = u0 * jac[at_j + c2] + u1 * jac[at_j + n + c2] + u2 * jac[at_j + 2 * n + c2]
+
+    def _check(self, arms) -> None:
         # 2x2 condition number in closed form (np.linalg.cond costs ~10 us):
         # smax^2 + smin^2 = |A|_F^2, smax * smin = |det A|
-        # Python floats: element access on a 2x2 ndarray costs more than the maths
-        (a00, a01), (a10, a11) = a.tolist()
+        a00, a01, a10, a11 = arms[0], arms[1], arms[2], arms[3]
         det = abs(a00 * a11 - a01 * a10)
         fro2 = a00 * a00 + a01 * a01 + a10 * a10 + a11 * a11
-        smax2 = 0.5 * (fro2 + math.sqrt(max(fro2 * fro2 - 4.0 * det * det, 0.0)))
-        cond = smax2 / det if det > 0 else np.inf
+        disc = fro2 * fro2 - 4.0 * det * det
+        smax2 = 0.5 * (fro2 + math.sqrt(disc if disc > 0.0 else 0.0))
+        cond = smax2 / det if det > 0 else INF
         if not cond < self.max_condition:
             raise ActuatorGeometryError(
-                f"base actuator moment-arm matrix A = {a.tolist()} has condition {cond:.3g} "
+                f"base actuator moment-arm matrix A = {[[a00, a01], [a10, a11]]} has condition {cond:.3g} "
                 f"(> {self.max_condition:.3g}); cannot map (j1, j2) torques onto la_a, la_b"
             )
-        return a
+
+    def _arms(self, q, arms) -> array:
+        """A at q (numpy 2x2, or None: computed) as a buffer."""
+        buf = zeros(4)
+        read_matrix(self.moment_arms(q) if arms is None else arms, buf, 2, 2)
+        return buf
 
     def forces_from_torques(self, q, tau_12, arms=None) -> np.ndarray:
         """[F_la_a, F_la_b] (N, push > 0) producing joint torques (tau_j1, tau_j2).
         ``arms``: A already computed at q this cycle (saves the kinematics)."""
-        a = self._checked(self.moment_arms(q) if arms is None else arms)
+        a = self._arms(q, arms)
+        tau = zeros(6)
         t1, t2 = np.asarray(tau_12, dtype=float).tolist()
-        # solve A^T F = tau explicitly (2x2), in floats (same operations as the ndarray form)
-        (a00, a01), (a10, a11) = a.tolist()
-        det = a00 * a11 - a01 * a10
-        return np.array([(a11 * t1 - a10 * t2) / det, (-a01 * t1 + a00 * t2) / det])
+        tau[self._c1], tau[self._c2] = t1, t2
+        out = zeros(3)
+        self.setpoints_into(tau, a, out)
+        return to_numpy(out, 0, 2)
 
     def torques_from_forces(self, q, forces_ab, arms=None) -> np.ndarray:
         """(tau_j1, tau_j2) from load-cell forces [F_la_a, F_la_b]."""
-        a = self.moment_arms(q) if arms is None else arms
-        return a.T @ np.asarray(forces_ab, dtype=float)
+        f1, f2 = np.asarray(forces_ab, dtype=float).tolist()
+        return self.joint_torques(q, [f1, f2, 0.0], arms)[:2]
 
     def setpoints(self, q, joint_torque, arms=None) -> np.ndarray:
         """[F_la_a, F_la_b, F_la_j3] for the first three joint torques/forces."""
+        a = self._arms(q, arms)
         tau = np.asarray(joint_torque, dtype=float)
-        f = np.empty(3)
-        f[:2] = self.forces_from_torques(q, tau[self._cols], arms)
-        f[2] = tau[2]
-        return f
+        out = zeros(3)
+        self.setpoints_into(tau, a, out)
+        return to_numpy(out, 0, 3)
+
+    def setpoints_into(self, joint_torque, arms, out) -> None:
+        """setpoints() on buffers: solves A^T F = tau explicitly (2x2); ActuatorGeometryError if A is
+        ill-conditioned."""
+        self._check(arms)
+        a00, a01, a10, a11 = arms[0], arms[1], arms[2], arms[3]
+        t1, t2 = joint_torque[self._c1], joint_torque[self._c2]
+        det = a00 * a11 - a01 * a10
+        out[0], out[1] = (a11 * t1 - a10 * t2) / det, (-a01 * t1 + a00 * t2) / det
+        out[2] = joint_torque[2]
 
     def stroke_rates(self, q, qd, arms=None) -> np.ndarray:
         """[dL_la_a, dL_la_b, dL_la_j3]/dt (m/s, extending > 0) for joint rates qd (j1..j3 used)."""
-        a = self.moment_arms(q) if arms is None else arms
-        v = np.asarray(qd, dtype=float)
-        out = np.empty(3)
-        out[:2] = a @ v[self._cols]
-        out[2] = v[2]
-        return out
+        a = self._arms(q, arms)
+        out = zeros(3)
+        self.stroke_rates_into(np.asarray(qd, dtype=float), a, out)
+        return to_numpy(out, 0, 3)
+
+    def stroke_rates_into(self, qd, arms, out) -> None:
+        v1, v2 = qd[self._c1], qd[self._c2]
+        out[0], out[1] = arms[0] * v1 + arms[1] * v2, arms[2] * v1 + arms[3] * v2
+        out[2] = qd[2]
 
     def joint_torques(self, q, forces, arms=None) -> np.ndarray:
         """(tau_j1, tau_j2, F_j3) from [F_la_a, F_la_b, F_la_j3] load cells."""
-        f = np.asarray(forces, dtype=float)
-        out = np.empty(3)
-        out[:2] = self.torques_from_forces(q, f[:2], arms)
-        out[2] = f[2]
-        return out
+        a = self._arms(q, arms)
+        f = zeros(3)
+        if not read_vector(forces, f, 3):
+            raise ValueError(f"actuator forces must be 3 values [la_a, la_b, la_j3], got shape {np.shape(forces)}")
+        out = zeros(3)
+        self.joint_torques_into(f, a, out)
+        return to_numpy(out, 0, 3)
+
+    def joint_torques_into(self, forces, arms, out) -> None:
+        """joint_torques() on buffers: A^T F_ab, F_j3 (out may be forces)."""
+        f1, f2 = forces[0], forces[1]
+        out[0], out[1] = arms[0] * f1 + arms[2] * f2, arms[1] * f1 + arms[3] * f2
+        out[2] = forces[2]

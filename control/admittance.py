@@ -12,10 +12,11 @@ dt, and exact in steady state (v = W / D). Twist and wrench ordering is
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from .vecmath import cross, matvec3, norm3, read_matrix, read_vector, to_numpy, zeros
 
 
 @dataclass(frozen=True)
@@ -47,43 +48,59 @@ class AdmittanceParams:
                 raise ValueError(f"admittance {name} must be >= 0, got {getattr(self, name)}")
 
 
-def _cross(a, b) -> np.ndarray:
-    """3-vector cross product (np.cross costs ~15 us on 3-vectors); the products on Python floats
-    (numpy scalars do the same IEEE operations, at ten times the cost per element)."""
-    a0, a1, a2 = a.tolist() if isinstance(a, np.ndarray) else a
-    b0, b1, b2 = b.tolist() if isinstance(b, np.ndarray) else b
-    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
-
-
-def _cross_floats(a0, a1, a2, b0, b1, b2) -> tuple[float, float, float]:
-    return a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
-
-
-def _deadband(vec: np.ndarray, width: float) -> np.ndarray:
-    """Norm deadband that is continuous: shrinks the vector by `width`."""
-    norm = math.sqrt(vec.dot(vec))  # = float(np.linalg.norm(vec)) on a 1-D float vector, without its dispatch
+def _deadband(v, at: int, width: float) -> None:
+    """Norm deadband of v[at:at + 3], in place, continuous: shrinks the vector by `width`."""
+    norm = norm3(v, at)
     if norm <= width:
-        return np.zeros(3)
-    return vec * (1.0 - width / norm)
+        for i in range(at, at + 3):
+            v[i] = 0.0
+    else:
+        k = 1.0 - width / norm
+        for i in range(at, at + 3):
+            v[i] = v[i] * k
 
 
-def _limit_norm(vec: np.ndarray, limit: float) -> np.ndarray:
-    norm = math.sqrt(vec.dot(vec))  # = float(np.linalg.norm(vec))
-    return vec * (limit / norm) if norm > limit else vec
+def _limit_norm(v, at: int, limit: float) -> None:
+    """v[at:at + 3] scaled, in place, to a norm of at most `limit`."""
+    norm = norm3(v, at)
+    if norm > limit:
+        k = limit / norm
+        for i in range(at, at + 3):
+            v[i] = v[i] * k
 
 
 class Admittance:
     def __init__(self, params: AdmittanceParams):
+        self.twist_buffer = zeros(6)
+        self._mass, self._damping = zeros(6), zeros(6)
+        self._wrench, self._contact = zeros(6), zeros(6)  # scratch
         self.params = params
-        self._twist = np.zeros(6)
+
+    @property
+    def params(self) -> AdmittanceParams:
+        return self._params
+
+    @params.setter
+    def params(self, params: AdmittanceParams) -> None:
+        self._params = params
+        for i in range(6):
+            self._mass[i], self._damping[i] = params.mass[i], params.damping[i]
+        self._force_deadband, self._torque_deadband = params.force_deadband, params.torque_deadband
+        self._contact_force_deadband = params.contact_force_deadband
+        self._contact_torque_deadband = params.contact_torque_deadband
+        self._max_linear_speed, self._max_angular_speed = params.max_linear_speed, params.max_angular_speed
 
     @property
     def twist(self) -> np.ndarray:
-        return self._twist.copy()
+        return to_numpy(self.twist_buffer, 0, 6)
 
     def reset(self, twist=None) -> None:
         """Bumpless entry: start from the payload's current commanded twist (or rest)."""
-        self._twist = np.zeros(6) if twist is None else np.asarray(twist, dtype=float).copy()
+        if twist is None:
+            for i in range(6):
+                self.twist_buffer[i] = 0.0
+        elif not read_vector(twist, self.twist_buffer, 6):
+            raise ValueError(f"admittance twist must have shape (6,), got {np.shape(twist)}")
 
     def step(self, dt: float, wrench, contact=None) -> np.ndarray:
         """Twist for the operator's wrench plus the estimated contact wrench.
@@ -96,43 +113,70 @@ class Admittance:
         operator's 2 N/mm correction drifted the payload 1.3 mm sideways, into the mouth's
         face of the 2 mm slot. Hence its own deadband, above that bias and below the
         contacts that guide the payload into the mouth (control.controller.CONTACT_DEADBAND)."""
+        w = zeros(6)
+        if not read_vector(wrench, w, 6):
+            raise ValueError(f"wrench must have shape (6,) [force, torque], got {np.shape(wrench)}")
+        c = None
+        if contact is not None:
+            c = zeros(6)
+            if not read_vector(contact, c, 6):
+                raise ValueError(f"contact wrench must have shape (6,) [force, torque], got {np.shape(contact)}")
+        self.update(dt, w, c)
+        return self.twist
+
+    def update(self, dt: float, wrench, contact) -> None:
+        """step() on buffers of 6 (contact: None if not given), the twist into self.twist_buffer."""
         if not dt > 0:
             raise ValueError(f"admittance dt must be > 0 s, got {dt}")
-        w = np.asarray(wrench, dtype=float)
-        if w.shape != (6,):
-            raise ValueError(f"wrench must have shape (6,) [force, torque], got {w.shape}")
-        p = self.params
+        w = self._wrench
+        for i in range(6):
+            w[i] = wrench[i]
         if contact is not None:
-            c = np.asarray(contact, dtype=float)
-            if c.shape != (6,):
-                raise ValueError(f"contact wrench must have shape (6,) [force, torque], got {c.shape}")
-            w = w + np.concatenate([_deadband(c[:3], p.contact_force_deadband),
-                                    _deadband(c[3:], p.contact_torque_deadband)])
-        w = np.concatenate([_deadband(w[:3], p.force_deadband), _deadband(w[3:], p.torque_deadband)])
-        v = (p.mass * self._twist + dt * w) / (p.mass + dt * p.damping)
-        v[:3] = _limit_norm(v[:3], p.max_linear_speed)
-        v[3:] = _limit_norm(v[3:], p.max_angular_speed)
-        self._twist = v
-        return v.copy()
+            c = self._contact
+            for i in range(6):
+                c[i] = contact[i]
+            _deadband(c, 0, self._contact_force_deadband)
+            _deadband(c, 3, self._contact_torque_deadband)
+            for i in range(6):
+                w[i] = w[i] + c[i]
+        _deadband(w, 0, self._force_deadband)
+        _deadband(w, 3, self._torque_deadband)
+        v = self.twist_buffer
+        for i in range(6):  # implicit Euler of M v' + D v = w
+            v[i] = (self._mass[i] * v[i] + dt * w[i]) / (self._mass[i] + dt * self._damping[i])
+        _limit_norm(v, 0, self._max_linear_speed)
+        _limit_norm(v, 3, self._max_angular_speed)
 
 
 def shift_wrench(wrench, from_point, to_point) -> np.ndarray:
     """Same wrench (world-aligned), moment taken about to_point instead of from_point."""
-    # elementwise on Python floats: the same IEEE operations as the 3-vector numpy form
-    f0, f1, f2, t0, t1, t2 = _floats(wrench)
-    p0, p1, p2 = _floats(from_point)
-    q0, q1, q2 = _floats(to_point)
-    c0, c1, c2 = _cross_floats(p0 - q0, p1 - q1, p2 - q2, f0, f1, f2)
-    return np.array([f0, f1, f2, t0 + c0, t1 + c1, t2 + c2])
+    w, p, q = _vectors((wrench, 6), (from_point, 3), (to_point, 3))
+    shift_wrench_into(w, p, 0, q, 0, w)
+    return to_numpy(w, 0, 6)
+
+
+def shift_wrench_into(wrench, p, at_p: int, q, at_q: int, out) -> None:
+    """shift_wrench from the point p[at_p:at_p + 3] to q[at_q:at_q + 3] into out (out may be wrench)."""
+    f0, f1, f2 = wrench[0], wrench[1], wrench[2]
+    c0, c1, c2 = cross(p[at_p] - q[at_q], p[at_p + 1] - q[at_q + 1], p[at_p + 2] - q[at_q + 2], f0, f1, f2)
+    out[3], out[4], out[5] = wrench[3] + c0, wrench[4] + c1, wrench[5] + c2
+    out[0], out[1], out[2] = f0, f1, f2
 
 
 def rotate_wrench(rotation, wrench) -> np.ndarray:
     """Express a wrench given in a sensor frame in the world frame (R = world_R_sensor)."""
-    w = np.asarray(wrench, dtype=float)
-    out = np.empty(6)
-    np.matmul(rotation, w[:3], out=out[:3])  # = np.concatenate([R @ w[:3], R @ w[3:]])
-    np.matmul(rotation, w[3:], out=out[3:])
-    return out
+    (w,) = _vectors((wrench, 6))
+    r = zeros(9)
+    read_matrix(rotation, r, 3, 3)
+    out = zeros(6)
+    rotate_wrench_into(r, 0, w, out)
+    return to_numpy(out, 0, 6)
+
+
+def rotate_wrench_into(r, at_r: int, wrench, out) -> None:
+    """rotate_wrench with R the row-major 3x3 at r[at_r:at_r + 9], into out (out may be wrench)."""
+    matvec3(r, at_r, wrench, 0, out, 0)
+    matvec3(r, at_r, wrench, 3, out, 3)
 
 
 def contact_wrench(ft_wrench_world, payload_mass: float, payload_com_world, ft_point_world, gravity_world):
@@ -146,17 +190,30 @@ def contact_wrench(ft_wrench_world, payload_mass: float, payload_com_world, ft_p
     payload are neglected: at insertion speeds (cm/s) they are far below the
     contact forces of interest.
     """
-    # elementwise on Python floats: the same IEEE operations as the 3-vector numpy form
-    m = float(payload_mass)
-    g0, g1, g2 = _floats(gravity_world)
-    w0, w1, w2 = m * g0, m * g1, m * g2
-    c0, c1, c2 = _floats(payload_com_world)
-    p0, p1, p2 = _floats(ft_point_world)
-    t0, t1, t2 = _cross_floats(c0 - p0, c1 - p1, c2 - p2, w0, w1, w2)
-    s0, s1, s2, s3, s4, s5 = _floats(ft_wrench_world)
-    return np.array([-s0 - w0, -s1 - w1, -s2 - w2, -s3 - t0, -s4 - t1, -s5 - t2])
+    s, c, p, g = _vectors((ft_wrench_world, 6), (payload_com_world, 3), (ft_point_world, 3), (gravity_world, 3))
+    contact_wrench_into(s, float(payload_mass), c, 0, p, 0, g, s)
+    return to_numpy(s, 0, 6)
 
 
-def _floats(v) -> list:
-    """The elements of a vector as Python floats (what np.asarray(v, dtype=float) would hold)."""
-    return v.tolist() if isinstance(v, np.ndarray) and v.dtype == np.float64 else np.asarray(v, dtype=float).tolist()
+def contact_wrench_into(ft_wrench_world, payload_mass: float, com, at_com: int, ft_point, at_ft: int, gravity,
+                        out) -> None:
+    """contact_wrench with the points at com[at_com:at_com + 3] and ft_point[at_ft:at_ft + 3], into out
+    (out may be ft_wrench_world)."""
+    m = payload_mass
+    w0, w1, w2 = m * gravity[0], m * gravity[1], m * gravity[2]
+    t0, t1, t2 = cross(com[at_com] - ft_point[at_ft], com[at_com + 1] - ft_point[at_ft + 1],
+                       com[at_com + 2] - ft_point[at_ft + 2], w0, w1, w2)
+    s = ft_wrench_world
+    out[0], out[1], out[2] = -s[0] - w0, -s[1] - w1, -s[2] - w2
+    out[3], out[4], out[5] = -s[3] - t0, -s[4] - t1, -s[5] - t2
+
+
+def _vectors(*specs) -> list:
+    """Each (vector, n) as a buffer of n floats (ValueError naming its shape otherwise)."""
+    out = []
+    for v, n in specs:
+        buf = zeros(n)
+        if not read_vector(v, buf, n):
+            raise ValueError(f"expected a vector of {n} values, got shape {np.shape(v)}")
+        out.append(buf)
+    return out

@@ -28,7 +28,7 @@ import numpy as np
 from heavylift.dbc.machine import Machine, Payload
 
 from .actuators import BaseActuators
-from .admittance import Admittance, AdmittanceParams, contact_wrench, rotate_wrench, shift_wrench
+from .admittance import Admittance, AdmittanceParams, contact_wrench_into, rotate_wrench_into, shift_wrench_into
 from .feedforward import AccelerationEstimate
 from .friction.models import DirectDriveFrictionParams
 from .friction.observer import ObserverGains
@@ -36,16 +36,11 @@ from .friction.scheduler import FrictionScheduler, SchedulerConfig
 from .gravity import DEFAULT_ACCEL_CUTOFF_HZ, GravityCompensation, LowPass
 from .pid import JointPid
 from .resolved_rate import ResolvedRate, ResolvedRateParams
-from .rigid_model import RigidModel, read_fixed_site_pose
+from .rigid_model import ModelPass, RigidModel, read_fixed_site_pose
 from .tuning import LoopDesign, design_pid
+from .vecmath import clip, dot, matvec, read_vector, to_numpy, zeros
 
 END_JOINTS = slice(3, 6)  # J4-J6, the direct drives
-
-
-def _norm3(v) -> float:
-    """float(np.linalg.norm(v[:3])): the same sqrt of the same dot product, without its dispatch."""
-    w = v[:3]
-    return math.sqrt(w.dot(w))
 
 
 def _body_diag_inertia(mjcf_path, body: str) -> np.ndarray:
@@ -378,27 +373,52 @@ class Controller:
                             if config.payload_accel_cutoff_hz > 0 else None)
         self.contact_tare = LowPass(config.contact_tare_cutoff_hz) if config.contact_tare_cutoff_hz > 0 else None
         self.mode = Mode.HOLD
-        self._last_now: float | None = None
-        self._saturated = np.zeros(6)
-        # j4..j6 torque the last command spent on gravity and inertial coupling (see step)
-        self._non_friction_prev: np.ndarray | None = None
-        # negated limits for the per-cycle clip (np.minimum/np.maximum: same values as np.clip, less overhead)
-        self._neg_force_limits, self._neg_torque_limits = -self.force_limits, -self.torque_limits
+        self._started = False  # a step has run: _last_now is its time
+        self._last_now = 0.0
+        # the configuration's switches, read every cycle
+        self._inertial_feedforward = config.inertial_feedforward
+        self._handle_lever_moment = config.handle_lever_moment
+        self._desired_accel_source = config.payload_accel_source != "measured"
+
+        # One pass of the rigid model at the measured joints (gravity, mass matrix, the F/T
+        # sensor's, the handle's and the payload's frames, the boom sites with their
+        # Jacobians for the moment arms), one at the desired joints (the payload: the
+        # resolved rate's kinematics and the tracking error; it holds while q_des does).
+        ft, handle, tracked = machine.sensor("FTS").model_site, machine.sensor("HANDLE").model_site, m.payload_frame
+        booms = self.actuators.boom_frames
+        self._at_q = ModelPass(m, (ft, handle, tracked) + booms, booms)
+        self._at_q_des = ModelPass(m, (tracked,), (tracked,))
+        at_q = self._at_q
+        self._ft, self._handle_site, self._payload = 3 * at_q.slot(ft), 3 * at_q.slot(handle), 3 * at_q.slot(tracked)
+        self._boom_a, self._boom_b = 3 * at_q.slot(booms[0]), 3 * at_q.slot(booms[1])
+        self._jac_a, self._jac_b = at_q.jacobian_at(booms[0]), at_q.jacobian_at(booms[1])
+
+        self._force_limits, self._torque_limits = zeros(3), zeros(3)
+        read_vector(self.force_limits, self._force_limits, 3)
+        read_vector(self.torque_limits, self._torque_limits, 3)
+        # the PID's corner kp / kd, the rate toward the desired position in v_ref
         g = self.pid.gains
-        self._ref_gain = np.divide(g.kp, g.kd, out=np.zeros_like(g.kp), where=g.kd > 0)
-        # the F/T sensor's, the handle's and the payload's frames, in that order
-        self._ft_frame = machine.sensor("FTS").model_site
-        self._handle_frame = machine.sensor("HANDLE").model_site
-        self._payload_frame = m.payload_frame
-        self._contact_frames = tuple((n, m.frame_id(n)) for n in (self._ft_frame, self._handle_frame,
-                                                                  self._payload_frame))
+        self._ref_gain = zeros(6)
+        read_vector(np.divide(g.kp, g.kd, out=np.zeros_like(g.kp), where=g.kd > 0), self._ref_gain, 6)
+        # the measurements, and what the cycle computes from them (see step)
+        self._q, self._qd, self._motor, self._load_cells = zeros(6), zeros(6), zeros(3), zeros(3)
+        self._ft_wrench, self._handle_wrench, self._joystick = zeros(6), zeros(6), zeros(6)
+        self._contact, self._handle, self._arms = zeros(6), zeros(6), zeros(4)
+        self._tau_pid, self._qdd_des, self._tau_ff, self._v_ref = zeros(6), zeros(6), zeros(6), zeros(6)
+        self._tau_other, self._tau_fc, self._tau_request, self._tau = zeros(6), zeros(6), zeros(6), zeros(6)
+        self._tau_applied, self._forces, self._strokes, self._measured = zeros(3), zeros(3), zeros(3), zeros(3)
+        self._inertia, self._joint_error, self._tracking = zeros(6), zeros(6), zeros(3)
+        self._saturated = zeros(6)  # the last command's saturation signs (the PID's anti-windup)
+        # j4..j6 torque the last command spent on gravity and inertial coupling (see step)
+        self._non_friction, self._non_friction_prev = zeros(3), zeros(3)
+        self._have_non_friction_prev = False
 
     def restart(self, q) -> None:
         """Hold where the arm is, with nothing wound up: for every cycle the drives are
         braked or being re-enabled. The PID integrators would otherwise integrate the
         error between a frozen desired pose and the braked arm, and release it as a jerk
         when the brakes open. Learned friction is kept: it is still the machine's."""
-        self.rate.seed(np.asarray(q, dtype=float))
+        self.rate.seed(q)
         self.pid.reset()
         self.accel.reset()
         self.admittance.reset()
@@ -406,20 +426,16 @@ class Controller:
     def set_friction_compensator(self, compensator: FrictionCompensator) -> None:
         self.friction = compensator
 
-    def _contact_at_payload(self, q, ft_wrench, g_base):
-        """Environment wrench on the payload about payload_site, base frame; and the
-        handle wrench moved to the same point."""
-        m = self.model
-        # once, for the three frames below and the actuators' moment arms (step reads them next)
-        m.joint_jacobians(q)
-        poses = {}
-        for name, fid in self._contact_frames:
-            oMf = m.frame_placement(fid)
-            poses[name] = (oMf.translation.copy(), oMf.rotation.copy())
-        p_ft, r_ft = poses[self._ft_frame]
-        p_pl, _ = poses[self._payload_frame]
-        contact_ft = contact_wrench(rotate_wrench(r_ft, ft_wrench), self.payload_mass, p_pl, p_ft, g_base)
-        return shift_wrench(contact_ft, p_ft, p_pl), poses
+    def _read(self, value, buf, n: int, name: str) -> None:
+        if not read_vector(value, buf, n):
+            raise ValueError(f"measurements {name} must have shape ({n},), got {np.shape(value)}")
+
+    def _contact_at_payload(self, g_base) -> None:
+        """Environment wrench on the payload about payload_site, base frame, into self._contact."""
+        at_q, c = self._at_q, self._contact
+        rotate_wrench_into(at_q.rotations, 3 * self._ft, self._ft_wrench, c)
+        contact_wrench_into(c, self.payload_mass, at_q.positions, self._payload, at_q.positions, self._ft, g_base, c)
+        shift_wrench_into(c, at_q.positions, self._ft, at_q.positions, self._payload, c)
 
     def _payload_inertial_wrench(self, q, qdd, rotation):
         """(m a, I alpha) of the payload about its centre (payload_site), base frame,
@@ -428,8 +444,8 @@ class Controller:
         inertia_world = (rotation * self.payload_inertia) @ rotation.T
         return np.concatenate([self.payload_mass * acc[:3], inertia_world @ acc[3:]])
 
-    def _handle_at_payload(self, handle_wrench, poses):
-        """The operator's handle wrench as a payload command, base frame.
+    def _handle_at_payload(self, handle_wrench) -> None:
+        """The operator's handle wrench as a payload command, base frame, into self._handle.
 
         The handle is an input device: its force means "translate this way", its
         torque "turn this way". Moving the force's moment to the payload centre
@@ -437,77 +453,94 @@ class Controller:
         handle sits off the payload's axis (0.4 m aside, 0.35 m up, 0.7 m behind
         on the heavy fork): 120 N of push then yaws/pitches the payload by ~0.3
         rad over an insertion and it jams at the slot mouth."""
-        p_h, r_h = poses[self._handle_frame]
-        handle = rotate_wrench(r_h, handle_wrench)
-        if self.config.handle_lever_moment:
-            handle = shift_wrench(handle, p_h, poses[self._payload_frame][0])
-        return handle
+        at_q, h = self._at_q, self._handle
+        self._read(handle_wrench, self._handle_wrench, 6, "handle_wrench")
+        rotate_wrench_into(at_q.rotations, 3 * self._handle_site, self._handle_wrench, h)
+        if self._handle_lever_moment:
+            shift_wrench_into(h, at_q.positions, self._handle_site, at_q.positions, self._payload, h)
 
     def step(self, now: float, meas: Measurements) -> Commands:
-        q = np.asarray(meas.q, dtype=float)
-        qd = np.asarray(meas.qd, dtype=float)
-        if q.shape != (6,) or qd.shape != (6,):
-            raise ValueError(f"measurements q, qd must have shape (6,), got {q.shape}, {qd.shape}")
-        first = self._last_now is None
+        q, qd = self._q, self._qd
+        if not (read_vector(meas.q, q, 6) and read_vector(meas.qd, qd, 6)):
+            raise ValueError(f"measurements q, qd must have shape (6,), got {np.shape(meas.q)}, {np.shape(meas.qd)}")
+        first = not self._started
         if first:
             dt = 1e-3  # only used to seed filters; nothing integrates on the first cycle
-            self.rate.seed(q)
+            self.rate.update_seed(q)
         else:
             dt = now - self._last_now
             if not dt > 0:
                 raise ValueError(f"controller time must increase: now={now}, previous={self._last_now}")
-        self._last_now = now
+        self._started, self._last_now = True, now
 
-        tau_g = self.gravity.step(dt, q, meas.accel)
-        g_base = self.gravity.g_base
-        mass = self.model.mass_matrix(q)
-        inertia = mass.diagonal().copy()  # = np.diag(mass).copy(), without np.diag's dispatch
-        contact, poses = self._contact_at_payload(q, np.asarray(meas.ft_wrench, dtype=float), g_base)
-        arms = self.actuators.moment_arms(q, kinematics_done=True)  # the Jacobians at q are in the model's data
+        # the rigid model at q under the measured effective gravity: tau_g, M, the frames
+        self.gravity.update(dt, meas.accel)
+        g_base = self.gravity.gravity.g
+        at_q = self._at_q
+        at_q.update(q, g_base)
+        tau_g, mass = at_q.gravity_torque, at_q.mass
+        self._read(meas.ft_wrench, self._ft_wrench, 6, "ft_wrench")
+        self._contact_at_payload(g_base)
+        contact = self._contact
+        self.actuators.moment_arms_into(at_q.positions, self._boom_a, self._boom_b, at_q.jacobians, self._jac_a,
+                                        self._jac_b, 6, self._arms)
         if self.joint_accel is not None:
-            qdd = self.joint_accel.step(dt, qd) if self.config.payload_accel_source == "measured" else self.accel.qdd
+            qdd = self.accel.qdd if self._desired_accel_source else self.joint_accel.step(dt, to_numpy(qd, 0, 6))
             if not first:
-                contact = contact + self._payload_inertial_wrench(q, qdd, poses[self._payload_frame][1])
+                rotation = to_numpy(at_q.rotations, 3 * self._payload, 9).reshape(3, 3)
+                inertial = self._payload_inertial_wrench(to_numpy(q, 0, 6), qdd, rotation)
+                for i in range(6):
+                    contact[i] = contact[i] + inertial[i]
         # The quasi-static contact estimate is off by the payload's weight times the
         # model's orientation error at the F/T sensor (boom flex, deck tilt filter):
         # 3 mrad on the heavy payload is ~40 N and ~25 N m, far above the admittance
         # deadbands, and in insertion mode it steers the payload (0.1 rad of tilt
         # over an insertion, jammed at the mouth). What the estimate reads in free
         # space is that error: learn it while maneuvering, subtract it in insertion.
-        if self.contact_tare is not None:
-            if meas.mode == Mode.INSERTION:
-                if self.contact_tare.value is not None:
-                    contact = contact - self.contact_tare.value
+        tare = self.contact_tare
+        if tare is not None:
+            if meas.mode is Mode.INSERTION:
+                if tare.primed:
+                    for i in range(6):
+                        contact[i] = contact[i] - tare.y[i]
             elif not first:
-                self.contact_tare.step(dt, contact)
+                tare.update(dt, contact)
 
-        if meas.mode != self.mode:  # bumpless: restart integration from the current desired
-            self.rate.seed(self.rate.q_des)
+        if meas.mode is not self.mode:  # bumpless: restart integration from the current desired
+            self.rate.update_seed(self.rate.q_des_buffer)
             self.admittance.reset()
             self.accel.reset()
             self.mode = meas.mode
 
-        if first or self.mode == Mode.HOLD:
-            q_des = self.rate.hold()
-        elif self.mode == Mode.POSITION:
-            if not meas.deadman:
-                q_des = self.rate.hold()
-            elif meas.joystick_mode == JoystickMode.JOINT:
-                q_des = self.rate.step_joint(dt, meas.joystick)
+        rate, mode = self.rate, self.mode
+        if first or mode is Mode.HOLD or (mode is Mode.POSITION and not meas.deadman):
+            rate.update_hold()
+        elif mode is Mode.POSITION and meas.joystick_mode is JoystickMode.JOINT:
+            self._read(meas.joystick, self._joystick, 6, "joystick")
+            rate.update_joint(dt, self._joystick)
+        else:  # a payload twist: the joystick's, or in INSERTION the admittance's
+            if mode is Mode.POSITION:
+                self._read(meas.joystick, self._joystick, 6, "joystick")
+                twist = self._joystick
             else:
-                q_des = self.rate.step_twist(dt, meas.joystick)
-        else:  # INSERTION
-            handle = self._handle_at_payload(meas.handle_wrench, poses)
-            q_des = self.rate.step_twist(dt, self.admittance.step(dt, handle, contact))
-        qd_des = self.rate.qd_des
+                self._handle_at_payload(meas.handle_wrench)
+                self.admittance.update(dt, self._handle, contact)
+                twist = self.admittance.twist_buffer
+            at_q_des = self._at_q_des
+            at_q_des.update_kinematics(rate.q_des_buffer)
+            rate.update_twist(dt, twist, at_q_des.positions, at_q_des.rotations, at_q_des.jacobians)
+        q_des, qd_des = rate.q_des_buffer, rate.qd_des_buffer
 
-        tau_pid = self.pid.step(dt, q_des, q, qd, qd_des, self._saturated)
-        if self.config.inertial_feedforward and not first:
-            qdd_des = self.accel.step(dt, qd_des)
-            tau_ff = mass @ qdd_des
+        tau_pid, tau_ff, qdd_des = self._tau_pid, self._tau_ff, self._qdd_des
+        self.pid.update(dt, q_des, q, qd, qd_des, self._saturated, tau_pid)
+        if self._inertial_feedforward and not first:
+            self.accel.update(dt, qd_des)
+            for i in range(6):
+                qdd_des[i] = self.accel.qdd_buffer[i]
+            matvec(mass, qdd_des, tau_ff, 6, 6)
         else:
-            qdd_des = np.zeros(6)
-            tau_ff = np.zeros(6)
+            for i in range(6):
+                qdd_des[i], tau_ff[i] = 0.0, 0.0
         # Observer input: the torque the motors actually applied (measured, i.e. after
         # the current-loop lag and any clipping) minus what the previous command
         # spent on gravity and on cancelling the other joints' inertial coupling
@@ -515,60 +548,87 @@ class Controller:
         # friction. The command itself is not what was applied (1-2 ms lag, and
         # in saturation an observer fed the command reads the clipped torque as
         # friction and runs away).
-        motor = np.asarray(meas.motor_torques, dtype=float)
-        non_friction = tau_g[END_JOINTS] + tau_ff[END_JOINTS] - inertia[END_JOINTS] * qdd_des[END_JOINTS]
-        prev = self._non_friction_prev if self._non_friction_prev is not None else non_friction
-        tau_applied = motor - prev
-        self._non_friction_prev = non_friction
+        self._read(meas.motor_torques, self._motor, 3, "motor_torques")
+        inertia = self._inertia
+        for i in range(6):
+            inertia[i] = mass[7 * i]  # M_ii: the diagonal of the 6 x 6, at 7 i
+        nf, prev = self._non_friction, self._non_friction_prev
+        for i in range(3):
+            j = 3 + i
+            nf[i] = tau_g[j] + tau_ff[j] - inertia[j] * qdd_des[j]
+        if not self._have_non_friction_prev:
+            for i in range(3):
+                prev[i] = nf[i]
+        for i in range(3):
+            self._tau_applied[i] = self._motor[i] - prev[i]
+            prev[i] = nf[i]
+        self._have_non_friction_prev = True
         # direction the joint is meant to move: the compensation breaks it away
         # from rest (sgn(qd) = 0 there) toward where the PID wants it
-        v_ref = qd_des + self._ref_gain * (q_des - q)
-        tau_other = tau_pid + tau_ff + tau_g  # the command before friction compensation (read-only below)
+        v_ref, tau_other = self._v_ref, self._tau_other
+        for i in range(6):
+            v_ref[i] = qd_des[i] + self._ref_gain[i] * (q_des[i] - q[i])
+            tau_other[i] = tau_pid[i] + tau_ff[i] + tau_g[i]  # the command before friction compensation
         # Learning in position mode only (the paper records and adapts there): HOLD is also
         # every cycle the gateway is not running, when the drives brake or re-enable and
         # the torque they report is not what moved the joint.
+        qd_des_array = to_numpy(qd_des, 0, 6)
         tau_fc = self.friction.torque(
-            now, self.mode == Mode.INSERTION, _norm3(contact), qd, tau_applied, inertia,
-            motor, v_ref, tau_other, qd_des, learning=self.mode == Mode.POSITION,
+            now, mode is Mode.INSERTION, math.sqrt(dot(contact, 0, contact, 0, 3)), np.asarray(meas.qd, dtype=float),
+            to_numpy(self._tau_applied, 0, 3), to_numpy(inertia, 0, 6),
+            np.asarray(meas.motor_torques, dtype=float), to_numpy(v_ref, 0, 6), to_numpy(tau_other, 0, 6),
+            qd_des_array, learning=mode is Mode.POSITION,
         )
-        tau_request = tau_other + tau_fc  # = tau_pid + tau_ff + tau_g + tau_fc, summed in that order
-        forces, tau, saturated = self._limit(q, tau_request, arms)
-        self._saturated = saturated
+        if not read_vector(tau_fc, self._tau_fc, 6):
+            raise ValueError(f"friction compensation must give 6 torques, got shape {np.shape(tau_fc)}")
+        for i in range(6):
+            self._tau_request[i] = tau_other[i] + self._tau_fc[i]  # = tau_pid + tau_ff + tau_g + tau_fc, in that order
+        self._limit()
 
-        x_des = self.model.frame_position(q_des)
+        at_q_des = self._at_q_des
+        at_q_des.update_kinematics(q_des)
+        x_des, x, e = at_q_des.positions, at_q.positions, self._tracking
+        for i in range(3):
+            e[i] = x_des[i] - x[self._payload + i]
+        for i in range(6):
+            self._joint_error[i] = q_des[i] - q[i]
+        self._read(meas.load_cells, self._load_cells, 3, "load_cells")
+        self.actuators.joint_torques_into(self._load_cells, self._arms, self._measured)
+        self.actuators.stroke_rates_into(v_ref, self._arms, self._strokes)
         return Commands(
-            mode=self.mode,
-            q_des=q_des,
-            qd_des=qd_des,
-            joint_torque=tau,
-            actuator_forces=forces,
-            actuator_velocity_refs=self.actuators.stroke_rates(q, v_ref, arms),
-            motor_torques=tau[END_JOINTS].copy(),
-            pid_torque=tau_pid,
-            gravity_torque=tau_g,
+            mode=mode,
+            q_des=to_numpy(q_des, 0, 6),
+            qd_des=qd_des_array,
+            joint_torque=to_numpy(self._tau, 0, 6),
+            actuator_forces=to_numpy(self._forces, 0, 3),
+            actuator_velocity_refs=to_numpy(self._strokes, 0, 3),
+            motor_torques=to_numpy(self._tau, 3, 3),
+            pid_torque=to_numpy(tau_pid, 0, 6),
+            gravity_torque=to_numpy(tau_g, 0, 6),
             friction_torque=tau_fc,
             friction_source=self.friction.sources,
             a_hat=self.friction.a_hat,
-            saturated=saturated,
-            joint_error=q_des - q,
-            tracking_error=_norm3(x_des - poses[self._payload_frame][0]),
-            contact_wrench=contact,
+            saturated=to_numpy(self._saturated, 0, 6),
+            joint_error=to_numpy(self._joint_error, 0, 6),
+            tracking_error=math.sqrt(dot(e, 0, e, 0, 3)),
+            contact_wrench=to_numpy(contact, 0, 6),
             in_contact=bool(getattr(self.friction, "in_contact", False)),
-            measured_torque_j13=self.actuators.joint_torques(q, meas.load_cells, arms),
+            measured_torque_j13=to_numpy(self._measured, 0, 3),
         )
 
-    def _limit(self, q, tau_request, arms):
-        """Clip actuator forces / motor torques; return (forces, achieved joint torques, saturation signs)."""
-        forces = self.actuators.setpoints(q, tau_request, arms)
-        clipped = np.minimum(np.maximum(forces, self._neg_force_limits), self.force_limits)
-        tau = tau_request.copy()
-        tau[:3] = self.actuators.joint_torques(q, clipped, arms)
-        tau[END_JOINTS] = np.minimum(np.maximum(tau_request[END_JOINTS], self._neg_torque_limits), self.torque_limits)
-        diff = tau_request - tau
-        # = np.where(np.abs(diff) > 1e-9 * (1.0 + np.abs(tau_request)), np.sign(diff), 0.0), on floats
-        saturated = np.array([(1.0 if d > 0.0 else -1.0) if abs(d) > 1e-9 * (1.0 + abs(r)) else 0.0
-                              for d, r in zip(diff.tolist(), tau_request.tolist())])
-        return clipped, tau, saturated
+    def _limit(self) -> None:
+        """Clip actuator forces / motor torques of self._tau_request: the forces into self._forces,
+        the achieved joint torques into self._tau, the saturation signs into self._saturated."""
+        request, forces, tau = self._tau_request, self._forces, self._tau
+        self.actuators.setpoints_into(request, self._arms, forces)
+        for i in range(3):
+            forces[i] = clip(forces[i], -self._force_limits[i], self._force_limits[i])
+        self.actuators.joint_torques_into(forces, self._arms, tau)  # tau[0:3]
+        for i in range(3):
+            tau[3 + i] = clip(request[3 + i], -self._torque_limits[i], self._torque_limits[i])
+        for i in range(6):
+            d, r = request[i] - tau[i], request[i]
+            self._saturated[i] = (1.0 if d > 0.0 else -1.0) if abs(d) > 1e-9 * (1.0 + abs(r)) else 0.0
 
     @property
     def gains(self):

@@ -21,6 +21,10 @@ import math
 
 import numpy as np
 
+from .vecmath import to_numpy, zeros
+
+NAN = float("nan")
+
 
 class AccelerationEstimate:
     """Filtered d/dt of the desired joint velocity."""
@@ -28,28 +32,42 @@ class AccelerationEstimate:
     def __init__(self, n: int, cutoff_hz: float):
         if not cutoff_hz > 0:
             raise ValueError(f"feed-forward acceleration cutoff must be > 0 Hz, got {cutoff_hz}")
+        self.n = n
         self.cutoff_hz = cutoff_hz
-        self._qdd = np.zeros(n)
-        self._qd_prev: np.ndarray | None = None
-        self._dt = math.nan
+        self.qdd_buffer = zeros(n)
+        self._qd_prev = zeros(n)
+        self._primed = False  # _qd_prev holds the previous sample
+        self._dt = NAN
         self._alpha = 0.0
 
     @property
     def qdd(self) -> np.ndarray:
-        return self._qdd
+        return to_numpy(self.qdd_buffer, 0, self.n)
 
     def reset(self) -> None:
-        self._qdd[:] = 0.0
-        self._qd_prev = None
+        for i in range(self.n):
+            self.qdd_buffer[i] = 0.0
+        self._primed = False
 
-    def step(self, dt: float, qd_des: np.ndarray) -> np.ndarray:
-        if self._qd_prev is None:
-            self._qd_prev = qd_des.copy()
-            return self._qdd
+    def step(self, dt: float, qd_des) -> np.ndarray:
+        qd = np.asarray(qd_des, dtype=float)
+        if qd.shape != (self.n,):
+            raise ValueError(f"desired joint velocity has shape {qd.shape}, expected ({self.n},)")
+        self.update(dt, qd)
+        return self.qdd
+
+    def update(self, dt: float, qd_des) -> None:
+        """step() on a buffer of n velocities: the estimate into self.qdd_buffer."""
+        if not self._primed:
+            self._primed = True
+            for i in range(self.n):
+                self._qd_prev[i] = qd_des[i]
+            return
         if dt != self._dt:  # constant period in practice: exp() once
             self._dt = dt
             self._alpha = 1.0 - math.exp(-2.0 * math.pi * self.cutoff_hz * dt)
-        raw = (qd_des - self._qd_prev) / dt
-        self._qdd += self._alpha * (raw - self._qdd)
-        self._qd_prev[:] = qd_des
-        return self._qdd
+        alpha = self._alpha
+        for i in range(self.n):
+            raw = (qd_des[i] - self._qd_prev[i]) / dt
+            self.qdd_buffer[i] += alpha * (raw - self.qdd_buffer[i])
+            self._qd_prev[i] = qd_des[i]

@@ -22,6 +22,10 @@ import math
 
 import numpy as np
 
+from .vecmath import clip, read_vector, to_numpy, zeros
+
+NAN = float("nan")
+
 
 @dataclass(frozen=True)
 class PidGains:
@@ -62,21 +66,24 @@ class JointPid:
     """Vector PID; ``step(dt, q_des, q, qd, ...) -> torque``."""
 
     def __init__(self, gains: PidGains):
-        self._integral = np.zeros(gains.n)  # integral of position error [rad*s]
-        self._qd_filtered: np.ndarray | None = None
+        n = gains.n
+        self.n = n
+        self._integral = zeros(n)  # integral of position error [rad*s]
+        self._qd_filtered = zeros(n)
+        self._filtering = False  # _qd_filtered holds the filter's state (not before the first step)
+        self._kp, self._ki, self._kd = zeros(n), zeros(n), zeros(n)
+        self._bound = zeros(n)  # |integral| <= i_limit / ki
         self._use_gains(gains)
 
     def _use_gains(self, gains: PidGains) -> None:
-        # the integral's bound and the filter constant only change with the gains
-        # (and dt): computing them once keeps the per-cycle step to a few ufuncs
+        # the integral's bound and the filter constant only change with the gains (and dt)
         self._gains = gains
-        with np.errstate(divide="ignore", invalid="ignore"):
-            self._bound = np.where(gains.ki > 0, gains.i_limit / gains.ki, 0.0)
-        self._neg_bound = -self._bound
-        # the same numbers as float lists, for _step_floats
-        self._gain_lists = tuple(zip(gains.kp.tolist(), gains.ki.tolist(), gains.kd.tolist(),
-                                     self._neg_bound.tolist(), self._bound.tolist()))
-        self._alpha_dt = None
+        for i in range(self.n):
+            self._kp[i], self._ki[i], self._kd[i] = gains.kp[i], gains.ki[i], gains.kd[i]
+            self._bound[i] = gains.i_limit[i] / gains.ki[i] if gains.ki[i] > 0 else 0.0
+        self._weight = gains.velocity_weight
+        self._filtered = math.isfinite(gains.d_cutoff_hz)
+        self._alpha_dt = NAN
         self._alpha = 0.0
 
     @property
@@ -87,18 +94,19 @@ class JointPid:
         """Swap gains (payload change) keeping the integral *torque* continuous."""
         if gains.n != self._gains.n:
             raise ValueError(f"new gains are for {gains.n} joints, this PID has {self._gains.n}")
-        old_torque = self._gains.ki * self._integral
-        with np.errstate(divide="ignore", invalid="ignore"):
-            self._integral = np.where(gains.ki > 0, old_torque / gains.ki, 0.0)
+        for i in range(self.n):
+            torque = self._ki[i] * self._integral[i]
+            self._integral[i] = torque / gains.ki[i] if gains.ki[i] > 0 else 0.0
         self._use_gains(gains)
 
     @property
     def integral_torque(self) -> np.ndarray:
-        return self._gains.ki * self._integral
+        return self._gains.ki * to_numpy(self._integral, 0, self.n)
 
     def reset(self) -> None:
-        self._integral[:] = 0.0
-        self._qd_filtered = None
+        for i in range(self.n):
+            self._integral[i] = 0.0
+        self._filtering = False
 
     def step(self, dt: float, q_des, q, qd, qd_des=None, saturated=None) -> np.ndarray:
         """One control period.
@@ -107,71 +115,44 @@ class JointPid:
         command was clipped during the *previous* period; integration that would
         deepen that saturation is skipped.
         """
+        n = self.n
+        buffers = {}
+        for name, v in (("q_des", q_des), ("q", q), ("qd", qd), ("qd_des", qd_des), ("saturated", saturated)):
+            if v is not None:
+                buffers[name] = zeros(n)
+                if not read_vector(v, buffers[name], n):
+                    raise ValueError(f"PID {name} has shape {np.shape(v)}, expected ({n},)")
+        out = zeros(n)
+        self.update(dt, buffers["q_des"], buffers["q"], buffers["qd"], buffers.get("qd_des"), buffers.get("saturated"),
+                    out)
+        return to_numpy(out, 0, n)
+
+    def update(self, dt: float, q_des, q, qd, qd_des, saturated, out) -> None:
+        """step() on buffers of n values (qd_des, saturated: None if not given), the torque into out."""
         if not dt > 0:
             raise ValueError(f"PID dt must be > 0 s, got {dt}")
-        g = self._gains
-        q_des = np.asarray(q_des, dtype=float)
-        q = np.asarray(q, dtype=float)
-        qd = np.asarray(qd, dtype=float)
-        shape = g.kp.shape
-        if (self._qd_filtered is not None and math.isfinite(g.d_cutoff_hz) and q_des.shape == shape
-                and q.shape == shape and qd.shape == shape and (qd_des is None or np.shape(qd_des) == shape)
-                and (saturated is None or np.shape(saturated) == shape)):
-            return self._step_floats(dt, g, q_des, q, qd, qd_des, saturated)
-        error = q_des - q
-
-        if self._qd_filtered is None or not math.isfinite(g.d_cutoff_hz):
-            self._qd_filtered = qd.copy()
-        else:
-            if dt != self._alpha_dt:  # constant period in practice: exp() once
-                self._alpha_dt = dt
-                self._alpha = 1.0 - np.exp(-2.0 * np.pi * g.d_cutoff_hz * dt)
-            self._qd_filtered += self._alpha * (qd - self._qd_filtered)
-        velocity_term = -self._qd_filtered
-        if qd_des is not None and g.velocity_weight != 0.0:
-            velocity_term = velocity_term + g.velocity_weight * np.asarray(qd_des, dtype=float)
-
-        # Conditional integration: do not integrate in the direction of a saturation.
-        increment = error * dt
-        if saturated is not None:
-            sat = np.sign(np.asarray(saturated, dtype=float))
-            increment = np.where(sat * increment > 0, 0.0, increment)
-        self._integral += increment
-        # = np.clip(integral, -bound, bound) in place, without clip's Python wrapper
-        np.maximum(self._integral, self._neg_bound, out=self._integral)
-        np.minimum(self._integral, self._bound, out=self._integral)
-
-        return g.kp * error + g.ki * self._integral + g.kd * velocity_term
-
-    def _step_floats(self, dt, g, q_des, q, qd, qd_des, saturated) -> np.ndarray:
-        """step() of the steady state on Python floats: the same IEEE operations per
-        joint in the same order as the array code above (so the same numbers),
-        without a dozen ufunc calls on 6-vectors."""
-        if dt != self._alpha_dt:  # constant period in practice: exp() once
+        filtering = self._filtering and self._filtered
+        if filtering and dt != self._alpha_dt:  # constant period in practice: exp() once
             self._alpha_dt = dt
-            self._alpha = 1.0 - np.exp(-2.0 * np.pi * g.d_cutoff_hz * dt)
-        alpha = float(self._alpha)
-        weight = g.velocity_weight if qd_des is not None else 0.0
-        qdd = np.asarray(qd_des, dtype=float).tolist() if weight != 0.0 else None
-        sat = np.asarray(saturated, dtype=float).tolist() if saturated is not None else None
-        filtered, integral, out = [], [], []
-        for i, (qdes_i, q_i, qd_i, f, s_i, (kp, ki, kd, lo, hi)) in enumerate(zip(
-                q_des.tolist(), q.tolist(), qd.tolist(), self._qd_filtered.tolist(), self._integral.tolist(),
-                self._gain_lists)):
-            error = qdes_i - q_i
-            f += alpha * (qd_i - f)
-            filtered.append(f)
-            velocity = -f if qdd is None else -f + weight * qdd[i]
+            self._alpha = 1.0 - math.exp(-2.0 * math.pi * self._gains.d_cutoff_hz * dt)
+        alpha = self._alpha
+        weight = self._weight if qd_des is not None else 0.0
+        for i in range(self.n):
+            error = q_des[i] - q[i]
+            # the D term's velocity: low-passed from the second step on
+            f = qd[i]
+            if filtering:
+                f = self._qd_filtered[i]
+                f += alpha * (qd[i] - f)
+            self._qd_filtered[i] = f
+            velocity = -f if weight == 0.0 else -f + weight * qd_des[i]
+            # conditional integration: not in the direction of the last saturation
             increment = error * dt
-            if sat is not None:  # np.where(sign(sat) * increment > 0, 0.0, increment)
-                c = sat[i]
+            if saturated is not None:
+                c = saturated[i]
                 if (c > 0.0 and increment > 0.0) or (c < 0.0 and increment < 0.0):
                     increment = 0.0
-            s_i += increment
-            s_i = lo if s_i < lo else s_i  # np.maximum / np.minimum (NaN stays NaN)
-            s_i = hi if s_i > hi else s_i
-            integral.append(s_i)
-            out.append(kp * error + ki * s_i + kd * velocity)
-        self._qd_filtered = np.array(filtered)
-        self._integral = np.array(integral)
-        return np.array(out)
+            s = clip(self._integral[i] + increment, -self._bound[i], self._bound[i])
+            self._integral[i] = s
+            out[i] = self._kp[i] * error + self._ki[i] * s + self._kd[i] * velocity
+        self._filtering = True

@@ -21,10 +21,13 @@ All pinocchio data are allocated once; each query costs a few microseconds.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from array import array
 from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
+
+from .vecmath import cross, zeros
 
 LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 
@@ -239,3 +242,131 @@ class RigidModel:
 
     def payload_kinematics(self, q):
         return self.kinematics(q, self.payload_frame)
+
+
+class _FrameSlot:
+    """One frame a ModelPass reads: views of its placement in the pass's data, where its
+    results go in the pass's buffers, and the joints that move it."""
+
+    def __init__(self, model: RigidModel, data, name: str, jac_at: int):
+        fid = model.frame_id(name)
+        placement = data.oMf[fid]  # pinocchio keeps it in place: the views follow every pass
+        self.translation, self.rotation = placement.translation, placement.rotation
+        self.jac_at = jac_at  # offset of its Jacobian in ModelPass.jacobians, -1: none
+        support = set(model.model.supports[model.model.frames[fid].parentJoint])
+        self.moved_by = zeros(model.n)  # 1.0 for each joint (our order) that moves the frame
+        for i, name_i in enumerate(model.joint_names):
+            self.moved_by[i] = 1.0 if model.model.getJointId(name_i) in support else 0.0
+
+
+class ModelPass:
+    """One Pinocchio pass at a configuration, and every quantity the control cycle reads of it.
+
+    update(q, gravity): generalized gravity at that gravity, the mass matrix (crba), the
+    joint placements and Jacobians (computeJointJacobians) and every frame's placement
+    (updateFramePlacements) into a pin.Data of its own; update_kinematics(q): the last two
+    only, and nothing at all when q is the configuration of the last pass. The results are
+    read through views of that data taken once, into buffers in our joint order:
+
+    - q (n), gravity_torque (n), mass (n x n, full: crba fills the upper triangle);
+    - per frame k of `frames`: positions[3k:3k+3], rotations[9k:9k+9] (base frame);
+    - per frame j of `jacobian_frames` (a subset of frames, in that order): its
+      LOCAL_WORLD_ALIGNED Jacobian, 6 x n at jacobians[6nj:6n(j+1)], built from the joint
+      Jacobians as pinocchio's getFrameJacobian does (linear part v - p x w).
+    """
+
+    def __init__(self, model: RigidModel, frames, jacobian_frames=()):
+        self.model = model
+        self.n = n = model.n
+        self._pin_model, self._data = model.model, model.model.createData()
+        self.frames = tuple(frames)
+        missing = [f for f in jacobian_frames if f not in self.frames]
+        if missing:
+            raise ValueError(f"jacobian_frames {missing} are not among the pass's frames {self.frames}")
+        jac_at = {f: 6 * n * j for j, f in enumerate(jacobian_frames)}
+        self._slots = tuple(_FrameSlot(model, self._data, f, jac_at.get(f, -1)) for f in self.frames)
+        self._to_pin = array("i", model._to_pin.tolist())  # pinocchio's q and v index of each of our joints
+        # the arrays handed to pinocchio, and the same arrays as the buffers the loops fill
+        self._q_pin = np.zeros(model.model.nq)
+        self._gravity = np.zeros(3)
+        self._q_pin_v, self._gravity_v = self._q_pin, self._gravity
+        self._model_gravity = model.model.gravity  # a reference: setting its linear part sets the model's
+        self._g, self._mass_pin, self._jac_pin = self._data.g, self._data.M, self._data.J  # views
+        self.q = zeros(n)
+        self.gravity_torque = zeros(n)
+        self.mass = zeros(n * n)
+        self.positions = zeros(3 * len(self.frames))
+        self.rotations = zeros(9 * len(self.frames))
+        self.jacobians = zeros(6 * n * len(jacobian_frames))
+        self._valid = False  # the buffers hold a pass at self.q
+
+    def slot(self, frame: str) -> int:
+        """k of a frame: its position at positions[3k], its rotation at rotations[9k]."""
+        return self.frames.index(frame)
+
+    def jacobian_at(self, frame: str) -> int:
+        """The offset of a frame's Jacobian in jacobians."""
+        return self._slots[self.slot(frame)].jac_at
+
+    def update(self, q, gravity) -> None:
+        """The whole pass at q (n) under gravity (3, m/s^2, base frame)."""
+        self._set_q(q)
+        for i in range(3):
+            self._gravity_v[i] = gravity[i]
+        self._model_gravity.linear = self._gravity
+        pin.computeGeneralizedGravity(self._pin_model, self._data, self._q_pin)
+        pin.crba(self._pin_model, self._data, self._q_pin)
+        self._kinematics()
+        n, to_pin, g, m_pin = self.n, self._to_pin, self._g, self._mass_pin
+        for i in range(n):
+            self.gravity_torque[i] = g[to_pin[i]]
+            for j in range(n):
+                a, b = to_pin[i], to_pin[j]
+                self.mass[i * n + j] = m_pin[a, b] if a <= b else m_pin[b, a]
+
+    def update_kinematics(self, q) -> None:
+        """Frame placements and Jacobians at q (n), unless they are already at q."""
+        if self._valid:
+            same = True
+            for i in range(self.n):
+                if q[i] != self.q[i]:
+                    same = False
+                    break
+            if same:
+                return
+        self._set_q(q)
+        self._kinematics()
+
+    def _set_q(self, q) -> None:
+        for i in range(self.n):
+            self.q[i] = q[i]
+            self._q_pin_v[self._to_pin[i]] = q[i]
+
+    def _kinematics(self) -> None:
+        pin.computeJointJacobians(self._pin_model, self._data, self._q_pin)
+        pin.updateFramePlacements(self._pin_model, self._data)
+        n, to_pin, jac_pin = self.n, self._to_pin, self._jac_pin
+        for k in range(len(self._slots)):
+            slot = self._slots[k]
+            t, r = slot.translation, slot.rotation
+            for i in range(3):
+                self.positions[3 * k + i] = t[i]
+                for j in range(3):
+                    self.rotations[9 * k + 3 * i + j] = r[i, j]
+            if slot.jac_at < 0:
+                continue
+            p0, p1, p2 = t[0], t[1], t[2]
+            out = self.jacobians
+            at = slot.jac_at
+            for c in range(n):
+                if slot.moved_by[c] == 0.0:
+                    for i in range(6):
+                        out[at + i * n + c] = 0.0
+                    continue
+                col = to_pin[c]
+                v0, v1, v2 = jac_pin[0, col], jac_pin[1, col], jac_pin[2, col]
+                w0, w1, w2 = jac_pin[3, col], jac_pin[4, col], jac_pin[5, col]
+                x0, x1, x2 = cross(p0, p1, p2, w0, w1, w2)
+                out[at + c], out[at + n + c], out[at + 2 * n + c] = v0 - x0, v1 - x1, v2 - x2
+                out[at + 3 * n + c], out[at + 4 * n + c], out[at + 5 * n + c] = w0, w1, w2
+        self._valid = True
