@@ -2,12 +2,10 @@
 
 cimport cython
 
-from heavylift.control.vecmath cimport cross, matvec3, norm3, read_matrix, read_vector, to_numpy
+from heavylift.control.vecmath cimport cross, limit_norm3, matvec3, norm3, read_matrix, read_vector, to_numpy
 
 @cython.locals(norm=double, k=double, i=Py_ssize_t)
 cdef void _deadband(double[::1] v, Py_ssize_t at, double width) noexcept
-@cython.locals(norm=double, k=double, i=Py_ssize_t)
-cdef void _limit_norm(double[::1] v, Py_ssize_t at, double limit) noexcept
 
 
 cdef class Admittance:

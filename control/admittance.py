@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .vecmath import cross, matvec3, norm3, read_matrix, read_vector, to_numpy, zeros
+from .vecmath import cross, limit_norm3, matvec3, norm3, read_matrix, read_vector, to_numpy, zeros
 
 
 @dataclass(frozen=True)
@@ -56,15 +56,6 @@ def _deadband(v, at: int, width: float) -> None:
             v[i] = 0.0
     else:
         k = 1.0 - width / norm
-        for i in range(at, at + 3):
-            v[i] = v[i] * k
-
-
-def _limit_norm(v, at: int, limit: float) -> None:
-    """v[at:at + 3] scaled, in place, to a norm of at most `limit`."""
-    norm = norm3(v, at)
-    if norm > limit:
-        k = limit / norm
         for i in range(at, at + 3):
             v[i] = v[i] * k
 
@@ -144,8 +135,8 @@ class Admittance:
         v = self.twist_buffer
         for i in range(6):  # implicit Euler of M v' + D v = w
             v[i] = (self._mass[i] * v[i] + dt * w[i]) / (self._mass[i] + dt * self._damping[i])
-        _limit_norm(v, 0, self._max_linear_speed)
-        _limit_norm(v, 3, self._max_angular_speed)
+        limit_norm3(v, 0, self._max_linear_speed)
+        limit_norm3(v, 3, self._max_angular_speed)
 
 
 def shift_wrench(wrench, from_point, to_point) -> np.ndarray:

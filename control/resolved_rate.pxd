@@ -3,8 +3,8 @@
 cimport cython
 from libc cimport math
 
-from heavylift.control.vecmath cimport (clip, copy, dot, invert, matmul3, matmul3_transposed, matrix_to_numpy, matvec,
-                                        norm3, read_matrix, read_vector, to_numpy)
+from heavylift.control.vecmath cimport (clip, copy, dot, invert, limit_norm3, matmul3, matmul3_transposed,
+                                        matrix_to_numpy, matvec, read_matrix, read_vector, to_numpy)
 
 cdef double NAN
 cdef double INF
@@ -56,7 +56,5 @@ cdef class ResolvedRate:
     cdef void _integrate(self, double dt, const double[:] qd) noexcept
 
 
-@cython.locals(norm=double, k=double, i=Py_ssize_t)
-cdef void _limit_norm(double[::1] v, Py_ssize_t at, double limit) noexcept
 @cython.locals(ratio=double, r=double, i=Py_ssize_t)
 cdef double _common_scale(const double[:] qd, const double[:] qd_max, Py_ssize_t n) noexcept

@@ -30,8 +30,8 @@ from typing import Callable
 
 import numpy as np
 
-from .vecmath import (clip, copy, dot, invert, matmul3, matmul3_transposed, matrix_to_numpy, matvec, norm3, read_matrix,
-                      read_vector, to_numpy, zeros)
+from .vecmath import (clip, copy, dot, invert, limit_norm3, matmul3, matmul3_transposed, matrix_to_numpy, matvec,
+                      read_matrix, read_vector, to_numpy, zeros)
 
 # kinematics(q) -> (position (3,), rotation (3,3), jacobian (6,n)) of the tracked point
 Kinematics = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]
@@ -317,8 +317,8 @@ class ResolvedRate:
         _check_dt(dt)
         v = self._twist
         copy(twist, 0, v, 0, 6)
-        _limit_norm(v, 0, self._speed_max)
-        _limit_norm(v, 3, self._rate_max)
+        limit_norm3(v, 0, self._speed_max)
+        limit_norm3(v, 3, self._rate_max)
         ref_pos, ref_rot, e, cmd = self._ref_pos, self._ref_rot, self._error, self._command
         if not self._ref_valid:
             copy(pos, 0, ref_pos, 0, 3)
@@ -332,8 +332,8 @@ class ResolvedRate:
                 e[i] = ref_pos[i] - pos[i]
             matmul3_transposed(ref_rot, rot, self._r1)
             rotation_log_into(self._r1, e, 3)
-            _limit_norm(e, 0, self._max_drift)
-            _limit_norm(e, 3, self._max_drift)
+            limit_norm3(e, 0, self._max_drift)
+            limit_norm3(e, 3, self._max_drift)
             for i in range(3):
                 ref_pos[i] = pos[i] + e[i]
             rotation_exp_into(e[3], e[4], e[5], self._r1)
@@ -422,15 +422,6 @@ class ResolvedRate:
         for i in range(self.n):
             self.qd_des_buffer[i] = qd[i]
             self.q_des_buffer[i] = clip(self.q_des_buffer[i] + qd[i] * dt, self._lower[i], self._upper[i])
-
-
-def _limit_norm(v, at: int, limit: float) -> None:
-    """v[at:at + 3] scaled, in place, to a norm of at most `limit` (keeping its direction)."""
-    norm = norm3(v, at)
-    if norm > limit:
-        k = limit / norm
-        for i in range(at, at + 3):
-            v[i] = v[i] * k
 
 
 def _common_scale(qd, qd_max, n: int) -> float:

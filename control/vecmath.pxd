@@ -17,6 +17,8 @@ cpdef void copy(const double[:] src, Py_ssize_t at, double[::1] dst, Py_ssize_t 
 @cython.locals(s=double, k=Py_ssize_t)
 cpdef double dot(const double[:] a, Py_ssize_t at_a, const double[:] b, Py_ssize_t at_b, Py_ssize_t n) noexcept
 cpdef double norm3(const double[:] a, Py_ssize_t at) noexcept
+@cython.locals(norm=double, k=double, i=Py_ssize_t)
+cpdef void limit_norm3(double[::1] v, Py_ssize_t at, double limit) noexcept
 cpdef double clip(double x, double lo, double hi) noexcept
 cpdef (double, double, double) cross(double a0, double a1, double a2, double b0, double b1, double b2) noexcept
 @cython.locals(x0=double, x1=double, x2=double, i=Py_ssize_t, k=Py_ssize_t)

@@ -80,6 +80,15 @@ def norm3(a, at: int) -> float:
     return math.sqrt(dot(a, at, a, at, 3))
 
 
+def limit_norm3(v, at: int, limit: float) -> None:
+    """v[at:at + 3] scaled, in place, to a norm of at most `limit` (keeping its direction)."""
+    norm = norm3(v, at)
+    if norm > limit:
+        k = limit / norm
+        for i in range(at, at + 3):
+            v[i] = v[i] * k
+
+
 def clip(x: float, lo: float, hi: float) -> float:
     """np.minimum(np.maximum(x, lo), hi): a NaN stays NaN."""
     if x < lo:
