@@ -1,8 +1,27 @@
-"""The controller's telemetry record of one cycle, for the capture's /controller/state channel."""
+"""The controller's telemetry record of one cycle, for the capture's /controller/state channel.
+
+A record is written compact: ROS 1 (`heavylift/ControllerState`, schema `SCHEMA`),
+built on the cycle's thread by `telemetry_values` in one pass of struct packing
+(a few microseconds; the capture's writer thread then copies it as it is).
+Foxglove plots its fields by name (`/controller/state.q[3]`).
+
+Read back (`CaptureReader.values`, then `state_record`), a record is the dict
+`JSON_SCHEMA` describes: the supervisor's four fields always, and the rest when
+the cycle computed commands (in ROS 1 every field is always there: `computed`
+says whether the others hold anything).
+"""
 
 from __future__ import annotations
 
-from heavylift.gateway.cycle import CycleResult
+import struct
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from heavylift.gateway.capture import ros1
+
+if TYPE_CHECKING:
+    from heavylift.gateway.cycle import CycleResult
 
 TOPIC = "/controller/state"
 _VECTOR = {"type": "array", "items": {"type": "number"}}
@@ -10,7 +29,7 @@ _VECTOR = {"type": "array", "items": {"type": "number"}}
 _ALWAYS = ("cycle", "phase", "mode", "faults")
 _COMMANDS = ("q", "q_des", "joint_error", "tracking_error_m", "joint_torque", "friction_torque", "friction_source",
              "a_hat", "in_contact")
-SCHEMA = {
+JSON_SCHEMA = {
     "$schema": "https://json-schema.org/draft/2020-12/schema",
     "title": "heavylift controller state",
     "type": "object",
@@ -34,14 +53,70 @@ SCHEMA = {
     },
 }
 
+# the wire layout: JSON_SCHEMA's fields in its order, `computed` before the ones it guards
+_ROS1_TYPES = {"integer": "int64", "number": "float64", "string": "string", "boolean": "bool"}
 
-def telemetry_values(result: CycleResult, cycle: int) -> dict:
+
+def _field(name: str) -> ros1.Field:
+    prop = JSON_SCHEMA["properties"][name]
+    kind = prop["type"]
+    ros_type = _ROS1_TYPES[prop["items"]["type"]] + "[]" if kind == "array" else _ROS1_TYPES[kind]
+    return ros1.Field(ros_type, name, prop.get("description", ""))
+
+
+FIELDS = (*(_field(n) for n in _ALWAYS),
+          ros1.Field("bool", "computed", "the cycle computed commands; otherwise the fields below are empty, 0, false"),
+          *(_field(n) for n in _COMMANDS))
+SCHEMA = ros1.MessageSchema("heavylift/ControllerState", ros1.definition(
+    FIELDS, "The gateway's controller state after one SYNC cycle (heavylift /controller/state)."))
+
+_HEAD = struct.Struct("<q")
+_U32 = struct.Struct("<I")
+_F64 = struct.Struct("<d")
+_TRUE, _FALSE = b"\x01", b"\x00"
+# a cycle without commands: computed false, then each field empty (a count of 0), 0.0 or false
+_NOT_COMPUTED = b"".join({"bool": _FALSE, "float64": bytes(8)}.get(f.type, bytes(4)) for f in FIELDS[len(_ALWAYS):])
+_strings: dict[str, bytes] = {}  # encoded strings by value: phases, modes, faults and sources are a few names
+
+
+def _string(text: str) -> bytes:
+    encoded = _strings.get(text)
+    if encoded is None:
+        raw = str(text).encode()
+        encoded = _U32.pack(len(raw)) + raw
+        if len(_strings) < 1024:
+            _strings[text] = encoded
+    return encoded
+
+
+def _strings_of(items) -> bytes:
+    return _U32.pack(len(items)) + b"".join(_string(s) for s in items)
+
+
+def _vector(values) -> bytes:
+    a = np.asarray(values, dtype="<f8")
+    return _U32.pack(a.size) + a.tobytes()
+
+
+def telemetry_values(result: CycleResult, cycle: int) -> bytes:
+    """The /controller/state record of one cycle, encoded (`SCHEMA`)."""
     sup, c = result.supervisor, result.commands
-    values = {"cycle": cycle, "phase": sup.phase.value, "mode": sup.mode.value, "faults": sorted(sup.faults)}
-    if c is not None:
-        values.update(
-            q=result.measurements.q.tolist(), q_des=list(map(float, c.q_des)), joint_error=list(map(float, c.joint_error)),
-            tracking_error_m=float(c.tracking_error), joint_torque=list(map(float, c.joint_torque)),
-            friction_torque=list(map(float, c.friction_torque)), friction_source=[str(s) for s in c.friction_source],
-            a_hat=list(map(float, c.a_hat)), in_contact=bool(c.in_contact))
-    return values
+    head = b"".join((_HEAD.pack(cycle), _string(sup.phase.value), _string(sup.mode.value),
+                     _strings_of(sorted(sup.faults))))
+    if c is None:
+        return head + _NOT_COMPUTED
+    return b"".join((head, _TRUE, _vector(result.measurements.q), _vector(c.q_des), _vector(c.joint_error),
+                     _F64.pack(float(c.tracking_error)), _vector(c.joint_torque), _vector(c.friction_torque),
+                     _strings_of([str(s) for s in c.friction_source]), _vector(c.a_hat),
+                     _TRUE if c.in_contact else _FALSE))
+
+
+def state_record(values: dict) -> dict:
+    """A /controller/state record read back (`CaptureReader.values`) as `JSON_SCHEMA` describes it.
+    Records of captures that wrote them as JSON are that already."""
+    if "computed" not in values:
+        return values
+    record = {k: values[k] for k in _ALWAYS}
+    if values["computed"]:
+        record.update((k, values[k]) for k in _COMMANDS)
+    return record

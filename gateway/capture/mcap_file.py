@@ -1,14 +1,12 @@
 """A lean MCAP writer for captures: mcap's record classes for everything rare,
-a bytearray chunk builder for the messages.
+a chunk built in place for the messages.
 
 mcap's `Writer.add_message` builds a `Message` dataclass and writes it field by
-field through a `BytesIO` (about 3.5 us per message); at full load on three buses
-that alone is most of the capture thread's budget. Here a message is one
-precompiled `struct` call appended to the open chunk's `bytearray`, and its
-message-index entry two list appends; raw CAN frames (`add_raw_frames`) skip JSON
-formatting too: their payload is a cached per-layout prefix (`raw_frame.
-payload_prefix`) plus the base64 of the data, packed with the record header in
-one `struct` call per frame layout.
+field through a `BytesIO` (about 3.5 us per message), and finishes a chunk
+synchronously inside the call that fills it. Here the open chunk is a
+`chunk.ChunkBuffer` that the capture's recorder writes records into directly
+(compiled, a few C stores per field); `add_message` is the path for a payload
+already encoded. Compression, CRC and the stream write release the GIL.
 
 The file is what the MCAP specification (https://mcap.dev/spec) describes and
 what mcap's own Writer produces, record for record where it matters:
@@ -35,23 +33,16 @@ what mcap's own Writer produces, record for record where it matters:
   message_index_length), Attachment Indexes, Metadata Indexes, one Summary Offset
   per group, the Footer with the summary CRC, and the closing magic.
 
-Malformed frames never raise out of `add_raw_frames`: a frame the raw encoding
-cannot represent is left out (it still takes its sequence number, so the gap
-shows) and an FD frame of no FD length is written as it came; both are noted in
-`frame_notes` for the caller to count (see `raw_frame`). The `sequence` field
-wraps modulo 2**32 (`raw_frame.SEQUENCE_MODULUS`; the specification allows any
-value).
+The `sequence` field wraps modulo 2**32 (`raw_frame.SEQUENCE_MODULUS`; the
+specification allows any value).
 
 Single-threaded: the capture's writer thread owns it.
 """
 
 from __future__ import annotations
 
-import binascii
 import struct
-import sys
 import zlib
-from array import array
 
 from mcap.data_stream import RecordBuilder
 from mcap.opcode import Opcode
@@ -70,26 +61,16 @@ from mcap.records import (
     SummaryOffset,
 )
 
-from heavylift.gateway.capture import raw_frame
-from heavylift.gateway.capture.raw_frame import SEQUENCE_MASK, timestamps_ns
+from heavylift.gateway.capture.chunk import ChunkBuffer
+from heavylift.gateway.capture.raw_frame import SEQUENCE_MASK
 
 COMPRESSIONS = ("zstd", "lz4", "none")
 MAGIC = b"\x89MCAP0\r\n"  # 0x89 M C A P 0 \r \n, at the start and the end of the file
 
-# opcode, record length, channel id, sequence, log time, publish time (+ data)
-_MESSAGE = struct.Struct("<BQHIQQ")
-_MESSAGE_OVERHEAD = 2 + 4 + 8 + 8  # record content before the data
 # opcode, record length, message start, message end, uncompressed size, uncompressed crc
 _CHUNK_HEAD = struct.Struct("<BQQQQI")
-# opcode, record length, channel id, byte length of the records array
-_MESSAGE_INDEX_HEAD = struct.Struct("<BQHI")
 _U32 = struct.Struct("<I")
 _U64 = struct.Struct("<Q")
-_LITTLE_ENDIAN = sys.byteorder == "little"
-_MAX_LAYOUTS = 1 << 16  # cached raw frame layouts before the cache starts over
-_SUFFIX = raw_frame.SUFFIX
-_b64 = binascii.b2a_base64
-_OP_MESSAGE = int(Opcode.MESSAGE)
 
 
 def _compressor(compression: str):
@@ -128,15 +109,8 @@ class McapFileWriter:
         self._compression, self._compress = _compressor(compression)
         self.position = 0
 
-        self._buf = bytearray()  # the open chunk's uncompressed records
-        # channel id -> flat [log_time, offset, log_time, offset, ...] of the open chunk;
-        # lists are cleared, never replaced, so the hot loops may hold on to them
-        self._index: dict[int, list[int]] = {}
-        self._layouts: dict[tuple, tuple] = {}
-        self._irregular_layouts: dict[tuple, tuple] = {}  # (layout, reason): never in _layouts, so they are noted
-        # (index in the batch, reason, written) per malformed frame of the last add_raw_frames call;
-        # cleared, never replaced
-        self.frame_notes: list[tuple[int, str, bool]] = []
+        # the open chunk: its capacity is the size a chunk is finished at plus room for the record past it
+        self.chunk = ChunkBuffer(chunk_size + 4096 if chunk_size < (1 << 26) else 1 << 20)
 
         self._schemas: dict[int, Schema] = {}
         self._channels: dict[int, Channel] = {}
@@ -193,171 +167,58 @@ class McapFileWriter:
                           metadata=dict(metadata or {}))
         self._emit_record(channel)  # before any chunk holding its messages
         self._channels[channel_id] = channel
-        self._index[channel_id] = []
         return channel_id
+
+    @property
+    def chunk_size(self) -> int:
+        """The uncompressed size past which a chunk is finished."""
+        return self._chunk_size
 
     # ---- messages ------------------------------------------------------------------
     def add_message(self, channel_id: int, log_time: int, data: bytes, publish_time: int, sequence: int = 0) -> None:
         """One Message record into the open chunk (any channel, any payload)."""
-        buf = self._buf
-        idx = self._index[channel_id]  # KeyError: not a registered channel
-        offset = len(buf)
-        buf += _MESSAGE.pack(_OP_MESSAGE, _MESSAGE_OVERHEAD + len(data), channel_id, sequence & SEQUENCE_MASK,
-                             log_time, publish_time)
-        buf += data
-        idx.append(log_time)
-        idx.append(offset)
-        if len(buf) > self._chunk_size:
+        if channel_id not in self._channels:
+            raise KeyError(f"channel {channel_id} is not registered")
+        self.chunk.add(channel_id, sequence & SEQUENCE_MASK, log_time, data, publish_time)
+        if self.chunk.size > self._chunk_size:
             self.finish_chunk()
-
-    def _layout(self, m, key: tuple, index: int) -> tuple:
-        """(pack, record length, prefix) for frames shaped like `m`: the Message
-        record header, the JSON prefix, the base64 data and the JSON suffix in one
-        struct (whose fixed-size fields make a wrong cache entry impossible to write).
-        Raises `raw_frame.UnwritableFrame` for a frame the encoding cannot represent;
-        notes an irregular one (frame `index` of the batch), whose layout is kept apart."""
-        lay = self._irregular_layouts.get(key)
-        if lay is not None:
-            self.frame_notes.append((index, lay[1], True))
-            return lay[0]
-        reason = raw_frame.unwritable_reason(m)
-        if reason is not None:
-            raise raw_frame.UnwritableFrame(reason, reason)
-        prefix = raw_frame.payload_prefix(m)
-        n64 = raw_frame.base64_length(key[-1])
-        layout = (struct.Struct(f"<BQHIQQ{len(prefix)}s{n64}s{len(_SUFFIX)}s").pack,
-                  _MESSAGE_OVERHEAD + len(prefix) + n64 + len(_SUFFIX), prefix)
-        irregular = raw_frame.irregularity(m)
-        cache = self._layouts if irregular is None else self._irregular_layouts
-        if len(cache) >= _MAX_LAYOUTS:
-            cache.clear()
-        if irregular is None:
-            cache[key] = layout
-        else:
-            cache[key] = (layout, irregular)
-            self.frame_notes.append((index, irregular, True))
-        return layout
-
-    def add_raw_frames(self, channel_id: int, msgs, stamps, sequence: int) -> int:
-        """python-can messages as raw frame records (`raw_frame.encode_frame`'s
-        payload) on one channel, sequence numbers from `sequence + 1` modulo 2**32;
-        `stamps` are their log times in ns (None: from `msg.timestamp`). Returns the
-        last sequence number given out.
-
-        Never raises for a malformed frame: one the raw encoding cannot represent
-        (`raw_frame.unwritable_reason`, or a log time outside 0..2**64 ns) is not
-        written but takes its sequence number; an FD frame of no FD length is
-        written as it came. Either is noted in `frame_notes` as (index in `msgs`,
-        reason, written), which this call clears first."""
-        notes = self.frame_notes
-        if notes:
-            notes.clear()
-        if stamps is None:
-            stamps = timestamps_ns(msgs)  # None for a timestamp that is no time: that frame is not written
-        sequence &= SEQUENCE_MASK
-        room = SEQUENCE_MASK - sequence  # frames numbered before the counter wraps
-        if len(msgs) <= room:
-            return self._raw_frames(channel_id, msgs, stamps, sequence, 0)
-        msgs, stamps = list(msgs), list(stamps)  # the rare batch across the wrap: 0xFFFFFFFF, then 0, 1, ...
-        self._raw_frames(channel_id, msgs[:room], stamps[:room], sequence, 0)
-        return self._raw_frames(channel_id, msgs[room:], stamps[room:], -1, room)
-
-    def _raw_frames(self, channel_id: int, msgs, stamps, sequence: int, offset: int) -> int:
-        """add_raw_frames without the wrap: sequence + len(msgs) <= 0xFFFFFFFF; frame k
-        of `msgs` is frame offset + k of the caller's batch."""
-        buf = self._buf
-        idx = self._index[channel_id]
-        add_index = idx.append
-        layouts = self._layouts
-        layout_of = layouts.get
-        limit = self._chunk_size
-        b64 = _b64
-        suffix = _SUFFIX
-        op = _OP_MESSAGE
-        seq = sequence
-        base = offset - sequence - 1  # + seq: the frame's index in the caller's batch
-        for m, ns in zip(msgs, stamps, strict=True):
-            seq += 1
-            try:  # free in CPython 3.11+ until something raises
-                data = m.data
-                key = (m.arbitration_id, m.is_extended_id, m.is_fd, m.bitrate_switch, m.error_state_indicator,
-                       m.is_error_frame, m.is_remote_frame, m.is_rx, m.dlc, len(data))
-                lay = layout_of(key)
-                if lay is None:
-                    lay = self._layout(m, key, base + seq)
-                record = lay[0](op, lay[1], channel_id, seq, ns, ns, lay[2], b64(data, newline=False), suffix)
-            except Exception as exc:  # noqa: BLE001 - a malformed frame is noted and left out, never raised
-                self._unwritable(m, ns, base + seq, exc)
-                continue
-            add_index(ns)
-            add_index(len(buf))
-            buf += record
-            if len(buf) > limit:
-                self.finish_chunk()
-        return seq
-
-    def _unwritable(self, m, ns, index: int, exc: Exception) -> None:
-        notes = self.frame_notes
-        if notes and notes[-1][0] == index:  # noted irregular, then failed after all (its timestamp)
-            notes.pop()
-        reason = exc.reason if isinstance(exc, raw_frame.UnwritableFrame) else raw_frame.failure_reason(m, ns)
-        notes.append((index, reason, False))
 
     @property
     def chunk_bytes(self) -> int:
         """Uncompressed bytes in the open chunk."""
-        return len(self._buf)
+        return self.chunk.size
 
     def finish_chunk(self) -> None:
         """Write the open chunk and its message indexes (nothing if it is empty)."""
-        buf = self._buf
-        if not buf:
+        chunk = self.chunk
+        if chunk.count == 0:
             return
-        uncompressed_size = len(buf)
-        crc = zlib.crc32(buf)
-        data = self._compress(buf) if self._compress is not None else bytes(buf)
-        buf.clear()
-
-        start = end = None
-        indexes: list[bytes] = []
-        index_channels: list[int] = []
-        counts = self._channel_message_counts
-        n_messages = 0
-        for channel_id, entries in self._index.items():
-            if not entries:
-                continue
-            n = len(entries) // 2
-            times = entries[0::2]
-            lo, hi = min(times), max(times)
-            start = lo if start is None or lo < start else start
-            end = hi if end is None or hi > end else end
-            packed = array("Q", entries)
-            if not _LITTLE_ENDIAN:
-                packed.byteswap()
-            indexes.append(_MESSAGE_INDEX_HEAD.pack(Opcode.MESSAGE_INDEX, 2 + 4 + 16 * n, channel_id, 16 * n)
-                           + packed.tobytes())
-            index_channels.append(channel_id)
-            counts[channel_id] = counts.get(channel_id, 0) + n
-            n_messages += n
-            entries.clear()
+        records = chunk.records()
+        uncompressed_size = len(records)
+        crc = zlib.crc32(records)
+        data = self._compress(records) if self._compress is not None else bytes(records)
+        del records  # the view must go before the buffer is written again
+        indexes, placed = chunk.message_indexes()
+        start, end, n_messages = chunk.start_time, chunk.end_time, chunk.count
+        chunk.clear()
 
         name = self._compression.encode()
         content_length = 8 + 8 + 8 + 4 + 4 + len(name) + 8 + len(data)
         head = (_CHUNK_HEAD.pack(Opcode.CHUNK, content_length, start, end, uncompressed_size, crc)
                 + _U32.pack(len(name)) + name + _U64.pack(len(data)))
         chunk_length = len(head) + len(data)
-        chunk_offset = self._emit(b"".join([head, data, *indexes]))  # one write: a tear loses this chunk only
+        chunk_offset = self._emit(b"".join([head, data, indexes]))  # one write: a tear loses this chunk only
 
+        index_start = chunk_offset + chunk_length
+        counts = self._channel_message_counts
         offsets = {}
-        pos = chunk_offset + chunk_length
-        for channel_id, record in zip(index_channels, indexes):
-            offsets[channel_id] = pos
-            pos += len(record)
+        for channel_id, at, n in placed:
+            offsets[channel_id] = index_start + at
+            counts[channel_id] = counts.get(channel_id, 0) + n
         self._chunk_indexes.append(ChunkIndex(
             message_start_time=start, message_end_time=end, chunk_start_offset=chunk_offset,
-            chunk_length=chunk_length, message_index_offsets=offsets,
-            message_index_length=pos - chunk_offset - chunk_length, compression=self._compression,
-            compressed_size=len(data), uncompressed_size=uncompressed_size))
+            chunk_length=chunk_length, message_index_offsets=offsets, message_index_length=len(indexes),
+            compression=self._compression, compressed_size=len(data), uncompressed_size=uncompressed_size))
 
         if self.message_count == 0:
             self._message_start_time, self._message_end_time = start, end

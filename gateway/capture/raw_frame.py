@@ -1,17 +1,21 @@
-"""One raw CAN / CAN FD frame as an MCAP JSON message, losslessly.
+"""One raw CAN / CAN FD frame as an MCAP message, losslessly.
 
-Encoding (schema `heavylift.CanFrame`, message encoding `json`):
+Encoding: ROS 1 (message encoding `ros1`, schema `heavylift/CanFrame`, schema
+encoding `ros1msg`; see `ros1`), a fixed 16-byte head then the data bytes:
 
-    {"id": 401, "extended": false, "fd": true, "brs": true, "esi": false,
-     "error": false, "remote": false, "dlc": 10, "direction": "rx",
-     "data": "AAECAwQFBgcICQoLDA0ODw=="}
+    uint32 id; bool extended, fd, brs, esi, error, remote, rx; uint8 dlc; uint8[] data
+    = struct "<I7BBI" (id, the seven flags as 0/1, dlc, data length) + data
+
+Why this one: it is a format Foxglove and the mcap tools decode from the schema
+in the file, it is a third the size of the JSON it replaces (16 + n bytes
+against about 140), so the chunk compression has a third of the work, and it is
+written without formatting anything. Captures written before it (JSON, schema
+`heavylift.CanFrame`) are still read: `decode_payload` takes either.
 
 - The bus timestamp is the MCAP message's `log_time` (integer nanoseconds); it is
   not repeated in the payload. A python-can float timestamp comes back bit exact
   whenever its float spacing is at least 1 ns, i.e. for every epoch timestamp
   (t > 2**23 s); small relative timestamps keep 1 ns resolution.
-- `data` is base64 (`contentEncoding: base64`, which Foxglove decodes to bytes):
-  exact for any byte string, 0 to 64 bytes, and a third of the size of an int array.
 - `dlc` is the 4-bit data length code as on the wire: for FD frames the code of
   the length (64 bytes -> 15), for classic frames 0..8 (9..15 only with 8 data
   bytes: Linux `len8_dlc`), for remote frames the requested length.
@@ -21,11 +25,11 @@ Encoding (schema `heavylift.CanFrame`, message encoding `json`):
   up: 10 bytes -> 9, i.e. 12 bytes on the wire, padded). Nothing is lost, and the
   capture counts it (`CaptureStats.irregular_by_reason`, reason "fd_length").
 - A frame the format cannot represent truthfully is not written but counted by
-  reason (`unwritable_reason`; `CaptureStats.unwritable_by_reason`): an ID outside
-  its format's range, a classic frame of more than 8 data bytes, an FD frame of
-  more than 64, a classic DLC outside 0..15, a flag that is not a boolean, a
-  timestamp outside 0..2**64 ns, data that is not bytes. Such a frame still takes
-  its sequence number, so the file shows the gap (`heavylift inspect`). The
+  reason (`normalize`; `CaptureStats.unwritable_by_reason`): an ID outside its
+  format's range, a classic frame of more than 8 data bytes, an FD frame of more
+  than 64, a classic DLC outside 0..15, a flag that is not a boolean, a timestamp
+  outside 0..2**64 ns, data that is not bytes. Such a frame still takes its
+  sequence number, so the file shows the gap (`heavylift inspect`). The
   difference: an FD frame of 10 bytes means something on the wire (it is padded to
   12), so its record is the truth; an 11-bit ID of 0x800 or a classic frame of 9
   bytes does not (which bits, which bytes?), and any record of it would be made up.
@@ -38,9 +42,9 @@ Encoding (schema `heavylift.CanFrame`, message encoding `json`):
   its values, so any value is valid; readers compare consecutive numbers modulo
   2**32 (`sequence_step`).
 
-`encode_frame` is a format string, not `json.dumps` (four times cheaper). The
-capture writer's hot path does not even format: it caches `payload_prefix` per
-frame layout (ID, flags, DLC, length) and appends only the base64 of the data.
+A frame reaches the capture as fields (`CaptureWriter.write_raw`): the flags are
+one bitmask, FLAG_* below (the values `virtual_bus/frame.py` defines for the bus;
+mirrored here until the two meet).
 """
 
 from __future__ import annotations
@@ -48,16 +52,36 @@ from __future__ import annotations
 import binascii
 import json
 import operator
+import struct
 
 import can
 
-SCHEMA_NAME = "heavylift.CanFrame"
-MESSAGE_ENCODING = "json"
+from heavylift.gateway.capture import ros1
+
+SCHEMA_NAME = "heavylift/CanFrame"
+SCHEMA_ENCODING = ros1.SCHEMA_ENCODING
+MESSAGE_ENCODING = ros1.MESSAGE_ENCODING
+LEGACY_SCHEMA_NAME = "heavylift.CanFrame"  # the JSON encoding of captures before this one
+
+FLAG_EXTENDED = 1 << 0
+FLAG_FD = 1 << 1
+FLAG_BRS = 1 << 2
+FLAG_ESI = 1 << 3
+FLAG_ERROR = 1 << 4
+FLAG_REMOTE = 1 << 5
+FLAGS_MASK = (1 << 6) - 1
+# the flags in the payload's order, and their names in the fields() view
+FLAG_ORDER = (FLAG_EXTENDED, FLAG_FD, FLAG_BRS, FLAG_ESI, FLAG_ERROR, FLAG_REMOTE)
+FLAG_NAMES = ("extended", "fd", "brs", "esi", "error", "remote")
+
+HEAD = struct.Struct("<I7BBI")  # id, extended, fd, brs, esi, error, remote, rx, dlc, data length
+HEAD_SIZE = HEAD.size  # 16
+MAX_DATA = 64
 
 FD_LENGTHS = (0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64)
 _LEN_TO_DLC = {n: i for i, n in enumerate(FD_LENGTHS)}
 # the DLC an FD frame of n bytes (0..64) goes on the wire with: the next FD length up
-_FD_DLC_OF_LEN = tuple(next(i for i, length in enumerate(FD_LENGTHS) if length >= n) for n in range(65))
+FD_DLC_OF_LEN = tuple(next(i for i, length in enumerate(FD_LENGTHS) if length >= n) for n in range(65))
 MAX_ID = {False: 0x7FF, True: 0x1FFFFFFF}  # by is_extended_id (error frames: 0x1FFFFFFF, the error class bits)
 MAX_TIMESTAMP_NS = (1 << 64) - 1  # MCAP log_time is a uint64
 
@@ -68,7 +92,7 @@ MAX_TIMESTAMP_NS = (1 << 64) - 1  # MCAP log_time is a uint64
 SEQUENCE_MODULUS = 1 << 32
 SEQUENCE_MASK = SEQUENCE_MODULUS - 1
 
-# reasons a frame is not written (unwritable_reason) or written but irregular (irregularity)
+# reasons a frame is not written (normalize) or written but irregular
 NOT_A_FRAME = "not_a_frame"
 BAD_FLAGS = "bad_flags"
 ID_OUT_OF_RANGE = "id_out_of_range"
@@ -80,39 +104,21 @@ BAD_DATA = "bad_data"
 UNENCODABLE = "unencodable"
 FD_LENGTH = "fd_length"  # irregular, written losslessly
 
-RAW_FRAME_SCHEMA: dict = {
-    "$schema": "https://json-schema.org/draft/2020-12/schema",
-    "title": SCHEMA_NAME,
-    "description": "One raw CAN or CAN FD frame as seen on the bus; the bus timestamp is the message log_time (ns).",
-    "type": "object",
-    "properties": {
-        "id": {"type": "integer", "minimum": 0, "maximum": 0x1FFFFFFF,
-               "description": "arbitration ID (11 or 29 bit); for error frames the error class bits"},
-        "extended": {"type": "boolean", "description": "29-bit identifier"},
-        "fd": {"type": "boolean", "description": "CAN FD frame"},
-        "brs": {"type": "boolean", "description": "CAN FD bit rate switch"},
-        "esi": {"type": "boolean", "description": "CAN FD error state indicator (sender error passive)"},
-        "error": {"type": "boolean", "description": "error frame (SocketCAN CAN_ERR_FLAG)"},
-        "remote": {"type": "boolean", "description": "remote transmission request"},
-        "dlc": {"type": "integer", "minimum": 0, "maximum": 15, "description": "data length code as on the wire"},
-        "direction": {"type": "string", "enum": ["rx", "tx"], "description": "received, or sent by this node"},
-        "data": {"type": "string", "contentEncoding": "base64", "description": "data bytes, 0..64"},
-    },
-    "required": ["id", "extended", "fd", "brs", "esi", "error", "remote", "dlc", "direction", "data"],
-    "additionalProperties": False,
-}
-RAW_FRAME_SCHEMA_BYTES = json.dumps(RAW_FRAME_SCHEMA, indent=1).encode()
-
-# bytes formatting end to end: no str round trip on the hot path. The payload is
-# PREFIX (every field but the data) + base64(data) + SUFFIX; the capture writer's
-# chunk builder caches the prefix per frame layout (mcap_file.py), so both paths
-# are built from these same two constants and give the same bytes.
-PREFIX_FORMAT = (b'{"id":%d,"extended":%s,"fd":%s,"brs":%s,"esi":%s,"error":%s,"remote":%s,'
-                 b'"dlc":%d,"direction":"%s","data":"')
-SUFFIX = b'"}'
-_FORMAT = PREFIX_FORMAT + b"%s" + SUFFIX
-_BOOL = (b"false", b"true")
-_DIRECTION = (b"tx", b"rx")
+RAW_FRAME_FIELDS = (
+    ros1.Field("uint32", "id", "arbitration ID (11 or 29 bit); for error frames the error class bits"),
+    ros1.Field("bool", "extended", "29-bit identifier"),
+    ros1.Field("bool", "fd", "CAN FD frame"),
+    ros1.Field("bool", "brs", "CAN FD bit rate switch"),
+    ros1.Field("bool", "esi", "CAN FD error state indicator (sender error passive)"),
+    ros1.Field("bool", "error", "error frame (SocketCAN CAN_ERR_FLAG)"),
+    ros1.Field("bool", "remote", "remote transmission request"),
+    ros1.Field("bool", "rx", "received (true), or sent by this node (false)"),
+    ros1.Field("uint8", "dlc", "data length code as on the wire, 0..15"),
+    ros1.Field("uint8[]", "data", "data bytes, 0..64"),
+)
+RAW_FRAME_SCHEMA = ros1.MessageSchema(SCHEMA_NAME, ros1.definition(
+    RAW_FRAME_FIELDS, "One raw CAN or CAN FD frame as seen on the bus; the bus time is the message log_time (ns)."))
+RAW_FRAME_SCHEMA_BYTES = RAW_FRAME_SCHEMA.data
 _b64encode = binascii.b2a_base64
 _b64decode = binascii.a2b_base64
 
@@ -125,20 +131,8 @@ class UnwritableFrame(ValueError):
         self.reason = reason
 
 
-def wire_dlc(msg: can.Message) -> int:
-    """The data length code of a python-can message (an FD frame of no FD length:
-    the code of the next FD length up, which is what goes on the wire)."""
-    if msg.is_fd:
-        n = len(msg.data)
-        if n > 64:
-            raise UnwritableFrame(FD_TOO_LONG, f"CAN FD frame 0x{msg.arbitration_id:X} has {n} data bytes; "
-                                               f"FD frames carry at most 64")
-        return _FD_DLC_OF_LEN[n]
-    return msg.dlc
-
-
 def _is_int(value) -> bool:
-    """An integer value that `%d` formats exactly (int, numpy integer, integral float)."""
+    """An integer value (int, numpy integer, integral float; not a bool flag's True/False only by accident)."""
     if isinstance(value, float):
         return value.is_integer()
     try:
@@ -148,53 +142,106 @@ def _is_int(value) -> bool:
     return True
 
 
-def unwritable_reason(msg) -> str | None:
-    """Why the raw encoding cannot represent `msg` truthfully (its timestamp aside:
-    see `timestamp_ok`), or None. Everything written passes the reader's checks
-    (`reader._checked_fields`), so one bad frame cannot make a file unreadable."""
+def _bit(value) -> int:
+    """0 or 1 of a flag that is a boolean (or the integer 0 or 1); UnwritableFrame otherwise."""
+    if value is True or value is False or (isinstance(value, int) and value in (0, 1)):
+        return int(value)
+    raise UnwritableFrame(BAD_FLAGS, f"a frame flag must be a boolean, got {value!r:.40}")
+
+
+def _flag_bit(value, bit: int) -> int:
+    """`bit` for a flag that is true, 0 for one that is false, -1 for one that is no boolean (the
+    integers 0 and 1 count as booleans)."""
+    if value is True:
+        return bit
+    if value is False:
+        return 0
+    if isinstance(value, int) and (value == 0 or value == 1):
+        return bit if value == 1 else 0
+    return -1
+
+
+def flags_of(msg) -> int:
+    """The FLAG_* bitmask of a python-can message; -1 if one of its flags is not a boolean
+    (a frame the writer counts as bad_flags). AttributeError for something that is no message."""
+    extended = _flag_bit(msg.is_extended_id, FLAG_EXTENDED)
+    fd = _flag_bit(msg.is_fd, FLAG_FD)
+    brs = _flag_bit(msg.bitrate_switch, FLAG_BRS)
+    esi = _flag_bit(msg.error_state_indicator, FLAG_ESI)
+    error = _flag_bit(msg.is_error_frame, FLAG_ERROR)
+    remote = _flag_bit(msg.is_remote_frame, FLAG_REMOTE)
+    if extended < 0 or fd < 0 or brs < 0 or esi < 0 or error < 0 or remote < 0:
+        return -1
+    return extended | fd | brs | esi | error | remote
+
+
+def snapshot(data):
+    """The frame's data as immutable bytes (python-can's is a bytearray its owner may reuse); anything
+    that is no byte string is returned as it is, for the writer to count as bad_data."""
+    if type(data) is bytes:
+        return data
+    if type(data) is bytearray:
+        return bytes(data)
     try:
-        flags = (msg.is_extended_id, msg.is_fd, msg.bitrate_switch, msg.error_state_indicator, msg.is_error_frame,
-                 msg.is_remote_frame, msg.is_rx)
-        ident, dlc, data = msg.arbitration_id, msg.dlc, msg.data
-    except AttributeError:
-        return NOT_A_FRAME
-    if not all(f is True or f is False or (isinstance(f, int) and f in (0, 1)) for f in flags):
-        return BAD_FLAGS
-    try:
-        n = len(data)
-        if memoryview(data).nbytes != n:  # not a byte string (an array('H'), say)
-            return BAD_DATA
+        view = memoryview(data)
     except TypeError:
-        return BAD_DATA
-    if not _is_int(ident) or not 0 <= ident <= MAX_ID[bool(msg.is_extended_id or msg.is_error_frame)]:
-        return ID_OUT_OF_RANGE
-    if msg.is_fd:
-        if n > 64:
-            return FD_TOO_LONG
-    else:
-        if n > 8:
-            return CLASSIC_TOO_LONG
-        if not _is_int(dlc) or not 0 <= dlc <= 15:
-            return BAD_DLC
-    return None
+        return data
+    if view.ndim != 1 or view.itemsize != 1:
+        return data
+    return view.tobytes()
 
 
-def irregularity(msg) -> str | None:
-    """Why a representable frame is not one a CAN controller sends as it is, or None
-    (it is written anyway, losslessly)."""
-    if msg.is_fd and len(msg.data) not in _LEN_TO_DLC:
-        return FD_LENGTH
-    return None
+def normalize(frame_id, data, flags, rx, dlc) -> tuple[int, bytes, int, int, int, str | None]:
+    """(id, data, flags, rx, dlc, irregularity) of a frame as it is written, or UnwritableFrame naming
+    the reason, checked in this order: flags, data, ID, length, DLC. `dlc` None: that of the length.
+    Everything written passes the reader's checks (`check_fields`), so one bad frame cannot make a
+    file unreadable."""
+    if type(flags) is not int or not 0 <= flags <= FLAGS_MASK:
+        raise UnwritableFrame(BAD_FLAGS, f"flags must be a FLAG_* bitmask, got {flags!r:.40}")
+    rx = _bit(rx)
+    if type(data) is not bytes:
+        raise UnwritableFrame(BAD_DATA, f"frame data must be bytes, got {type(data).__name__}")
+    extended = bool(flags & (FLAG_EXTENDED | FLAG_ERROR))
+    if not _is_int(frame_id) or not 0 <= frame_id <= MAX_ID[extended]:
+        raise UnwritableFrame(ID_OUT_OF_RANGE, f"ID {frame_id!r:.40} is outside 0..0x{MAX_ID[extended]:X}")
+    frame_id = int(frame_id)
+    n = len(data)
+    if flags & FLAG_FD:
+        if n > MAX_DATA:
+            raise UnwritableFrame(FD_TOO_LONG, f"CAN FD frame 0x{frame_id:X} has {n} data bytes; "
+                                               f"FD frames carry at most 64")
+        return frame_id, data, flags, rx, FD_DLC_OF_LEN[n], None if n in _LEN_TO_DLC else FD_LENGTH
+    if n > 8:
+        raise UnwritableFrame(CLASSIC_TOO_LONG, f"classic frame 0x{frame_id:X} has {n} data bytes; at most 8")
+    if dlc is None:
+        dlc = n
+    elif not _is_int(dlc) or not 0 <= dlc <= 15:
+        raise UnwritableFrame(BAD_DLC, f"classic DLC must be 0..15, got {dlc!r:.40}")
+    return frame_id, data, flags, rx, int(dlc), None
+
+
+def encode(frame_id: int, data: bytes, flags: int, rx: int, dlc: int) -> bytes:
+    """The payload of a frame's normalized fields (`normalize`)."""
+    return HEAD.pack(frame_id, *(1 if flags & bit else 0 for bit in FLAG_ORDER), rx, dlc, len(data)) + data
+
+
+def fields_of(msg) -> tuple:
+    """(id, data, flags, rx, dlc) of a python-can message, as `CaptureWriter.write_frame` hands them over.
+    A message's dlc of None is no DLC (-1: bad_dlc for a classic frame), not "that of the length"."""
+    dlc = msg.dlc
+    return msg.arbitration_id, snapshot(msg.data), flags_of(msg), msg.is_rx, -1 if dlc is None else dlc
+
+
+def encode_frame(msg: can.Message) -> bytes:
+    """The payload of one frame (the timestamp goes in the MCAP log_time). Raises `UnwritableFrame`
+    (a ValueError) for a frame the encoding cannot represent."""
+    frame_id, data, flags, rx, dlc, _irregular = normalize(*fields_of(msg))
+    return encode(frame_id, data, flags, rx, dlc)
 
 
 def timestamp_ok(ns) -> bool:
     """Whether `ns` can be a log time: an integer in 0..2**64 - 1."""
     return isinstance(ns, int) and 0 <= ns <= MAX_TIMESTAMP_NS
-
-
-def failure_reason(msg, ns) -> str:
-    """The reason for a frame that failed to encode (log time `ns`)."""
-    return unwritable_reason(msg) or (None if timestamp_ok(ns) else BAD_TIMESTAMP) or UNENCODABLE
 
 
 def sequence_step(previous: int, sequence: int) -> int:
@@ -203,54 +250,6 @@ def sequence_step(previous: int, sequence: int) -> int:
     k > 1 after a gap of k - 1 frames, 0 or negative for a repeat or a step back."""
     step = (sequence - previous) & SEQUENCE_MASK
     return step - SEQUENCE_MODULUS if step >= SEQUENCE_MODULUS // 2 else step
-
-
-def encode_frame(msg: can.Message) -> bytes:
-    """The JSON payload of one frame (the timestamp goes in the MCAP log_time).
-    Raises `UnwritableFrame` (a ValueError) for an FD frame of more than 64 bytes;
-    it does not check the other fields (`unwritable_reason` does)."""
-    B = _BOOL
-    if msg.is_fd:
-        n = len(msg.data)
-        dlc = _FD_DLC_OF_LEN[n] if n <= 64 else wire_dlc(msg)  # raises, naming the frame
-    else:
-        dlc = msg.dlc
-    return _FORMAT % (
-        msg.arbitration_id, B[msg.is_extended_id], B[msg.is_fd], B[msg.bitrate_switch],
-        B[msg.error_state_indicator], B[msg.is_error_frame], B[msg.is_remote_frame], dlc,
-        _DIRECTION[msg.is_rx], _b64encode(msg.data, newline=False),
-    )
-
-
-def payload_prefix(msg: can.Message) -> bytes:
-    """`encode_frame(msg)` up to and including `"data":"` (everything but the data)."""
-    B = _BOOL
-    return PREFIX_FORMAT % (
-        msg.arbitration_id, B[msg.is_extended_id], B[msg.is_fd], B[msg.bitrate_switch],
-        B[msg.error_state_indicator], B[msg.is_error_frame], B[msg.is_remote_frame], wire_dlc(msg),
-        _DIRECTION[msg.is_rx],
-    )
-
-
-def base64_length(n: int) -> int:
-    """Length of the base64 text of n bytes (no newline)."""
-    return (n + 2) // 3 * 4
-
-
-def timestamps_ns(msgs) -> list:
-    """`timestamp_ns` of each message's timestamp; None where there is none (NaN,
-    infinite, not a number: the frame is then counted as unwritable, not written)."""
-    try:
-        return [timestamp_ns(m.timestamp) for m in msgs]
-    except Exception:  # noqa: BLE001 - the slow path finds which ones
-        return [_timestamp_or_none(m) for m in msgs]
-
-
-def _timestamp_or_none(m):
-    try:
-        return timestamp_ns(m.timestamp)
-    except Exception:  # noqa: BLE001 - NaN (ValueError), inf (OverflowError), None (TypeError), no attribute
-        return None
 
 
 def timestamp_ns(seconds: float) -> int:
@@ -263,16 +262,74 @@ def timestamp_ns(seconds: float) -> int:
     return whole * 1_000_000_000 + round((seconds - whole) * 1e9)
 
 
+def log_time_of(seconds) -> int | None:
+    """`timestamp_ns(seconds)` if that is a log time (`timestamp_ok`), else None (NaN, infinite,
+    negative, past 2**64 ns, not a number)."""
+    try:
+        ns = timestamp_ns(seconds)
+    except (TypeError, ValueError, OverflowError):
+        return None
+    return ns if timestamp_ok(ns) else None
+
+
 def seconds_from_ns(ns: int) -> float:
     """Inverse of `timestamp_ns`: the float nearest to ns / 1e9 for epoch times."""
     whole, frac = divmod(ns, 1_000_000_000)
     return whole + frac / 1e9
 
 
-def decode_frame(payload: bytes, log_time_ns: int, channel: str | None = None) -> can.Message:
-    """A python-can message back from a payload written by `encode_frame`."""
-    f = json.loads(payload)
-    return message_from_fields(f, log_time_ns, channel)
+# ---- reading -------------------------------------------------------------------------------------
+
+def check_fields(f) -> dict:
+    """The fields of a payload (the view `decode_payload` gives), type- and range-checked: a garbled
+    record must not come back as a frame with an unchecked ID or length."""
+    if not isinstance(f, dict):
+        raise ValueError(f"payload is a {type(f).__name__}, not a JSON object")
+    for key in FLAG_NAMES:
+        if not isinstance(f.get(key), bool):
+            raise ValueError(f"{key!r} must be true or false, got {f.get(key)!r}")
+    for key, hi in (("id", 0x1FFFFFFF), ("dlc", 15)):
+        v = f.get(key)
+        if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v <= hi:
+            raise ValueError(f"{key!r} must be an integer in 0..{hi}, got {v!r}")
+    if f.get("direction") not in ("rx", "tx"):
+        raise ValueError(f"'direction' must be 'rx' or 'tx', got {f.get('direction')!r}")
+    if not isinstance(f.get("data"), str) or len(f["data"]) > 88:  # base64 of 64 bytes
+        raise ValueError(f"'data' must be base64 of 0..64 bytes, got {f.get('data')!r:.100}")
+    return f
+
+
+def _ros1_fields(payload) -> dict:
+    if len(payload) < HEAD_SIZE:
+        raise ValueError(f"a raw frame payload is at least {HEAD_SIZE} bytes, got {len(payload)}")
+    frame_id, *bits, dlc, n = HEAD.unpack_from(payload)
+    if any(b > 1 for b in bits):
+        raise ValueError(f"flags must be 0 or 1, got {bits}")
+    if n > MAX_DATA or HEAD_SIZE + n != len(payload):
+        raise ValueError(f"data length {n} does not match the payload's {len(payload) - HEAD_SIZE} bytes")
+    f = {name: bool(b) for name, b in zip(FLAG_NAMES, bits)}
+    f.update(id=frame_id, dlc=dlc, direction="rx" if bits[6] else "tx",
+             data=_b64encode(payload[HEAD_SIZE:], newline=False).decode())
+    return f
+
+
+def decode_payload(payload: bytes, encoding: str = MESSAGE_ENCODING) -> dict:
+    """The checked fields of a raw frame record in either encoding, as the JSON encoding spelled them:
+    id, extended, fd, brs, esi, error, remote, dlc, direction ("rx"/"tx"), data (base64).
+    ValueError for a garbled payload."""
+    if encoding == MESSAGE_ENCODING:
+        return check_fields(_ros1_fields(payload))
+    if encoding == "json":
+        return check_fields(json.loads(payload))
+    raise ValueError(f"raw frames are {MESSAGE_ENCODING} or json, not {encoding!r}")
+
+
+def is_rx(payload: bytes, encoding: str = MESSAGE_ENCODING) -> bool:
+    """Whether a raw frame record is of a received frame, without decoding it (a quick count;
+    `decode_payload` checks)."""
+    if encoding == MESSAGE_ENCODING:
+        return len(payload) > 10 and payload[10] == 1
+    return b'"direction":"rx"' in payload or b'"direction": "rx"' in payload
 
 
 def message_from_fields(f: dict, log_time_ns: int, channel: str | None = None) -> can.Message:
@@ -296,3 +353,9 @@ def message_from_fields(f: dict, log_time_ns: int, channel: str | None = None) -
         channel=channel,
         check=False,
     )
+
+
+def decode_frame(payload: bytes, log_time_ns: int, channel: str | None = None,
+                 encoding: str = MESSAGE_ENCODING) -> can.Message:
+    """A python-can message back from a raw frame payload."""
+    return message_from_fields(decode_payload(payload, encoding), log_time_ns, channel)

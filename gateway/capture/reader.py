@@ -1,8 +1,10 @@
-"""Reading capture files back: raw frames per bus, metadata, the DBC attachment.
+"""Reading capture files back: raw frames per bus, decoded messages and telemetry, metadata, the DBC.
 
 Finalised files are read through mcap's indexed reader. A file whose writer was
 killed has no summary or footer; `scan_records` reads such a file front to back
 and stops cleanly at the first incomplete or corrupt record (see `recover.py`).
+Raw frames are read in either encoding (ROS 1, and the JSON of older captures);
+`CaptureReader.values` turns any message of a ROS 1 or JSON channel into a dict.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ from mcap.exceptions import McapError
 from mcap.reader import make_reader
 from mcap.records import Channel, Message, Schema
 
-from heavylift.gateway.capture import raw_frame, topics
+from heavylift.gateway.capture import raw_frame, ros1, topics
 
 
 class NotFinalisedError(ValueError):
@@ -38,35 +40,18 @@ _MAGIC = b"\x89MCAP0\r\n"
 _RECOVER_HINT = "expected an intact capture: `heavylift capture --recover` on it keeps the intact chunks"
 
 
-def _checked_fields(f) -> dict:
-    """The raw_frame fields of a payload, type- and range-checked (a garbled
-    record must not come back as a frame with an unchecked ID or length)."""
-    if not isinstance(f, dict):
-        raise ValueError(f"payload is a {type(f).__name__}, not a JSON object")
-    for key in ("extended", "fd", "brs", "esi", "error", "remote"):
-        if not isinstance(f.get(key), bool):
-            raise ValueError(f"{key!r} must be true or false, got {f.get(key)!r}")
-    for key, hi in (("id", 0x1FFFFFFF), ("dlc", 15)):
-        v = f.get(key)
-        if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v <= hi:
-            raise ValueError(f"{key!r} must be an integer in 0..{hi}, got {v!r}")
-    if f.get("direction") not in ("rx", "tx"):
-        raise ValueError(f"'direction' must be 'rx' or 'tx', got {f.get('direction')!r}")
-    if not isinstance(f.get("data"), str) or len(f["data"]) > 88:  # base64 of 64 bytes
-        raise ValueError(f"'data' must be base64 of 0..64 bytes, got {f.get('data')!r:.100}")
-    return f
-
-
 @dataclass(frozen=True)
 class RawRecord:
     bus: str
     log_time: int  # ns
     sequence: int
-    payload: bytes  # the JSON of raw_frame
+    payload: bytes  # raw_frame's encoding
+    encoding: str = raw_frame.MESSAGE_ENCODING  # the channel's message encoding ("ros1"; "json" in older captures)
 
     def fields(self) -> dict:
+        """The frame's checked fields: id, extended, fd, brs, esi, error, remote, dlc, direction, data (base64)."""
         try:
-            return _checked_fields(json.loads(self.payload))
+            return raw_frame.decode_payload(self.payload, self.encoding)
         except ValueError as exc:  # JSONDecodeError and UnicodeDecodeError are ValueErrors
             raise CorruptCaptureError(
                 f"raw frame {self.sequence} on bus {self.bus!r} at {self.log_time} ns is garbled: {exc}") from None
@@ -113,6 +98,7 @@ class CaptureReader:
             self._file.close()
             raise NotFinalisedError(f"{self.path} has no summary section; expected a finalised capture: "
                                     f"`heavylift capture --recover {self.path}` makes one")
+        self._layouts: dict[int, ros1.Layout] = {}
         if any(topics.BUS_KEY not in c.metadata for c in self.raw_channels.values()):
             self._file.close()
             raise CorruptCaptureError(f"{self.path}: a raw channel has no {topics.BUS_KEY!r} metadata; {_RECOVER_HINT}")
@@ -174,11 +160,26 @@ class CaptureReader:
         for _schema, channel, message in self.iter_messages(topic_names, log_time_order=log_time_order):
             bus = wanted.get(channel.id)
             if bus is not None:
-                yield RawRecord(bus, message.log_time, message.sequence, message.data)
+                yield RawRecord(bus, message.log_time, message.sequence, message.data, channel.message_encoding)
 
     def iter_frames(self, buses=None, *, log_time_order: bool = True) -> Iterator[tuple[str, can.Message]]:
         for rec in self.iter_raw(buses, log_time_order=log_time_order):
             yield rec.bus, rec.message()
+
+    def values(self, schema: Schema | None, channel: Channel, message: Message) -> dict:
+        """The fields of a message of a ROS 1 or JSON channel as a dict (uint8[] as bytes)."""
+        try:
+            if channel.message_encoding == ros1.MESSAGE_ENCODING and schema is not None:
+                layout = self._layouts.get(schema.id)
+                if layout is None:
+                    layout = self._layouts[schema.id] = ros1.Layout(schema.data.decode())
+                return layout.decode(message.data)
+            if channel.message_encoding == "json":
+                return json.loads(message.data)
+        except ValueError as exc:
+            raise CorruptCaptureError(f"{self.path}: message {message.sequence} on {channel.topic} at "
+                                      f"{message.log_time} ns is garbled: {exc}") from None
+        raise ValueError(f"{channel.topic}: cannot read {channel.message_encoding!r} messages")
 
 
 def read_frames(path: str | Path, buses=None) -> list[tuple[str, can.Message]]:

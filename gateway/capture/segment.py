@@ -1,11 +1,10 @@
 """One MCAP output file of a capture: header, metadata, DBC attachment, channels.
 
-Owned by the capture's writer thread only (the MCAP writer is not thread safe and
-finishes chunks synchronously inside add_message). Channels are registered
-lazily per file from a catalogue, so a rotated file is self-contained. The file
-is written by `mcap_file.McapFileWriter` (mcap's record classes plus a lean chunk
-builder); raw CAN frames go in through `add_frames`, everything else through
-`add_message`.
+Owned by the capture's writer thread only (the MCAP writer is not thread safe).
+Channels are registered lazily per file from a catalogue, so a rotated file is
+self-contained. The file is written by `mcap_file.McapFileWriter` (mcap's record
+classes plus a chunk built in place): the capture's recorder writes frames into
+its `chunk`, everything else goes through `add_message`.
 
 Naming (the project rule: a capture loses no data, so it never replaces a file):
 a segment is created with O_EXCL (`open(path, "xb")`), so an existing file is
@@ -134,10 +133,13 @@ class Segment:
         self._schemas: dict[tuple[str, bytes], int] = {}
         self.channel_ids: dict[object, int] = {}
         self.add_message = self._mcap.add_message  # (channel id, log time, data, publish time, sequence)
-        self.add_frames = self._mcap.add_raw_frames  # (channel id, msgs, stamps or None, last sequence) -> sequence
-        self.frame_notes = self._mcap.frame_notes  # add_frames' malformed frames: (index, reason, written)
+        self.mcap = self._mcap  # its `chunk` and `finish_chunk` are the recorder's
         self.opened_at = time.monotonic()
-        self.messages = 0
+
+    @property
+    def messages(self) -> int:
+        """Messages in the file so far, the open chunk's included."""
+        return self._mcap.message_count + self._mcap.chunk.count
 
     def channel(self, key, spec: ChannelSpec) -> int:
         cid = self.channel_ids.get(key)

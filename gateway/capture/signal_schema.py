@@ -1,19 +1,21 @@
-"""JSON schemas for decoded DBC messages, so Foxglove can plot any signal by name.
+"""The JSON schema of a decoded DBC message: what a reader gets for one record.
 
-One schema per DBC message: a property per signal with its unit, comment and
-DBC range; signals with value tables also get a `<Signal>_label` string property
-holding the choice name (only present when the raw value has one), so a state
-panel can show "FAULT" while a plot uses the number.
+A decoded channel is written in ROS 1 (`signal_plan`); read back (`CaptureReader.
+values`, then `decoded_values`) a record is a dict with a number per signal and,
+for signals with value tables, a `<Signal>_label` string holding the choice name
+(only present when the raw value has one). This schema describes that dict: per
+signal its unit, comment, DBC range and value table, so the dicts can be checked
+against the DBC (the tests do) and read by name.
 """
 
 from __future__ import annotations
 
 import json
 import math
-import operator
+
+from heavylift.gateway.capture.signal_plan import LABEL_SUFFIX
 
 SCHEMA_PREFIX = "heavylift.dbc."
-LABEL_SUFFIX = "_label"
 
 
 def _signal_property(signal) -> dict:
@@ -59,26 +61,6 @@ def schema_bytes(schema: dict) -> bytes:
     return json.dumps(schema, indent=1).encode()
 
 
-class DecodedEncoder:
-    """Turns a codec's decoded values into the JSON bytes of its channel.
-
-    A format string per message rather than json.dumps (three times cheaper on
-    the writer thread): `%r` of a finite float is its shortest round-trip repr,
-    which is valid JSON; the codec decodes integer raws, so NaN cannot occur.
-    """
-
-    def __init__(self, codec):
-        names = tuple(s.name for s in codec.signals)
-        parts = [f'"{s.name}":' + ("%d" if s.is_integer_valued else "%r") for s in codec.signals]
-        self._format = "{" + ",".join(parts)
-        self._get = operator.itemgetter(*names) if len(names) > 1 else (lambda v, n=names[0]: (v[n],))
-        self._labels = tuple((s.name, s.name + LABEL_SUFFIX, {k: json.dumps(str(v)) for k, v in s.choices.items()})
-                             for s in codec.signals if s.choices)
-
-    def encode(self, values: dict) -> bytes:
-        text = self._format % self._get(values)
-        for name, label, choices in self._labels:
-            quoted = choices.get(values[name])
-            if quoted is not None:
-                text += f',"{label}":{quoted}'
-        return (text + "}").encode()
+def decoded_values(values: dict) -> dict:
+    """A decoded record as the schema describes it: the ROS 1 record's fields without the empty labels."""
+    return {k: v for k, v in values.items() if not (k.endswith(LABEL_SUFFIX) and v == "")}

@@ -1,20 +1,22 @@
 """`CaptureWriter`: records CAN traffic and controller telemetry to MCAP without
 blocking the caller.
 
-The public calls (`write_frame`, `write_frames`, `add_telemetry`) only append a
-tuple to a bounded deque (about 0.2 us; a per-cycle batch costs the same as one
-frame). A writer thread owns the MCAP file and does everything else: JSON
-encoding, decoding against the DBC, chunk compression, rotation, flushing. When
-the deque is full the record is refused and counted (`stats.dropped_*`), never
-silently lost and never waited for.
+The producer calls (`write_raw` with a frame's fields, `write_frame` and its
+batch and nanosecond variants with python-can messages, `add_telemetry`) append
+one tuple to a bounded FIFO and return (`inbox.Inbox`, which this class
+extends; compiled, about 0.1 us a frame). A writer thread owns the MCAP file and
+does everything else: it takes what accumulated in batches, and the recorder
+(`recorder.Recorder`, compiled) checks and numbers each frame and writes its raw
+record and, with `decode=True`, its decoded DBC record straight into the open
+chunk (`chunk.ChunkBuffer`); full chunks are compressed and written with the GIL
+released. When the FIFO is full the record is refused and counted
+(`stats.dropped_*`), never silently lost and never waited for.
 
-Throughput: the file is written by `mcap_file.McapFileWriter`, not mcap's Writer
-(whose per-message `add_message` alone capped the raw path below 200 000 frames/s).
-A batch of raw frames (a `write_frames` call, or consecutive `write_frame`s of one
-bus, coalesced) goes into the open chunk in one tight loop: one cached `struct`
-pack per frame for the record header and its JSON payload
-(`benchmarks/bench_capture.py` measures it against a bare mcap Writer). With
-`decode=True` the batch's decoded messages follow its raw frames in the chunk.
+Encodings (see `raw_frame`, `signal_plan`, `ros1`): raw frames, decoded DBC
+messages and records handed over as bytes with a ROS 1 schema
+(`gateway.telemetry`'s /controller/state) are ROS 1 messages, compact and
+opened by Foxglove from the schema in the file; telemetry handed over as a dict
+is JSON.
 
 Malformed frames (the project rule: counted and dropped, never crash the
 daemon) never stop the writer thread: a frame the raw encoding cannot represent
@@ -50,27 +52,26 @@ import os
 import struct
 import threading
 import time
-from collections import deque
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-import can
-
-from heavylift.gateway.capture import raw_frame, topics
+from heavylift.gateway.capture import raw_frame, ros1, topics
+from heavylift.gateway.capture.inbox import Inbox
 from heavylift.gateway.capture.metadata import CONFIG_RECORD, PRODUCT_RECORD, RUN_RECORD, as_record, heavylift_version, product_record
+from heavylift.gateway.capture.recorder import BAD_BUS, TELEMETRY, Recorder
 from heavylift.gateway.capture.segment import (Attachment, ChannelSpec, Segment, next_rotated_index, rotated_path,
                                      set_aside)
-from heavylift.gateway.capture.signal_schema import DecodedEncoder, message_schema, schema_bytes
+from heavylift.gateway.capture.signal_plan import Plans
+from heavylift.gateway.capture.signal_schema import schema_bytes
 from heavylift.gateway.capture.telemetry_schema import TelemetryEncoder, infer_schema
 
 log = logging.getLogger(__name__)
 
-_FRAME, _FRAMES, _TELEMETRY = 0, 1, 2
-_CHECK_EVERY = 512  # items between clock reads on the writer thread
-_COALESCE = 256  # single frames of one bus taken off the queue as one batch at most
-_IDLE_SLEEP = 0.001
+_BATCH = 256  # items the recorder takes at a time: the GIL is held that long (tens of us compiled)
+# the writer thread's sleep when nothing is queued: how late a record may reach the chunk, and how
+# often the idle thread wakes (each wake takes the GIL from the cycle)
+_IDLE_SLEEP = 0.01
 _CREATE_ATTEMPTS = 100  # names tried for a new file when others keep appearing under the writer's hands
-BAD_BUS = "bad_bus"  # unwritable: frames handed over with a bus name that is not a non-empty string
 
 
 class CaptureError(RuntimeError):
@@ -135,7 +136,7 @@ class CaptureStats:
         return "\n".join(lines)
 
 
-class CaptureWriter:
+class CaptureWriter(Inbox):
     """Records raw frames per bus, decoded DBC messages and telemetry to MCAP.
 
     `path`: the output file; with rotation (`max_bytes` or `rotate_seconds`)
@@ -147,10 +148,12 @@ class CaptureWriter:
     names are accepted too and get their channel on first sight.
     `protocol`: a `dbc.Protocol` (default: `dbc.load_protocol()`); its DBC file is
     attached to every file, and with `decode=True` each decodable frame is also
-    written to `/can/<bus>/<MESSAGE>` as JSON with a schema generated from the DBC.
+    written to `/can/<bus>/<MESSAGE>` with a schema generated from the DBC.
     `config` and `run` (payload, seed, ...) become the "config" and "run"
     metadata records; `extra_metadata` adds further named records.
     `sources` maps a bus name to where it was recorded from ("socketcan:vcan0").
+    The producer calls are the `Inbox`'s: `write_raw`, `write_frame`, `write_frame_ns`,
+    `write_frames`, `write_frames_ns`, `add_telemetry`.
     """
 
     def __init__(
@@ -172,14 +175,13 @@ class CaptureWriter:
         rotate_seconds: float | None = None,
         queue_capacity: int = 262_144,
     ):
-        if queue_capacity < 1:
-            raise ValueError(f"queue_capacity must be at least 1, not {queue_capacity}")
         if flush_interval <= 0:
             raise ValueError(f"flush_interval must be positive seconds, not {flush_interval}")
         if max_bytes is not None and max_bytes < 4 * chunk_size:
             raise ValueError(f"max_bytes ({max_bytes}) must be at least four chunks ({4 * chunk_size} bytes)")
         if rotate_seconds is not None and rotate_seconds <= 0:
             raise ValueError(f"rotate_seconds must be positive, not {rotate_seconds}")
+        super().__init__(queue_capacity)
         self.path = Path(path)
         if protocol is None:
             from heavylift.dbc import load_protocol
@@ -210,21 +212,18 @@ class CaptureWriter:
         for name, record in (extra_metadata or {}).items():
             self._fixed_metadata[name] = {str(k): str(v) for k, v in record.items()}
 
+        self._plans = Plans(protocol, self._dbc_name) if decode else None
+        for name, why in (self._plans.unsupported.items() if self._plans is not None else ()):
+            log.warning("capture: no decoded channel for %s: %s", name, why)
         self._catalogue: dict[object, ChannelSpec] = {}
-        self._encoders: dict[str, DecodedEncoder] = {}
         self._telemetry_encoders: dict[str, TelemetryEncoder] = {}
-        self._sequence: dict[str, int] = {}
+        self._recorder = Recorder(self._plans, self._register_raw, self._register_decoded, self._write_telemetry)
 
-        self._queue: deque = deque()
-        self._capacity = queue_capacity
-        self._drop_lock = threading.Lock()
-        self._dropped_frames = 0
-        self._dropped_telemetry = 0
-        self._open = True
+        self._closed = False
         self._stopping = False
         self._failure: BaseException | None = None
         self._stats = CaptureStats(queue_capacity=queue_capacity)
-        self._stats_lock = threading.Lock()
+        self._stats_lock = threading.Lock()  # the recorder's counters and _stats, read by `stats` from any thread
         self._finished_bytes = 0
 
         self._segment_index = 0  # files of this capture so far: the product record's `segment`
@@ -233,72 +232,21 @@ class CaptureWriter:
         self._thread = threading.Thread(target=self._run, name=f"capture {self.path.name}", daemon=True)
         self._thread.start()
 
-    # ---- producer side: any thread, never blocks -----------------------------
-    def write_frame(self, bus: str, msg: can.Message) -> None:
-        """Queue one frame seen on `bus`. Do not mutate `msg` afterwards."""
-        q = self._queue
-        if len(q) < self._capacity and self._open:
-            q.append((_FRAME, bus, msg))
-        else:
-            self._refuse(frames=1)
-
-    def write_frame_ns(self, bus: str, timestamp_ns: int, msg: can.Message) -> None:
-        """Like `write_frame`, with an integer-nanosecond bus timestamp that
-        overrides `msg.timestamp` (exact where a float is not: clocks in ns, imports)."""
-        q = self._queue
-        if len(q) < self._capacity and self._open:
-            q.append((_FRAMES, bus, (msg,), (timestamp_ns,)))
-        else:
-            self._refuse(frames=1)
-
-    def write_frames(self, bus: str, msgs) -> None:
-        """Queue a batch of frames (one cycle's worth) at the cost of one."""
-        q = self._queue
-        if len(q) < self._capacity and self._open:
-            q.append((_FRAMES, bus, msgs, None))
-        else:
-            self._refuse(frames=len(msgs))
-
-    def write_frames_ns(self, bus: str, timestamps_ns, msgs) -> None:
-        """A batch with integer-nanosecond timestamps, one per frame."""
-        if len(timestamps_ns) != len(msgs):
-            raise ValueError(f"write_frames_ns: {len(timestamps_ns)} timestamps for {len(msgs)} frames")
-        q = self._queue
-        if len(q) < self._capacity and self._open:
-            q.append((_FRAMES, bus, msgs, timestamps_ns))
-        else:
-            self._refuse(frames=len(msgs))
-
-    def add_telemetry(self, topic: str, timestamp_ns: int, values: dict, schema: dict | None = None) -> None:
-        """Queue one telemetry record on `topic` (JSON). `schema` is the channel's
-        JSON schema, used the first time the topic is seen (inferred from `values`
-        if None). `values` is copied shallowly; do not mutate arrays inside it."""
-        q = self._queue
-        if len(q) < self._capacity and self._open:
-            q.append((_TELEMETRY, topic, timestamp_ns, dict(values), schema))
-        else:
-            self._refuse(telemetry=1)
-
-    def _refuse(self, frames: int = 0, telemetry: int = 0) -> None:
-        with self._drop_lock:
-            self._dropped_frames += frames
-            self._dropped_telemetry += telemetry
-
     @property
     def stats(self) -> CaptureStats:
+        r = self._recorder
         with self._stats_lock:
-            snap = replace(self._stats, frames_by_bus=dict(self._stats.frames_by_bus),
-                           undecoded_by_status=dict(self._stats.undecoded_by_status), files=list(self._stats.files),
-                           set_aside=list(self._stats.set_aside),
-                           unwritable_by_reason=dict(self._stats.unwritable_by_reason),
-                           irregular_by_reason=dict(self._stats.irregular_by_reason))
-        snap.dropped_frames, snap.dropped_telemetry = self._dropped_frames, self._dropped_telemetry
+            snap = replace(self._stats, files=list(self._stats.files), set_aside=list(self._stats.set_aside))
+            snap.frames, snap.frames_by_bus = r.frames, r.frames_by_bus()
+            snap.decoded, snap.undecoded = r.decoded, r.undecoded
+            snap.undecoded_by_status = dict(r.undecoded_by_status)
+            snap.telemetry, snap.unwritable_telemetry = r.telemetry, r.unwritable_telemetry
+            snap.unwritable_by_reason = dict(r.unwritable_by_reason)
+            snap.irregular_by_reason = dict(r.irregular_by_reason)
+        snap.unwritable_frames = sum(snap.unwritable_by_reason.values())
+        snap.irregular_frames = sum(snap.irregular_by_reason.values())
+        snap.dropped_frames, snap.dropped_telemetry = self.refused_frames, self.refused_telemetry
         return snap
-
-    @property
-    def backlog(self) -> int:
-        """Items queued and not yet written."""
-        return len(self._queue)
 
     def close(self, timeout: float | None = None) -> CaptureStats:
         """Write everything queued, finalise the file and return the totals.
@@ -306,17 +254,18 @@ class CaptureWriter:
         Raises `CaptureError` if the writer thread failed (the file written so far
         is left for `recover_file`).
         """
-        if self._open:
-            self._open = False
+        if not self._closed:
+            self._closed = True
+            self.stop_accepting()
             self._stopping = True
             self._thread.join(timeout)
             if self._thread.is_alive():
-                raise CaptureError(f"capture writer still busy after {timeout} s with {len(self._queue)} items queued",
+                raise CaptureError(f"capture writer still busy after {timeout} s with {self.backlog} items queued",
                                    self.stats)
         stats = self.stats
         if stats.dropped:
             log.warning("capture %s: %d records were dropped because the queue (%d) was full",
-                        self.path, stats.dropped, self._capacity)
+                        self.path, stats.dropped, self.capacity)
         if stats.unwritable_frames or stats.unwritable_telemetry:
             log.warning("capture %s: %d malformed frames %s and %d telemetry records could not be written",
                         self.path, stats.unwritable_frames, dict(sorted(stats.unwritable_by_reason.items())),
@@ -367,11 +316,13 @@ class CaptureWriter:
         segment = self._new_file(metadata)
         with self._stats_lock:
             self._stats.files.append(str(segment.path))
+        self._recorder.attach(segment.mcap.chunk, segment.mcap.finish_chunk, segment.mcap.chunk_size)
         for bus in self._declared_buses:  # channels first, so every file lists every bus
             self._raw_channel(segment, bus)
-            if self._decode and bus in getattr(self.protocol, "buses", {}):
-                for codec in self.protocol.on_bus(bus):
-                    self._decoded_channel(segment, bus, codec)
+            if self._plans is not None and bus in getattr(self.protocol, "buses", {}):
+                for plan in self._plans.plans:
+                    if bus in plan.codec.buses:
+                        self._decoded_channel(segment, bus, plan)
         return segment
 
     def _raw_channel(self, segment: Segment, bus: str) -> int:
@@ -383,34 +334,72 @@ class CaptureWriter:
             meta = {topics.KIND_KEY: topics.RAW_KIND, topics.BUS_KEY: bus}
             if bus in self._sources:
                 meta[topics.SOURCE_KEY] = self._sources[bus]
-            spec = ChannelSpec(topics.raw_topic(bus), raw_frame.SCHEMA_NAME, raw_frame.RAW_FRAME_SCHEMA_BYTES, meta)
+            spec = ChannelSpec(topics.raw_topic(bus), raw_frame.SCHEMA_NAME, raw_frame.RAW_FRAME_SCHEMA_BYTES, meta,
+                               raw_frame.MESSAGE_ENCODING, raw_frame.SCHEMA_ENCODING)
             self._catalogue[key] = spec
-            self._sequence.setdefault(bus, 0)
         return segment.channel(key, spec)
 
-    def _decoded_channel(self, segment: Segment, bus: str, codec) -> int:
-        key = (topics.DECODED_KIND, bus, codec.name)
+    def _decoded_channel(self, segment: Segment, bus: str, plan) -> int:
+        key = (topics.DECODED_KIND, bus, plan.name)
         spec = self._catalogue.get(key)
         if spec is None:
-            schema = message_schema(codec, self._dbc_name)
-            meta = {topics.KIND_KEY: topics.DECODED_KIND, topics.BUS_KEY: bus, topics.MESSAGE_KEY: codec.name,
-                    "frame_id": str(codec.frame_id)}
-            spec = ChannelSpec(topics.decoded_topic(bus, codec.name), schema["title"], schema_bytes(schema), meta)
+            meta = {topics.KIND_KEY: topics.DECODED_KIND, topics.BUS_KEY: bus, topics.MESSAGE_KEY: plan.name,
+                    "frame_id": str(plan.frame_id)}
+            spec = ChannelSpec(topics.decoded_topic(bus, plan.name), plan.schema.name, plan.schema.data, meta,
+                               ros1.MESSAGE_ENCODING, plan.schema.encoding)
             self._catalogue[key] = spec
-            self._encoders.setdefault(codec.name, DecodedEncoder(codec))
         return segment.channel(key, spec)
 
-    def _telemetry_channel(self, segment: Segment, topic: str, values: dict, schema: dict | None) -> int:
+    def _register_raw(self, bus: str) -> int:
+        """The recorder's callback: bus's raw channel in the open file."""
+        return self._raw_channel(self._segment, bus)
+
+    def _register_decoded(self, bus: str, plan) -> int:
+        """The recorder's callback: the decoded channel of (bus, plan) in the open file."""
+        return self._decoded_channel(self._segment, bus, plan)
+
+    def _telemetry_channel(self, segment: Segment, topic: str, values, schema) -> int:
         key = (topics.TELEMETRY_KIND, topic)
         spec = self._catalogue.get(key)
         if spec is None:
-            if schema is None:
-                schema = infer_schema(topic, values)
-            name = schema.get("title") or f"heavylift.telemetry{topic.replace('/', '.')}"
-            spec = ChannelSpec(topic, name, schema_bytes(schema), {topics.KIND_KEY: topics.TELEMETRY_KIND})
+            if isinstance(schema, ros1.MessageSchema):
+                spec = ChannelSpec(topic, schema.name, schema.data, {topics.KIND_KEY: topics.TELEMETRY_KIND},
+                                   ros1.MESSAGE_ENCODING, schema.encoding)
+            else:
+                if schema is None:
+                    schema = infer_schema(topic, values)
+                name = schema.get("title") or f"heavylift.telemetry{topic.replace('/', '.')}"
+                spec = ChannelSpec(topic, name, schema_bytes(schema), {topics.KIND_KEY: topics.TELEMETRY_KIND})
+                self._telemetry_encoders[topic] = TelemetryEncoder()
             self._catalogue[key] = spec
-            self._telemetry_encoders[topic] = TelemetryEncoder()
         return segment.channel(key, spec)
+
+    def _write_telemetry(self, item: tuple) -> bool:
+        """The recorder's callback for a telemetry record: written (True) or not (False, counted)."""
+        _kind, topic, timestamp_ns, values, schema = item
+        seg = self._segment
+        try:  # a record that cannot be encoded (a value JSON has no form for, a time that is no time) is counted
+            cid = seg.channel_ids.get((topics.TELEMETRY_KIND, topic))
+            if cid is None:
+                cid = self._telemetry_channel(seg, topic, values, schema)
+            encoder = self._telemetry_encoders.get(topic)
+            if type(values) is bytes:
+                if encoder is not None:
+                    raise TypeError(f"telemetry on {topic} is JSON: a record of bytes does not fit its channel")
+                data = values
+                self._recorder.set_topic_channel(topic, cid)  # the next ones go straight in
+            else:
+                if encoder is None:
+                    raise TypeError(f"telemetry on {topic} is {self._catalogue[(topics.TELEMETRY_KIND, topic)].message_encoding}: "
+                                    f"records must arrive encoded, as bytes")
+                data = encoder.encode(values)
+            seg.add_message(cid, int(timestamp_ns), data, int(timestamp_ns), 0)
+        except (TypeError, ValueError, OverflowError, AttributeError, struct.error) as exc:
+            if self._recorder.unwritable_telemetry == 0:
+                log.warning("capture %s: telemetry on %s could not be written (%r); counting such records",
+                            self.path, topic, exc)
+            return False
+        return True
 
     def _run(self) -> None:
         try:
@@ -423,67 +412,41 @@ class CaptureWriter:
             self._discard_forever()
 
     def _discard_forever(self) -> None:
-        q = self._queue
         while True:
-            try:
-                item = q.popleft()
-            except IndexError:
+            items = self.take(_BATCH)
+            if not items:
                 if self._stopping:
                     return
                 time.sleep(0.01)
                 continue
-            if item[0] == _TELEMETRY:
-                self._refuse(telemetry=1)
-            else:
-                self._refuse(frames=1 if item[0] == _FRAME else len(item[2]))
+            telemetry = sum(1 for item in items if item[0] == TELEMETRY)
+            self.count_refused(len(items) - telemetry, telemetry)
 
     def _drain(self) -> None:
-        q = self._queue
-        pop = q.popleft
+        recorder = self._recorder
         last_flush = time.monotonic()
         warned_drops = 0
         warned_unwritable = 0
-        countdown = _CHECK_EVERY
         while True:
-            try:
-                item = pop()
-            except IndexError:
-                item = None
-            if item is not None:
-                kind = item[0]
-                if kind == _FRAME:
-                    # consecutive single frames of one bus go in as one batch
-                    bus = item[1]
-                    batch = [item[2]]
-                    while q and len(batch) < _COALESCE:
-                        nxt = q[0]
-                        if nxt[0] != _FRAME or nxt[1] != bus:
-                            break
-                        batch.append(pop()[2])
-                    self._write_frames(bus, batch, None)
-                    countdown -= len(batch) - 1
-                elif kind == _FRAMES:
-                    self._write_frames(item[1], item[2], item[3])
-                else:
-                    self._write_telemetry(*item[1:])
-                countdown -= 1
-                if countdown > 0:
-                    continue
-            countdown = _CHECK_EVERY
-            backlog = len(q)
+            queued = self.backlog
+            items = self.take(_BATCH)
+            if items:
+                with self._stats_lock:
+                    recorder.write(items)
+                    if queued > self._stats.queue_high_water:
+                        self._stats.queue_high_water = queued
+                    self._stats.bytes = self._finished_bytes + self._segment.size()
             now = time.monotonic()
-            with self._stats_lock:
-                if backlog > self._stats.queue_high_water:
-                    self._stats.queue_high_water = backlog
-                self._stats.bytes = self._finished_bytes + self._segment.size()
-            if self._dropped_frames + self._dropped_telemetry > warned_drops:
-                warned_drops = self._dropped_frames + self._dropped_telemetry
+            dropped = self.refused_frames + self.refused_telemetry
+            if dropped > warned_drops:
+                warned_drops = dropped
                 log.warning("capture %s: %d records dropped so far (queue full at %d)", self.path, warned_drops,
-                            self._capacity)
-            if self._stats.unwritable_frames > warned_unwritable:
-                warned_unwritable = self._stats.unwritable_frames
+                            self.capacity)
+            unwritable = sum(recorder.unwritable_by_reason.values())
+            if unwritable > warned_unwritable:
+                warned_unwritable = unwritable
                 log.warning("capture %s: %d malformed frames not written so far %s", self.path, warned_unwritable,
-                            dict(sorted(self._stats.unwritable_by_reason.items())))
+                            dict(sorted(recorder.unwritable_by_reason.items())))
             if self._should_rotate(now):
                 self._rotate()
                 last_flush = now
@@ -492,8 +455,8 @@ class CaptureWriter:
                 last_flush = now
                 with self._stats_lock:
                     self._stats.flushes += 1
-            if item is None:
-                if self._stopping and not q:
+            if not items:
+                if self._stopping and not self.backlog:
                     break
                 time.sleep(_IDLE_SLEEP)
         self._segment.close()
@@ -516,97 +479,5 @@ class CaptureWriter:
         self._segment = self._open_segment()
         log.info("capture: finished %s, writing %s", old.path, self._segment.path)
 
-    def _write_frames(self, bus: str, msgs, stamps) -> None:
-        seg = self._segment
-        try:
-            cid = seg.channel_ids[(topics.RAW_KIND, bus)]
-        except (KeyError, TypeError):  # TypeError: a bus "name" that is not even hashable
-            if not isinstance(bus, str) or not bus:  # no channel to put them on
-                with self._stats_lock:
-                    counts = self._stats.unwritable_by_reason
-                    counts[BAD_BUS] = counts.get(BAD_BUS, 0) + len(msgs)
-                    self._stats.unwritable_frames += len(msgs)
-                return
-            cid = self._raw_channel(seg, bus)
-        first = self._sequence[bus]
-        notes = seg.frame_notes  # malformed frames of the batch, filled by add_frames
-        n_decoded = 0
-        failures: dict[str, int] | None = None
-        if not self._decode:
-            self._sequence[bus] = seg.add_frames(cid, msgs, stamps, first)
-        else:
-            if stamps is None:
-                stamps = raw_frame.timestamps_ns(msgs)
-            self._sequence[bus] = seg.add_frames(cid, msgs, stamps, first)
-            # the decoded messages of the batch follow its raw frames, each with its raw frame's
-            # log time and sequence number (modulo 2**32: add_message wraps it)
-            skip = {i for i, _reason, written in notes if not written} if notes else ()
-            add = seg.add_message
-            decode_frame = self.protocol.decode_frame
-            encoders = self._encoders
-            decoded_ids = seg.channel_ids
-            for i, (msg, ns) in enumerate(zip(msgs, stamps)):
-                if i in skip or msg.is_error_frame or msg.is_remote_frame:
-                    continue
-                d = decode_frame(msg.arbitration_id, msg.data, extended=msg.is_extended_id, is_fd=msg.is_fd)
-                if d.values is not None:
-                    codec = d.codec
-                    dcid = decoded_ids.get((topics.DECODED_KIND, bus, codec.name))
-                    if dcid is None:
-                        dcid = self._decoded_channel(seg, bus, codec)
-                    add(dcid, ns, encoders[codec.name].encode(d.values), ns, first + 1 + i)
-                    n_decoded += 1
-                else:
-                    if failures is None:
-                        failures = {}
-                    key = getattr(d.status, "value", str(d.status))
-                    failures[key] = failures.get(key, 0) + 1
-        n = len(msgs)
-        unwritable: dict[str, int] | None = None
-        irregular: dict[str, int] | None = None
-        if notes:
-            unwritable, irregular = {}, {}
-            for _i, reason, written in notes:
-                counts = irregular if written else unwritable
-                counts[reason] = counts.get(reason, 0) + 1
-            n -= sum(unwritable.values())
-        seg.messages += n
-        with self._stats_lock:
-            st = self._stats
-            st.frames += n
-            st.frames_by_bus[bus] = st.frames_by_bus.get(bus, 0) + n
-            st.decoded += n_decoded
-            if failures:
-                for key, count in failures.items():
-                    st.undecoded += count
-                    st.undecoded_by_status[key] = st.undecoded_by_status.get(key, 0) + count
-            if unwritable:
-                for key, count in unwritable.items():
-                    st.unwritable_frames += count
-                    st.unwritable_by_reason[key] = st.unwritable_by_reason.get(key, 0) + count
-            if irregular:
-                for key, count in irregular.items():
-                    st.irregular_frames += count
-                    st.irregular_by_reason[key] = st.irregular_by_reason.get(key, 0) + count
 
-    def _write_telemetry(self, topic: str, timestamp_ns: int, values: dict, schema: dict | None) -> None:
-        seg = self._segment
-        try:  # a record that cannot be encoded (a value JSON has no form for, a time that is no time) is counted
-            cid = seg.channel_ids.get((topics.TELEMETRY_KIND, topic))
-            if cid is None:
-                cid = self._telemetry_channel(seg, topic, values, schema)
-            data = self._telemetry_encoders[topic].encode(values)
-            seg.add_message(cid, int(timestamp_ns), data, int(timestamp_ns), 0)
-        except (TypeError, ValueError, OverflowError, AttributeError, struct.error) as exc:
-            with self._stats_lock:
-                self._stats.unwritable_telemetry += 1
-            if self._stats.unwritable_telemetry == 1:
-                log.warning("capture %s: telemetry on %s could not be written (%r); counting such records",
-                            self.path, topic, exc)
-            return
-        seg.messages += 1
-        with self._stats_lock:
-            self._stats.telemetry += 1
-
-
-__all__ = ["CaptureError", "CaptureStats", "CaptureWriter"]
+__all__ = ["BAD_BUS", "CaptureError", "CaptureStats", "CaptureWriter"]

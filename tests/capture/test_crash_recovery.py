@@ -44,8 +44,9 @@ def test_sigkill_mid_run_loses_at_most_one_chunk(tmp_path):
     with CaptureReader(report.output) as reader:
         sequences = [r.sequence for r in reader.iter_raw(log_time_order=False)]
     assert sequences == list(range(1, len(sequences) + 1)), "recovered frames must be a gapless prefix"
-    # one raw frame record is > 150 bytes uncompressed, so a 64 KiB chunk holds < 450 of them
-    frames_per_chunk = chunk_size // 150 + 1
+    # the child's raw frame records are 63 bytes uncompressed (31 of Message record header, 16 of frame head, 16
+    # of data), so a 64 KiB chunk holds at most 1041 of them
+    frames_per_chunk = chunk_size // 63 + 1
     lost = written - len(sequences)
     assert lost <= frames_per_chunk, f"lost {lost} frames of {written}; one chunk holds at most {frames_per_chunk}"
 
@@ -73,7 +74,7 @@ def _chunked_capture(path, n=6000):
 
     from heavylift.gateway.capture import CaptureWriter
 
-    with CaptureWriter(path, ["base"], decode=False, chunk_size=16 * 1024) as w:
+    with CaptureWriter(path, ["base"], decode=False, chunk_size=4 * 1024) as w:
         for i in range(n):
             w.write_frame_ns("base", 10**9 + i * 10**6, can.Message(arbitration_id=0x100 + i % 5, is_extended_id=False,
                                                                     data=i.to_bytes(8, "little")))
@@ -93,18 +94,20 @@ def _recovered_values(path):
 
 def _values_in(path, chunk):
     """The frame values a chunk holds, read from the intact file's bytes."""
-    import base64
     import io
-    import json
 
     from mcap.data_stream import ReadDataStream
+    from mcap.reader import make_reader
     from mcap.records import Chunk, Message
     from mcap.stream_reader import breakup_chunk
 
+    from ros1_reference import decode
+
     with open(path, "rb") as f:
+        [schema] = make_reader(f).get_summary().schemas.values()
         f.seek(chunk.chunk_start_offset + 9)
         record = Chunk.read(ReadDataStream(io.BytesIO(f.read(chunk.chunk_length - 9))))
-    return sorted(int.from_bytes(base64.b64decode(json.loads(r.data)["data"]), "little")
+    return sorted(int.from_bytes(decode(schema.data.decode(), r.data)["data"], "little")
                   for r in breakup_chunk(record, validate_crc=True) if isinstance(r, Message))
 
 

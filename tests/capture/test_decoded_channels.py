@@ -1,12 +1,13 @@
-"""Decoded DBC channels: one per (bus, message), JSON valid against its schema."""
-
-import json
+"""Decoded DBC channels: one per (bus, message), each record valid against the message's schema from the DBC."""
 
 import can
 import jsonschema
 from mcap.reader import make_reader
 
 from heavylift.gateway.capture import CaptureWriter
+from heavylift.gateway.capture.signal_schema import decoded_values, message_schema
+
+from ros1_reference import decode
 
 
 def _frames(protocol, n_cycles: int):
@@ -42,8 +43,9 @@ def test_every_message_decodes_and_validates(tmp_path, protocol):
             if channel.metadata.get("heavylift.kind") != "decoded":
                 continue
             seen.add(channel.topic)
-            sch = json.loads(schema.data)
-            value = json.loads(message.data)
+            # read from the schema in the file alone, checked against the one made from the DBC
+            sch = message_schema(protocol.by_name(channel.metadata["heavylift.message"]))
+            value = decoded_values(decode(schema.data.decode(), message.data))
             jsonschema.validate(value, sch)
             assert set(sch["required"]) <= set(value)
     expected = {f"/can/{bus}/{c.name}" for c in protocol.messages for bus in c.buses}

@@ -21,10 +21,11 @@ from heavylift.gateway.capture import CaptureReader, CaptureWriter
 from heavylift.gateway.capture.candump_convert import export_candump
 from heavylift.gateway.capture.inspect_summary import as_json, as_table, summarise
 from heavylift.gateway.capture.mcap_file import McapFileWriter
-from heavylift.gateway.capture.raw_frame import SCHEMA_NAME, timestamp_ns
+from heavylift.gateway.capture.raw_frame import MESSAGE_ENCODING, SCHEMA_ENCODING, SCHEMA_NAME, timestamp_ns
 from heavylift.gateway.capture.reader import RawRecord
 
 from capture_frames import T0, edge_case_frames, frame_key
+from ros1_reference import add_frames, recorder
 
 
 def _msg(**kw) -> can.Message:
@@ -212,10 +213,11 @@ def test_the_writer_notes_each_malformed_frame_and_writes_the_others():
     out = io.BytesIO()
     w = McapFileWriter(out, compression="none", chunk_size=512)
     w.start()
-    cid = w.register_channel("/can/x/raw", "json", w.register_schema(SCHEMA_NAME, "jsonschema", b"{}"))
-    assert w.add_raw_frames(cid, msgs, None, 100) == 100 + len(msgs)
-    assert w.frame_notes == expected
-    assert w.add_raw_frames(cid, good, None, 0) == len(good) and w.frame_notes == []  # cleared per call
+    cid = w.register_channel("/can/x/raw", MESSAGE_ENCODING, w.register_schema(SCHEMA_NAME, SCHEMA_ENCODING, b""))
+    rec = recorder(w, cid)
+    assert add_frames(rec, msgs, None, 100) == 100 + len(msgs)
+    assert rec.notes == expected
+    assert add_frames(rec, good, None, 0) == len(good) and rec.notes == []  # cleared per call
     w.finish()
     got = [m.sequence for _s, _c, m in make_reader(io.BytesIO(out.getvalue())).iter_messages(log_time_order=False)]
     assert got == [101 + i for i in range(len(msgs)) if i % 2 == 0 or bad[i // 2][2]] + list(range(1, len(good) + 1))
@@ -247,10 +249,11 @@ def test_any_frames_never_raise_and_what_is_written_reads_back_exactly(frames, s
     out = io.BytesIO()
     w = McapFileWriter(out, compression="none", chunk_size=700)
     w.start()
-    cid = w.register_channel("/can/x/raw", "json", w.register_schema(SCHEMA_NAME, "jsonschema", b"{}"),
+    cid = w.register_channel("/can/x/raw", MESSAGE_ENCODING, w.register_schema(SCHEMA_NAME, SCHEMA_ENCODING, b""),
                              {"heavylift.kind": "raw", "heavylift.bus": "x"})
-    w.add_raw_frames(cid, frames, None, start)
-    left_out = {i for i, _reason, written in w.frame_notes if not written}
+    rec = recorder(w, cid)
+    add_frames(rec, frames, None, start)
+    left_out = {i for i, _reason, written in rec.notes if not written}
     w.finish()
     got = [m for _s, _c, m in make_reader(io.BytesIO(out.getvalue())).iter_messages(log_time_order=False)]
     kept = [(i, f) for i, f in enumerate(frames) if i not in left_out]

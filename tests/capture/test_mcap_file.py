@@ -19,9 +19,11 @@ from mcap.writer import CompressionType, Writer
 
 from heavylift.gateway.capture import CaptureReader, CaptureWriter
 from heavylift.gateway.capture.mcap_file import McapFileWriter
-from heavylift.gateway.capture.raw_frame import FD_LENGTHS, RAW_FRAME_SCHEMA_BYTES, SCHEMA_NAME, encode_frame, timestamp_ns
+from heavylift.gateway.capture.raw_frame import (FD_LENGTHS, MESSAGE_ENCODING, RAW_FRAME_SCHEMA, RAW_FRAME_SCHEMA_BYTES,
+                                                 SCHEMA_ENCODING, SCHEMA_NAME, encode_frame, timestamp_ns)
 
 from capture_frames import NonSeekable, edge_case_frames, frame_key
+from ros1_reference import add_frames, decode, recorder
 
 COMPRESSIONS = ["zstd", "lz4", "none"]
 MAGIC = b"\x89MCAP0\r\n"
@@ -265,9 +267,10 @@ def test_mcap_readers_seekable_and_streamed_read_every_message(tmp_path, protoco
     assert [k[2] for k in in_time_order] == sorted(k[2] for k in in_file_order)
     assert [k[2] for k in streamed_sorted] == sorted(k[2] for k in in_file_order)
     assert [k[1] for k in raw_only] == list(range(1, 2501))
-    for _schema, channel, message in make_reader(io.BytesIO(data)).iter_messages():
-        assert channel.message_encoding == "json"
-        json.loads(message.data)
+    for schema, channel, message in make_reader(io.BytesIO(data)).iter_messages():
+        # every message is exactly one message of its channel's schema, read from the file alone
+        assert (schema.encoding, channel.message_encoding) == (SCHEMA_ENCODING, MESSAGE_ENCODING)
+        decode(schema.data.decode(), message.data)
 
 
 @pytest.mark.parametrize("compression", COMPRESSIONS)
@@ -332,16 +335,17 @@ def test_same_messages_as_mcaps_own_writer():
     ours, theirs = io.BytesIO(), io.BytesIO()
     w = McapFileWriter(ours, chunk_size=8192, compression="zstd")
     w.start(library="test")
-    cid = w.register_channel("/can/base/raw", "json", w.register_schema(SCHEMA_NAME, "jsonschema",
-                                                                          RAW_FRAME_SCHEMA_BYTES), {"k": "v"})
+    cid = w.register_channel("/can/base/raw", MESSAGE_ENCODING, w.register_schema(SCHEMA_NAME, SCHEMA_ENCODING,
+                                                                                    RAW_FRAME_SCHEMA_BYTES), {"k": "v"})
+    rec = recorder(w, cid)
     seq = 0
     for i in range(0, len(frames), 37):
-        seq = w.add_raw_frames(cid, frames[i:i + 37], None, seq)
+        seq = add_frames(rec, frames[i:i + 37], None, seq)
     w.finish()
     m = Writer(theirs, chunk_size=8192, compression=CompressionType.ZSTD)
     m.start()
-    mcid = m.register_channel("/can/base/raw", "json", m.register_schema(SCHEMA_NAME, "jsonschema",
-                                                                          RAW_FRAME_SCHEMA_BYTES), {"k": "v"})
+    mcid = m.register_channel("/can/base/raw", MESSAGE_ENCODING, m.register_schema(SCHEMA_NAME, SCHEMA_ENCODING,
+                                                                                     RAW_FRAME_SCHEMA_BYTES), {"k": "v"})
     for s, f in enumerate(frames, 1):
         ns = timestamp_ns(f.timestamp)
         m.add_message(mcid, ns, encode_frame(f), ns, s)
@@ -371,8 +375,8 @@ FD_OR_CLASSIC = st.one_of(
 @given(st.lists(st.tuples(st.sampled_from([0, 0x100, 0x7FF, 0x1ABCDEF, 0x1FFFFFFF]), st.booleans(), st.booleans(),
                           FD_OR_CLASSIC,
                           st.integers(0, 2**40)), min_size=1, max_size=60))
-def test_cached_layouts_give_encode_frames_bytes(frames):
-    """Whatever mix of layouts (and cache hits), each payload is encode_frame's and each log time exact."""
+def test_every_frame_layout_gives_encode_frames_bytes(frames):
+    """Whatever mix of layouts, each payload is encode_frame's and each log time exact."""
     msgs, stamps = [], []
     for arb, ext, rx, kind, ns in frames:
         arb = arb if ext else arb & 0x7FF
@@ -382,10 +386,11 @@ def test_cached_layouts_give_encode_frames_bytes(frames):
     out = io.BytesIO()
     w = McapFileWriter(out, chunk_size=300, compression="none")
     w.start()
-    cid = w.register_channel("/can/x/raw", "json", w.register_schema(SCHEMA_NAME, "jsonschema", b"{}"))
+    cid = w.register_channel("/can/x/raw", MESSAGE_ENCODING, w.register_schema(SCHEMA_NAME, SCHEMA_ENCODING, b""))
+    rec = recorder(w, cid)
     half = len(msgs) // 2
-    seq = w.add_raw_frames(cid, msgs[:half], stamps[:half], 0)
-    seq = w.add_raw_frames(cid, msgs[half:] + msgs[:half], stamps[half:] + stamps[:half], seq)
+    seq = add_frames(rec, msgs[:half], stamps[:half], 0)
+    seq = add_frames(rec, msgs[half:] + msgs[:half], stamps[half:] + stamps[:half], seq)
     assert seq == len(msgs) + half
     w.finish()
     got = [(m.sequence, m.log_time, m.data) for _s, _c, m in make_reader(io.BytesIO(out.getvalue())).iter_messages(
@@ -406,8 +411,8 @@ def test_frames_differing_only_in_dlc_or_flags_keep_them():
     out = io.BytesIO()
     w = McapFileWriter(out, compression="none")
     w.start()
-    cid = w.register_channel("/can/x/raw", "json", 0)
-    w.add_raw_frames(cid, msgs + msgs, list(range(2 * len(msgs))), 0)
+    cid = w.register_channel("/can/x/raw", MESSAGE_ENCODING, 0)
+    add_frames(recorder(w, cid), msgs + msgs, list(range(2 * len(msgs))), 0)
     w.finish()
     got = [m.data for _s, _c, m in make_reader(io.BytesIO(out.getvalue())).iter_messages(log_time_order=False)]
     assert got == [encode_frame(m) for m in msgs + msgs]
@@ -421,17 +426,19 @@ def test_an_fd_frame_of_no_fd_length_is_written_as_it_came_and_one_of_65_bytes_i
     out = io.BytesIO()
     w = McapFileWriter(out, compression="none")
     w.start()
-    cid = w.register_channel("/can/x/raw", "json", 0)
+    cid = w.register_channel("/can/x/raw", MESSAGE_ENCODING, 0)
     odd = can.Message(arbitration_id=0x191, is_fd=True, is_extended_id=False, data=bytes(range(9)), check=False)
     huge = can.Message(arbitration_id=0x191, is_fd=True, is_extended_id=False, data=bytes(65), check=False)
     good = can.Message(arbitration_id=0x191, is_fd=True, is_extended_id=False, data=bytes(12))
-    assert w.add_raw_frames(cid, [odd, huge, good, odd], [1, 2, 3, 4], 0) == 4
-    assert w.frame_notes == [(0, "fd_length", True), (1, "fd_too_long", False), (3, "fd_length", True)]
+    rec = recorder(w, cid)
+    assert add_frames(rec, [odd, huge, good, odd], [1, 2, 3, 4], 0) == 4
+    assert rec.notes == [(0, "fd_length", True), (1, "fd_too_long", False), (3, "fd_length", True)]
     w.finish()
     got = [(m.sequence, m.data) for _s, _c, m in make_reader(io.BytesIO(out.getvalue())).iter_messages(
         log_time_order=False)]
     assert got == [(1, encode_frame(odd)), (3, encode_frame(good)), (4, encode_frame(odd))]
-    assert b'"dlc":9,' in encode_frame(odd) and b'"dlc":9,' in encode_frame(good)
+    fields = [decode(RAW_FRAME_SCHEMA.text, encode_frame(m)) for m in (odd, good)]
+    assert [f["dlc"] for f in fields] == [9, 9] and [f["data"] for f in fields] == [bytes(range(9)), bytes(12)]
     with pytest.raises(ValueError, match="0x191 has 65 data bytes"):
         encode_frame(huge)
     with pytest.raises(ValueError, match="schema 7 is not registered"):

@@ -9,6 +9,7 @@ from heavylift.gateway.capture import CaptureReader, CaptureWriter
 from heavylift.gateway.capture.raw_frame import RAW_FRAME_SCHEMA, SCHEMA_NAME, seconds_from_ns, timestamp_ns
 
 from capture_frames import NonSeekable, edge_case_frames, frame_key
+from ros1_reference import decode
 
 
 
@@ -58,7 +59,13 @@ def test_mcap_library_reads_every_message_and_schemas_validate(tmp_path, protoco
     assert [(c.topic, m.sequence, m.log_time, m.data) for _s, c, m in streamed] == \
         [(c.topic, m.sequence, m.log_time, m.data) for _s, c, m in messages]
     for schema, channel, message in messages:
-        assert schema.encoding == "jsonschema" and channel.message_encoding == "json"
-        jsonschema.validate(json.loads(message.data), json.loads(schema.data))
+        # frames in ROS 1, each exactly one message of its schema; telemetry given as a dict in JSON
+        if channel.topic.startswith("/can/"):
+            assert schema.encoding == "ros1msg" and channel.message_encoding == "ros1"
+            decode(schema.data.decode(), message.data)
+        else:
+            assert schema.encoding == "jsonschema" and channel.message_encoding == "json"
+            jsonschema.validate(json.loads(message.data), json.loads(schema.data))
     raw_schema = next(s for s in summary.schemas.values() if s.name == SCHEMA_NAME)
-    assert json.loads(raw_schema.data) == RAW_FRAME_SCHEMA
+    assert raw_schema.data == RAW_FRAME_SCHEMA.data
+    assert {c.topic for c in summary.channels.values()} >= {"/can/base/raw", "/controller/joints"}

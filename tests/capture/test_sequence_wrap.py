@@ -13,9 +13,10 @@ from mcap.reader import make_reader
 from heavylift.gateway.capture import CaptureReader, CaptureWriter
 from heavylift.gateway.capture.inspect_summary import BusSummary, sequence_gaps, summarise
 from heavylift.gateway.capture.mcap_file import McapFileWriter
-from heavylift.gateway.capture.raw_frame import SCHEMA_NAME, sequence_step
+from heavylift.gateway.capture.raw_frame import MESSAGE_ENCODING, SCHEMA_ENCODING, SCHEMA_NAME, sequence_step
 
 from capture_frames import T0, edge_case_frames
+from ros1_reference import add_frames, recorder
 
 WRAP = 2**32
 
@@ -32,7 +33,7 @@ def _start_near_the_wrap(w: CaptureWriter, bus: str, last: int) -> None:
     """Make `last` the bus's last sequence number given out. Safe before the first frame
     of the bus is queued: the writer thread reads the counter only to number frames."""
     assert w.backlog == 0 and w.stats.frames == 0
-    w._sequence[bus] = last
+    w._recorder.set_sequence(bus, last)
 
 
 def test_sequence_step_is_serial_number_arithmetic():
@@ -45,13 +46,14 @@ def test_the_writer_numbers_across_the_wrap_in_one_batch_and_skips_a_malformed_f
     out = io.BytesIO()
     w = McapFileWriter(out, compression="none", chunk_size=256)
     w.start()
-    cid = w.register_channel("/can/x/raw", "json", w.register_schema(SCHEMA_NAME, "jsonschema", b"{}"))
+    cid = w.register_channel("/can/x/raw", MESSAGE_ENCODING, w.register_schema(SCHEMA_NAME, SCHEMA_ENCODING, b""))
+    rec = recorder(w, cid)
     msgs = _frames(6)
     msgs[3] = can.Message(timestamp=T0, arbitration_id=0x800, is_extended_id=False, check=False)  # unwritable
-    assert w.add_raw_frames(cid, msgs, None, WRAP - 4) == 2  # WRAP - 3 .. WRAP - 1, then 0 (left out), 1, 2
-    assert w.frame_notes == [(3, "id_out_of_range", False)]
-    assert w.add_raw_frames(cid, _frames(2), None, WRAP - 1) == 1  # 0xFFFFFFFF was the last: 0, 1
-    assert w.add_raw_frames(cid, _frames(1), None, WRAP + 7) == 8  # any counter is taken modulo 2**32
+    assert add_frames(rec, msgs, None, WRAP - 4) == 2  # WRAP - 3 .. WRAP - 1, then 0 (left out), 1, 2
+    assert rec.notes == [(3, "id_out_of_range", False)]
+    assert add_frames(rec, _frames(2), None, WRAP - 1) == 1  # 0xFFFFFFFF was the last: 0, 1
+    assert add_frames(rec, _frames(1), None, WRAP + 7) == 8  # any counter is taken modulo 2**32
     w.add_message(cid, 1, b"{}", 1, WRAP + 5)
     w.finish()
     got = [m.sequence for _s, _c, m in make_reader(io.BytesIO(out.getvalue())).iter_messages(log_time_order=False)]

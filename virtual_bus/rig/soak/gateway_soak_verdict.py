@@ -94,8 +94,9 @@ def read_capture(paths: list[Path], snapshots: dict[str, list[float]]) -> dict:
     per file its segment number, counts and each bus's first and last sequence number."""
     from heavylift.gateway.capture import topics as capture_topics
     from heavylift.gateway.capture.metadata import PRODUCT_RECORD
-    from heavylift.gateway.capture.raw_frame import sequence_step
+    from heavylift.gateway.capture.raw_frame import is_rx, sequence_step
     from heavylift.gateway.capture.reader import CaptureReader
+    from heavylift.gateway.telemetry import state_record
 
     buses: list[str] = []
     rx: dict[str, int] = {}
@@ -130,11 +131,11 @@ def read_capture(paths: list[Path], snapshots: dict[str, list[float]]) -> dict:
                     "last_sequence": {}, "sequence_gaps": 0}
             files.append(info)
             topics = [c.topic for c in raw.values()] + [TELEMETRY_TOPIC]
-            for _schema, channel, message in reader.iter_messages(topics, log_time_order=False):
+            for schema, channel, message in reader.iter_messages(topics, log_time_order=False):
                 if channel.topic == TELEMETRY_TOPIC:
                     telemetry += 1
                     info["telemetry"] += 1
-                    v = json.loads(message.data)
+                    v = state_record(reader.values(schema, channel, message))
                     if "q" in v:
                         q = np.array(v["q"])
                         if last_q is not None:
@@ -153,7 +154,7 @@ def read_capture(paths: list[Path], snapshots: dict[str, list[float]]) -> dict:
                     gaps[bus] += 1
                     info["sequence_gaps"] += 1
                 last_seq[bus] = message.sequence
-                if b'"direction":"rx"' in message.data or b'"direction": "rx"' in message.data:
+                if is_rx(message.data, channel.message_encoding):
                     rx[bus] += 1
                     if message.log_time < last_rx_ns[bus]:
                         rx_backwards[bus] += 1
