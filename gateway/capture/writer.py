@@ -68,9 +68,9 @@ from heavylift.gateway.capture.telemetry_schema import TelemetryEncoder, infer_s
 log = logging.getLogger(__name__)
 
 _BATCH = 256  # items the recorder takes at a time: the GIL is held that long (tens of us compiled)
-# the writer thread's sleep when nothing is queued: how late a record may reach the chunk, and how
-# often the idle thread wakes (each wake takes the GIL from the cycle)
-_IDLE_SLEEP = 0.01
+# the writer thread's sleep when nothing is queued: how late a record may reach the chunk (well inside
+# the flush interval), and how often the idle thread wakes (each wake takes the GIL from the cycle)
+_IDLE_SLEEP = 0.05
 _CREATE_ATTEMPTS = 100  # names tried for a new file when others keep appearing under the writer's hands
 
 
@@ -458,7 +458,7 @@ class CaptureWriter(Inbox):
             if not items:
                 if self._stopping and not self.backlog:
                     break
-                time.sleep(_IDLE_SLEEP)
+                time.sleep(min(_IDLE_SLEEP, self._flush_interval / 4))
         self._segment.close()
         with self._stats_lock:
             self._finished_bytes += self._segment.path.stat().st_size

@@ -6,7 +6,8 @@ import jsonschema
 from mcap.reader import make_reader
 
 from heavylift.gateway.capture import CaptureReader, CaptureWriter
-from heavylift.gateway.capture.raw_frame import RAW_FRAME_SCHEMA, SCHEMA_NAME, seconds_from_ns, timestamp_ns
+from heavylift.gateway.capture.raw_frame import (FLAG_BRS, FLAG_ERROR, FLAG_ESI, FLAG_EXTENDED, FLAG_FD, FLAG_REMOTE,
+                                               RAW_FRAME_SCHEMA, SCHEMA_NAME, seconds_from_ns, timestamp_ns)
 
 from capture_frames import NonSeekable, edge_case_frames, frame_key
 from ros1_reference import decode
@@ -69,3 +70,34 @@ def test_mcap_library_reads_every_message_and_schemas_validate(tmp_path, protoco
     raw_schema = next(s for s in summary.schemas.values() if s.name == SCHEMA_NAME)
     assert raw_schema.data == RAW_FRAME_SCHEMA.data
     assert {c.topic for c in summary.channels.values()} >= {"/can/base/raw", "/controller/joints"}
+
+
+def test_write_raw_writes_what_write_frame_writes(tmp_path, protocol):
+    """The raw entry point (a frame's fields, flags as one bitmask) and the python-can wrapper give
+    the same records: log time, sequence, payload, and the decoded channels."""
+    frames = edge_case_frames()
+    by_fields, by_message = tmp_path / "raw.mcap", tmp_path / "msg.mcap"
+    with CaptureWriter(by_fields, ["base"], protocol=protocol) as writer:
+        for m in frames:
+            flags = ((FLAG_EXTENDED if m.is_extended_id else 0) | (FLAG_FD if m.is_fd else 0)
+                     | (FLAG_BRS if m.bitrate_switch else 0) | (FLAG_ESI if m.error_state_indicator else 0)
+                     | (FLAG_ERROR if m.is_error_frame else 0) | (FLAG_REMOTE if m.is_remote_frame else 0))
+            dlc = m.dlc if not m.is_fd and m.dlc != len(m.data) else None
+            writer.write_raw("base", m.timestamp, m.arbitration_id, bytes(m.data), flags, m.is_rx, dlc)
+    with CaptureWriter(by_message, ["base"], protocol=protocol) as writer:
+        for m in frames:
+            writer.write_frame("base", m)
+
+    def records(path):
+        with open(path, "rb") as f:
+            return [(c.topic, m.sequence, m.log_time, m.data) for _s, c, m in make_reader(f).iter_messages()]
+
+    assert records(by_fields) == records(by_message)
+    with CaptureReader(by_fields) as reader:
+        back = [m for _bus, m in reader.iter_frames(log_time_order=False)]
+    assert [frame_key(m) for m in back] == [frame_key(m) for m in frames]
+
+
+def test_flag_bits_are_the_agreed_ones():
+    # until virtual_bus/frame.py defines them for the bus: the values the daemon hands to write_raw
+    assert (FLAG_EXTENDED, FLAG_FD, FLAG_BRS, FLAG_ESI, FLAG_ERROR, FLAG_REMOTE) == (1, 2, 4, 8, 16, 32)
