@@ -237,6 +237,17 @@ CASES: dict[str, list[tuple[str, object, str]]] = {
          "--only 'nomatch' matches no fault of campaign estop"),
         ("out-under-a-file", lambda f: ["--out", str(f.under_file)], "is not a directory"),
     ],
+    "heavylift campaign": [
+        ("out-is-a-file", lambda f: ["--out", str(f.file)], "is not a directory"),
+        ("seed-range-reversed", lambda f: ["--seed", "9-3"], "expected A-B, seeds 0 <= A <= B"),
+        ("seeds-and-seed", lambda f: ["--seeds", "2", "--seed", "0-1", "--out", str(f.root / "c")],
+         "--seeds and --seed both given; expected one of them"),
+        ("payload-unknown", lambda f: ["--payload", "heavy,medium"], "unknown name 'medium'; expected a comma"),
+        ("sea-state-twice", lambda f: ["--sea-state", "calm,calm"], "names one twice"),
+        ("friction-empty", lambda f: ["--friction", ""], "expected a comma-separated list of none, uncompensated"),
+        ("scheduler-syntax", lambda f: ["--scheduler", "127.0.0.1:8786"], "expected tcp://HOST:PORT"),
+        ("scheduler-port", lambda f: ["--scheduler", "tcp://127.0.0.1:99999"], "expected tcp://HOST:PORT"),
+    ],
     "heavylift soak": [("unknown-kind", lambda f: ["melt"], "invalid choice: 'melt'")],
     "heavylift soak bus": [("out-is-a-file", lambda f: ["--out", str(f.file)], "is not a directory")],
     "heavylift soak gateway": [

@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import time
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
-import dataclasses
-
 from heavylift.gateway.cli_args import SEED, OutputDir, seconds
+from heavylift.gateway.progress import Progress, add_progress
 from heavylift.virtual_bus.commands import add_sea_state
 from heavylift.virtual_bus.rig.cases import FRICTION_CASES, TASK_NAMES
 
@@ -30,6 +32,7 @@ def register(subparsers) -> None:
                    help="output folder (default: a new folder under runs/)")
     p.add_argument("--no-plot", action="store_true", help="skip the tracking-error plot")
     p.add_argument("--no-capture", action="store_true", help="do not write DIR/capture.mcap")
+    add_progress(p)
     p.set_defaults(handler=run)
 
 
@@ -46,53 +49,101 @@ def _out_dir(args) -> Path:
     return path
 
 
+@dataclass(frozen=True)
+class SimConfig:
+    """What one `heavylift sim` run is: the campaign's grid builds these too (one field per axis)."""
+
+    payload: str = "heavy"
+    friction: str = "compensated"
+    task: str | None = None  # default: the payload's own
+    seed: int = 0
+    sea_state: str = "calm"
+    duration_s: float | None = None  # default: the task's own
+
+
 def run(args) -> int:
-    # heavy imports (MuJoCo, Pinocchio, scipy) only when the command runs: `heavylift --help` stays quick
+    config = SimConfig(payload=args.payload, friction=args.friction, task=args.task, seed=args.seed,
+                       sea_state=args.sea_state, duration_s=args.duration)
+    out = _out_dir(args)
+    with Progress(simulated_duration(config), mode=args.progress, desc="heavylift sim") as progress:
+        summary = simulate(config, out, plot=not args.no_plot, capture=not args.no_capture,
+                           on_time=progress.update)
+    from heavylift.virtual_bus.rig.report import format_table
+
+    print(format_table(summary), end="")
+    print(f"results in {out}/")
+    return 0
+
+
+def simulated_duration(config: SimConfig) -> float:
+    """The run's simulated seconds: --duration, or the task's own length."""
+    if config.duration_s is not None:
+        return config.duration_s
+    from heavylift.virtual_bus.plant.tasks import TASKS
+
+    return TASKS[config.task or config.payload]().duration_s
+
+
+def simulate(config: SimConfig, out: Path | None, *, plot: bool = True, capture: bool = True,
+             on_time: Callable[[float], None] | None = None) -> dict:
+    """Run one configured simulation and return its summary. With `out`, write summary.json there (and
+    the capture and the plot, as asked); with out=None write nothing (a campaign's worker: the client
+    stores the summary). `on_time(t)` gets the simulated time after each control cycle."""
+    # heavy imports (MuJoCo, Pinocchio, scipy) only when a run starts: `heavylift --help` stays quick
     from heavylift.dbc import load_protocol
     from heavylift.gateway.capture import CaptureWriter
     from heavylift.gateway.telemetry import SCHEMA, TOPIC, telemetry_values
     from heavylift.virtual_bus.plant.base_motion import ship_motion
     from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
-    from heavylift.virtual_bus.rig.report import TRACKING_SPEC_M, format_table, plot_tracking, write_summary
+    from heavylift.virtual_bus.rig.report import TRACKING_SPEC_M, plot_tracking, write_summary
     from heavylift.virtual_bus.rig.runner import BUSES, SimSetup, Simulation, maneuver_errors
 
-    task_name = args.task or args.payload
+    task_name = config.task or config.payload
     spec = TASKS[task_name]()
-    duration = spec.duration_s if args.duration is None else args.duration
+    duration = spec.duration_s if config.duration_s is None else config.duration_s
     if not duration > 0:
         raise SystemExit(f"heavylift sim: --duration must be positive, got {duration}")
-    out = _out_dir(args)
-    out.mkdir(parents=True, exist_ok=True)
-    setup = SimSetup(payload=args.payload, friction=args.friction, seed=args.seed)
-    capture = None
-    if not args.no_capture:
-        capture = CaptureWriter(out / "capture.mcap", BUSES, protocol=load_protocol(),
-                                config=dataclasses.asdict(setup),
-                                run={"payload": args.payload, "friction": args.friction, "task": task_name,
-                                     "seed": args.seed, "sea_state": args.sea_state, "duration_s": duration},
-                                sources={b: f"heavylift:{b} (in-process simulation)" for b in BUSES})
-    sim = Simulation(setup, operator=None, base_motion=ship_motion(args.sea_state, args.seed),
-                     raw_sink=capture.write_raw if capture else None,
-                     on_cycle=(lambda result: capture.add_telemetry(
-                         TOPIC, round(sim.cycle.cycle * 1e9 / setup.rate_hz),
-                         telemetry_values(result, sim.cycle.cycle), SCHEMA)) if capture else None)
+    capture = capture and out is not None
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+    setup = SimSetup(payload=config.payload, friction=config.friction, seed=config.seed)
+    writer = None
+    if capture:
+        writer = CaptureWriter(out / "capture.mcap", BUSES, protocol=load_protocol(),
+                               config=dataclasses.asdict(setup),
+                               run={"payload": config.payload, "friction": config.friction, "task": task_name,
+                                    "seed": config.seed, "sea_state": config.sea_state, "duration_s": duration},
+                               sources={b: f"heavylift:{b} (in-process simulation)" for b in BUSES})
+    period = 1.0 / setup.rate_hz
+
+    def on_cycle(result) -> None:
+        # the callback only reads the cycle count: what the run computes does not depend on who watches
+        if writer is not None:
+            writer.add_telemetry(TOPIC, round(sim.cycle.cycle * 1e9 / setup.rate_hz),
+                                 telemetry_values(result, sim.cycle.cycle), SCHEMA)
+        if on_time is not None:
+            on_time(sim.cycle.cycle * period)
+
+    sim = Simulation(setup, operator=None, base_motion=ship_motion(config.sea_state, config.seed),
+                     raw_sink=writer.write_raw if writer else None,
+                     on_cycle=on_cycle if writer is not None or on_time is not None else None)
     task = RepresentativeTask(spec, sim.plant)
     sim.attach_operator(task)
     log.info("running %s task, payload %s, friction %s, seed %d, %s sea, %.1f s simulated -> %s",
-             task_name, args.payload, args.friction, args.seed, args.sea_state, duration, out)
+             task_name, config.payload, config.friction, config.seed, config.sea_state, duration, out)
     start, cpu_start = time.perf_counter(), time.process_time()
     sim.run(duration)
     wall = time.perf_counter() - start
     sim.close()
-    capture_stats = capture.close() if capture is not None else None
+    capture_stats = writer.close() if writer is not None else None
     # the process's CPU (every thread: the capture's writer too) from the run's start to the capture's close
     cpu = time.process_time() - cpu_start
     max_err, rms_err = maneuver_errors(sim.trace)
     insertion = task.insertion_error(sim.plant)
     summary = {
-        "payload": args.payload, "friction": args.friction, "task": task_name, "seed": args.seed,
-        "sea_state": args.sea_state, "sim_seconds": duration, "wall_seconds": wall, "real_time_factor": duration / wall,
-        "cpu_seconds": cpu, "cpu_real_time_factor": duration / cpu,
+        "payload": config.payload, "friction": config.friction, "task": task_name, "seed": config.seed,
+        "sea_state": config.sea_state, "sim_seconds": duration, "wall_seconds": wall,
+        "real_time_factor": duration / wall, "cpu_seconds": cpu, "cpu_real_time_factor": duration / cpu,
         "max_tracking_error_m": max_err, "rms_tracking_error_m": rms_err,
         "tracking_ok": bool(max_err <= TRACKING_SPEC_M),
         "insertion_error_m": insertion["lateral_m"], "inserted": insertion["inserted"], "insertion": insertion,
@@ -110,9 +161,8 @@ def run(args) -> int:
                               "unwritable_frames": dict(capture_stats.unwritable_by_reason),
                               "irregular_frames": dict(capture_stats.irregular_by_reason),
                               "unwritable_telemetry": capture_stats.unwritable_telemetry}
-    write_summary(out, summary)
-    if not args.no_plot:
-        plot_tracking(out, sim.trace, f"{task_name} task, {args.payload} payload, friction {args.friction}")
-    print(format_table(summary), end="")
-    print(f"results in {out}/")
-    return 0
+    if out is not None:
+        write_summary(out, summary)
+        if plot:
+            plot_tracking(out, sim.trace, f"{task_name} task, {config.payload} payload, friction {config.friction}")
+    return summary

@@ -9,6 +9,7 @@ from pathlib import Path
 
 from heavylift.gateway.cli_args import OutputDir, Number, seconds
 from heavylift.gateway.config import LOGICAL_BUSES
+from heavylift.gateway.progress import Progress, add_progress
 
 HOUR = 3600.0
 
@@ -23,6 +24,7 @@ def register(subparsers) -> None:
     b.add_argument("--bus", choices=LOGICAL_BUSES, default="base", help="which bus's schedule (default base)")
     b.add_argument("--out", type=OutputDir("soak's results"), default=None,
                    help="write results.json here (default runs/soak-bus-<bus>)")
+    add_progress(b)
     b.set_defaults(handler=run)
     g = kinds.add_parser("gateway", help="buses, plant and gateway as separate processes in real time: overruns "
                                          "against the benchmark, memory flat, capture complete")
@@ -51,15 +53,10 @@ def run(args) -> int:
 
     out = args.out or Path("runs") / f"soak-bus-{args.bus}"
     start = time.perf_counter()
-
-    calls = {"n": 0}
-
-    def progress(t: float, load: float) -> None:  # called 60 times; print every tenth of the run
-        calls["n"] += 1
-        if calls["n"] % 6 == 0:
-            print(f"  {t:8.0f} s simulated, load {load:.1%}, {time.perf_counter() - start:6.0f} s wall", flush=True)
-
-    report = soak_bus(args.sim_seconds, bus=args.bus, progress=progress)
+    with Progress(args.sim_seconds, mode=args.progress, desc=f"heavylift soak bus {args.bus}") as progress:
+        # soak_bus reports 60 times a run: the simulated time and the load so far
+        report = soak_bus(args.sim_seconds, bus=args.bus,
+                          progress=lambda t, load: progress.update(t, f"load {load:.1%}"))
     wall = time.perf_counter() - start
     out.mkdir(parents=True, exist_ok=True)
     data = report.as_dict() | {"wall_s": wall}

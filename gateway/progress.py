@@ -1,0 +1,116 @@
+"""Progress of a long run on stderr: simulated time, real-time factor, time left.
+
+On a terminal a tqdm bar; in a pipe or CI one plain line every few seconds (no carriage returns, so
+logs stay readable); `none` prints nothing. The run feeds it its simulated time (`update(t_sim)`);
+wall time is read here only: it is output, never the simulation's time.
+
+tqdm is imported only when a bar is drawn: the daemon's imports stay light.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections.abc import Callable
+from typing import TextIO
+
+MODES = ("auto", "bar", "lines", "none")
+LINE_INTERVAL_S = 5.0  # a line every 5 s wall in a pipe: enough to see it move, few enough for a CI log
+BAR_INTERVAL_S = 0.1  # the bar redraws at most 10 times a second: feeding it costs the run nothing
+BAR_DELAY_S = 1.0  # the bar appears after 1 s: the run's first log lines print whole, before it
+
+
+def add_progress(parser) -> None:
+    parser.add_argument("--progress", choices=MODES, default="auto",
+                        help="progress on stderr: a bar on a terminal, a line every few seconds in a pipe "
+                             "(auto, the default), always a bar, always lines, or none")
+
+
+def _duration(s: float) -> str:
+    s = max(0, int(round(s)))
+    h, rest = divmod(s, 3600)
+    m, s = divmod(rest, 60)
+    return f"{h}:{m:02d}:{s:02d}" if h else f"{m}:{s:02d}"
+
+
+class Progress:
+    """Progress towards `total` simulated seconds; a context manager (closing prints the last state)."""
+
+    def __init__(self, total: float, *, mode: str = "auto", desc: str = "", stream: TextIO | None = None,
+                 line_interval_s: float = LINE_INTERVAL_S, clock: Callable[[], float] = time.monotonic):
+        if mode not in MODES:
+            raise ValueError(f"progress mode {mode!r}; expected one of {', '.join(MODES)}")
+        self.stream = sys.stderr if stream is None else stream
+        if mode == "auto":
+            isatty = getattr(self.stream, "isatty", None)
+            mode = "bar" if isatty is not None and isatty() else "lines"
+        self.mode, self.total, self.desc = mode, float(total), desc
+        self.clock, self.line_interval_s = clock, line_interval_s
+        self.done = 0.0
+        self.note = ""  # a short extra, e.g. "3/8 runs, 1 failed"
+        self._start = clock()
+        self._last = self._start
+        self._bar = None
+        if mode == "bar":
+            from tqdm import tqdm
+
+            self._bar = tqdm(total=self.total, desc=desc, file=self.stream, unit="s", dynamic_ncols=True,
+                             bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} s simulated "
+                                        "[{elapsed}<{remaining}{postfix}]", mininterval=BAR_INTERVAL_S,
+                             delay=BAR_DELAY_S)
+
+    def __enter__(self) -> Progress:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def rate(self) -> float:
+        """Simulated seconds per wall second so far (the real-time factor)."""
+        elapsed = self.clock() - self._start
+        return self.done / elapsed if elapsed > 0 else 0.0
+
+    def remaining_s(self) -> float | None:
+        rate = self.rate()
+        return (self.total - self.done) / rate if rate > 0 else None
+
+    def update(self, done: float, note: str | None = None) -> None:
+        """The run has simulated `done` seconds of `total`."""
+        self.done = min(float(done), self.total)
+        if note is not None:
+            self.note = note
+        if self.mode == "none":
+            return
+        now = self.clock()
+        if self.mode == "bar":
+            if now - self._last >= BAR_INTERVAL_S:
+                self._last = now
+                self._draw_bar()
+        elif now - self._last >= self.line_interval_s:
+            self._last = now
+            self._line()
+
+    def advance(self, seconds: float, note: str | None = None) -> None:
+        self.update(self.done + seconds, note)
+
+    def _draw_bar(self) -> None:
+        bar = self._bar
+        bar.set_postfix_str(f"{self.rate():.2f}x real time" + (f", {self.note}" if self.note else ""), refresh=False)
+        bar.update(self.done - bar.n)
+
+    def _line(self) -> None:
+        left = self.remaining_s()
+        pct = 100.0 * self.done / self.total if self.total > 0 else 100.0
+        text = (f"{self.desc + ': ' if self.desc else ''}{self.done:.1f}/{self.total:.1f} s simulated ({pct:.0f} %), "
+                f"{self.rate():.2f}x real time, {_duration(self.clock() - self._start)} elapsed, "
+                f"{'?' if left is None else _duration(left)} left" + (f", {self.note}" if self.note else ""))
+        print(text, file=self.stream, flush=True)
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._draw_bar()
+            self._bar.close()
+            self._bar = None
+        elif self.mode == "lines" and self.done > 0:
+            self._line()
+        self.mode = "none"

@@ -1,0 +1,95 @@
+"""Progress on stderr: a bar on a terminal (a pty), plain lines in a pipe; and the daemon's imports stay light."""
+
+import io
+import json
+import os
+import pty
+import select
+import subprocess
+import sys
+from pathlib import Path
+
+from heavylift.gateway.progress import Progress
+
+BIN = Path(sys.executable).parent
+SIM = ["sim", "--payload", "light", "--duration", "1", "--no-plot", "--no-capture"]
+
+
+def _run_in_pty(argv: list[str], timeout: float = 180) -> tuple[int, str]:
+    """Run with stderr (and stdout) a terminal; return the exit code and all it printed."""
+    leader, follower = pty.openpty()
+    proc = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=follower, stderr=follower, close_fds=True)
+    os.close(follower)
+    chunks = []
+    while True:
+        ready, _, _ = select.select([leader], [], [], timeout)
+        if not ready:
+            proc.kill()
+            raise AssertionError("no output for %.0f s" % timeout)
+        try:
+            data = os.read(leader, 4096)
+        except OSError:  # EIO: the child closed the terminal
+            break
+        if not data:
+            break
+        chunks.append(data)
+    os.close(leader)
+    return proc.wait(timeout=30), b"".join(chunks).decode(errors="replace")
+
+
+def test_sim_in_a_terminal_shows_a_bar(tmp_path):
+    code, text = _run_in_pty([str(BIN / "heavylift"), *SIM, "--out", str(tmp_path / "r")])
+    assert code == 0, text
+    assert "\r" in text  # the bar redraws in place
+    bars = [part for part in text.split("\r") if "s simulated" in part and "%|" in part]
+    assert bars, text
+    assert "1.0/1.0 s simulated" in text and "x real time" in text
+
+
+def test_sim_in_a_pipe_prints_lines_and_no_carriage_returns(tmp_path):
+    done = subprocess.run([str(BIN / "heavylift"), *SIM, "--out", str(tmp_path / "r")], capture_output=True,
+                          timeout=180)
+    assert done.returncode == 0, done.stderr
+    err = done.stderr.decode()
+    assert "\r" not in err and "\x1b" not in err
+    lines = [line for line in err.splitlines() if line.startswith("heavylift sim: ")]
+    assert lines and lines[-1].startswith("heavylift sim: 1.0/1.0 s simulated (100 %), "), err
+    assert "x real time" in lines[-1] and "0:00 left" in lines[-1]
+
+
+def test_progress_none_prints_nothing(tmp_path):
+    done = subprocess.run([str(BIN / "heavylift"), *SIM, "--duration", "0.2", "--out", str(tmp_path / "r"),
+                           "--progress", "none"], capture_output=True, text=True, timeout=180)
+    assert done.returncode == 0 and "s simulated" not in done.stderr
+
+
+class _Clock:
+    def __init__(self):
+        self.t = 0.0
+
+    def __call__(self):
+        return self.t
+
+
+def test_lines_come_every_interval_with_rate_and_time_left():
+    clock, stream = _Clock(), io.StringIO()
+    with Progress(100.0, mode="auto", desc="x", stream=stream, line_interval_s=5.0, clock=clock) as progress:
+        assert progress.mode == "lines"  # a StringIO is not a terminal
+        for step in range(1, 21):  # 1 s wall per 2 s simulated: 2x real time
+            clock.t = step
+            progress.update(2.0 * step)
+    lines = stream.getvalue().splitlines()
+    assert len(lines) == 4 + 1  # at 5, 10, 15, 20 s wall, and the last state when it closes
+    assert lines[0] == "x: 10.0/100.0 s simulated (10 %), 2.00x real time, 0:05 elapsed, 0:45 left"
+
+
+def test_the_gateway_imports_neither_dask_nor_tqdm_nor_matplotlib(tmp_path):
+    """`heavylift gateway` (its parser registers every command, the campaign's too) runs without them."""
+    config = Path(__file__).parents[2] / "gateway" / "deploy" / "heavylift.toml"
+    code = ("import sys, json\nfrom heavylift.gateway.cli import main\n"
+            f"rc = main(['gateway', '--check-config', {str(config)!r}])\n"
+            "heavy = sorted({m.split('.')[0] for m in sys.modules} & {'dask', 'distributed', 'tqdm', 'matplotlib'})\n"
+            "print(json.dumps({'rc': rc, 'heavy': heavy}))\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    result = json.loads(done.stdout.strip().splitlines()[-1])
+    assert result == {"rc": 0, "heavy": []}, done.stderr
