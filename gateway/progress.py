@@ -9,6 +9,7 @@ tqdm is imported only when a bar is drawn: the daemon's imports stay light.
 
 from __future__ import annotations
 
+import os
 import sys
 import time
 from collections.abc import Callable
@@ -33,6 +34,16 @@ def _duration(s: float) -> str:
     return f"{h}:{m:02d}:{s:02d}" if h else f"{m}:{s:02d}"
 
 
+def _terminal_size(stream) -> tuple[int, int]:
+    """The terminal's columns and lines; 80 x 24 where it reports 0 (a fresh pty does, and tqdm draws
+    nothing on a 0 x 0 terminal)."""
+    try:
+        size = os.get_terminal_size(stream.fileno())
+    except (AttributeError, OSError, ValueError):
+        return 80, 24
+    return size.columns or 80, size.lines or 24
+
+
 class Progress:
     """Progress towards `total` simulated seconds; a context manager (closing prints the last state)."""
 
@@ -48,13 +59,15 @@ class Progress:
         self.clock, self.line_interval_s = clock, line_interval_s
         self.done = 0.0
         self.note = ""  # a short extra, e.g. "3/8 runs, 1 failed"
-        self._start = clock()
-        self._last = self._start
+        self._start: float | None = None  # the first update: a run's set-up is not its simulated time
+        self._last = 0.0
+        self._done0 = 0.0
         self._bar = None
         if mode == "bar":
             from tqdm import tqdm
 
-            self._bar = tqdm(total=self.total, desc=desc, file=self.stream, unit="s", dynamic_ncols=True,
+            columns, lines = _terminal_size(self.stream)
+            self._bar = tqdm(total=self.total, desc=desc, file=self.stream, unit="s", ncols=columns, nrows=lines,
                              bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} s simulated "
                                         "[{elapsed}<{remaining}{postfix}]", mininterval=BAR_INTERVAL_S,
                              delay=BAR_DELAY_S)
@@ -65,10 +78,13 @@ class Progress:
     def __exit__(self, *exc) -> None:
         self.close()
 
+    def elapsed_s(self) -> float:
+        return 0.0 if self._start is None else self.clock() - self._start
+
     def rate(self) -> float:
         """Simulated seconds per wall second so far (the real-time factor)."""
-        elapsed = self.clock() - self._start
-        return self.done / elapsed if elapsed > 0 else 0.0
+        elapsed = self.elapsed_s()
+        return (self.done - self._done0) / elapsed if elapsed > 0 else 0.0
 
     def remaining_s(self) -> float | None:
         rate = self.rate()
@@ -82,6 +98,10 @@ class Progress:
         if self.mode == "none":
             return
         now = self.clock()
+        if self._start is None:
+            self._start, self._last, self._done0 = now, now, self.done
+            if self._bar is not None:
+                self._bar.reset(total=self.total)  # tqdm's clock too: its time left from the run's rate
         if self.mode == "bar":
             if now - self._last >= BAR_INTERVAL_S:
                 self._last = now
@@ -102,7 +122,7 @@ class Progress:
         left = self.remaining_s()
         pct = 100.0 * self.done / self.total if self.total > 0 else 100.0
         text = (f"{self.desc + ': ' if self.desc else ''}{self.done:.1f}/{self.total:.1f} s simulated ({pct:.0f} %), "
-                f"{self.rate():.2f}x real time, {_duration(self.clock() - self._start)} elapsed, "
+                f"{self.rate():.2f}x real time, {_duration(self.elapsed_s())} elapsed, "
                 f"{'?' if left is None else _duration(left)} left" + (f", {self.note}" if self.note else ""))
         print(text, file=self.stream, flush=True)
 

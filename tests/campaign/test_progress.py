@@ -60,7 +60,7 @@ def test_sim_in_a_pipe_prints_lines_and_no_carriage_returns(tmp_path):
 def test_progress_none_prints_nothing(tmp_path):
     done = subprocess.run([str(BIN / "heavylift"), *SIM, "--duration", "0.2", "--out", str(tmp_path / "r"),
                            "--progress", "none"], capture_output=True, text=True, timeout=180)
-    assert done.returncode == 0 and "s simulated" not in done.stderr
+    assert done.returncode == 0 and "heavylift sim: " not in done.stderr and "x real time" not in done.stderr
 
 
 class _Clock:
@@ -75,8 +75,10 @@ def test_lines_come_every_interval_with_rate_and_time_left():
     clock, stream = _Clock(), io.StringIO()
     with Progress(100.0, mode="auto", desc="x", stream=stream, line_interval_s=5.0, clock=clock) as progress:
         assert progress.mode == "lines"  # a StringIO is not a terminal
+        clock.t = 100.0  # a run's set-up: not counted
+        progress.update(0.0)
         for step in range(1, 21):  # 1 s wall per 2 s simulated: 2x real time
-            clock.t = step
+            clock.t = 100.0 + step
             progress.update(2.0 * step)
     lines = stream.getvalue().splitlines()
     assert len(lines) == 4 + 1  # at 5, 10, 15, 20 s wall, and the last state when it closes
