@@ -18,6 +18,7 @@ from typing import TextIO
 MODES = ("auto", "bar", "lines", "none")
 LINE_INTERVAL_S = 5.0  # a line every 5 s wall in a pipe: enough to see it move, few enough for a CI log
 BAR_INTERVAL_S = 0.1  # the bar redraws at most 10 times a second: feeding it costs the run nothing
+SIMULATED = "s simulated"  # the default unit: the rate is then the real-time factor
 BAR_DELAY_S = 1.0  # the bar appears after 1 s: the run's first log lines print whole, before it
 
 
@@ -45,17 +46,19 @@ def _terminal_size(stream) -> tuple[int, int]:
 
 
 class Progress:
-    """Progress towards `total` simulated seconds; a context manager (closing prints the last state)."""
+    """Progress towards `total` simulated seconds (or `total` runs, faults, ... with another `unit`: a
+    command whose pieces' lengths are not known ahead); a context manager (closing prints the last state)."""
 
-    def __init__(self, total: float, *, mode: str = "auto", desc: str = "", stream: TextIO | None = None,
-                 line_interval_s: float = LINE_INTERVAL_S, clock: Callable[[], float] = time.monotonic):
+    def __init__(self, total: float, *, mode: str = "auto", desc: str = "", unit: str = SIMULATED,
+                 stream: TextIO | None = None, line_interval_s: float = LINE_INTERVAL_S,
+                 clock: Callable[[], float] = time.monotonic):
         if mode not in MODES:
             raise ValueError(f"progress mode {mode!r}; expected one of {', '.join(MODES)}")
         self.stream = sys.stderr if stream is None else stream
         if mode == "auto":
             isatty = getattr(self.stream, "isatty", None)
             mode = "bar" if isatty is not None and isatty() else "lines"
-        self.mode, self.total, self.desc = mode, float(total), desc
+        self.mode, self.total, self.desc, self.unit = mode, float(total), desc, unit
         self.clock, self.line_interval_s = clock, line_interval_s
         self.done = 0.0
         self.note = ""  # a short extra, e.g. "3/8 runs, 1 failed"
@@ -67,9 +70,10 @@ class Progress:
             from tqdm import tqdm
 
             columns, lines = _terminal_size(self.stream)
-            self._bar = tqdm(total=self.total, desc=desc, file=self.stream, unit="s", ncols=columns, nrows=lines,
-                             bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} s simulated "
-                                        "[{elapsed}<{remaining}{postfix}]", mininterval=BAR_INTERVAL_S,
+            digits = 1 if unit == SIMULATED else 0
+            self._bar = tqdm(total=self.total, desc=desc, file=self.stream, ncols=columns, nrows=lines,
+                             bar_format=f"{{desc}}: {{percentage:3.0f}}%|{{bar}}| {{n:.{digits}f}}/{{total:.{digits}f}} "
+                                        f"{unit} [{{elapsed}}<{{remaining}}{{postfix}}]", mininterval=BAR_INTERVAL_S,
                              delay=BAR_DELAY_S)
 
     def __enter__(self) -> Progress:
@@ -113,16 +117,22 @@ class Progress:
     def advance(self, seconds: float, note: str | None = None) -> None:
         self.update(self.done + seconds, note)
 
+    def _rate_text(self) -> str:
+        rate = self.rate()
+        return f"{rate:.2f}x real time" if self.unit == SIMULATED else f"{rate * 60:.1f} {self.unit}/min"
+
     def _draw_bar(self) -> None:
         bar = self._bar
-        bar.set_postfix_str(f"{self.rate():.2f}x real time" + (f", {self.note}" if self.note else ""), refresh=False)
+        bar.set_postfix_str(self._rate_text() + (f", {self.note}" if self.note else ""), refresh=False)
         bar.update(self.done - bar.n)
 
     def _line(self) -> None:
         left = self.remaining_s()
         pct = 100.0 * self.done / self.total if self.total > 0 else 100.0
-        text = (f"{self.desc + ': ' if self.desc else ''}{self.done:.1f}/{self.total:.1f} s simulated ({pct:.0f} %), "
-                f"{self.rate():.2f}x real time, {_duration(self.elapsed_s())} elapsed, "
+        amount = (f"{self.done:.1f}/{self.total:.1f}" if self.unit == SIMULATED
+                  else f"{self.done:.0f}/{self.total:.0f}")
+        text = (f"{self.desc + ': ' if self.desc else ''}{amount} {self.unit} ({pct:.0f} %), "
+                f"{self._rate_text()}, {_duration(self.elapsed_s())} elapsed, "
                 f"{'?' if left is None else _duration(left)} left" + (f", {self.note}" if self.note else ""))
         print(text, file=self.stream, flush=True)
 

@@ -95,3 +95,16 @@ def test_the_gateway_imports_neither_dask_nor_tqdm_nor_matplotlib(tmp_path):
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     result = json.loads(done.stdout.strip().splitlines()[-1])
     assert result == {"rc": 0, "heavy": []}, done.stderr
+
+
+def test_a_count_of_runs_shows_runs_per_minute():
+    clock, stream = _Clock(), io.StringIO()
+    with Progress(0, mode="lines", desc="e", unit="runs", stream=stream, clock=clock) as progress:
+        progress.total = 4.0  # planned once the suite knows its runs
+        progress.update(0.0)
+        for step in range(1, 5):
+            clock.t = 10.0 * step
+            progress.advance(1)
+    lines = stream.getvalue().splitlines()
+    assert lines[0] == "e: 1/4 runs (25 %), 6.0 runs/min, 0:10 elapsed, 0:30 left"
+    assert lines[-1].startswith("e: 4/4 runs (100 %)")

@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 
 from heavylift.gateway.cli_args import SEED, Number, OutputDir
+from heavylift.gateway.progress import Progress, add_progress
 from heavylift.virtual_bus.commands import add_sea_state
 
 log = logging.getLogger("heavylift.experiment")
@@ -31,6 +32,7 @@ def register(subparsers) -> None:
     p.add_argument("--jobs", type=Number("worker processes", 1, 64, integer=True), default=min(2, os.cpu_count() or 1),
                    help="closed-loop runs in parallel worker processes (default: up to 2)")
     p.add_argument("--keep-runs", action="store_true", help="also save the runs (runs.pkl) for re-analysis")
+    add_progress(p)
     p.set_defaults(handler=run)
 
 
@@ -40,11 +42,17 @@ def run(args) -> int:
     out = args.out or Path("runs") / f"{time.strftime('%Y%m%d-%H%M%S')}-experiment-{args.which}"
     names = CHOICES[args.which]
 
-    def progress(res):
-        log.info("%s: %.1f s simulated in %.1f s wall", res.scenario.key, res.sim_s, res.wall_s)
+    # the runs are known only once the suite has planned them (on_plan); their lengths vary: it counts runs
+    with Progress(0, mode=args.progress, desc="heavylift experiment", unit="runs") as progress:
+        def on_run(res):
+            log.info("%s: %.1f s simulated in %.1f s wall", res.scenario.key, res.sim_s, res.wall_s)
+            progress.advance(1)
 
-    results = run_experiments(names, out, quick=args.quick, seed=args.seed, jobs=max(1, args.jobs), log=progress,
-                              keep_runs=args.keep_runs, sea_state=args.sea_state)
+        def on_plan(n: int) -> None:
+            progress.total = float(n)
+
+        results = run_experiments(names, out, quick=args.quick, seed=args.seed, jobs=max(1, args.jobs), log=on_run,
+                                  keep_runs=args.keep_runs, sea_state=args.sea_state, on_plan=on_plan)
     print((out / "results.md").read_text(), end="")
     print(f"results in {out}/ ({results['wall_s']:.0f} s wall)")
     return 0

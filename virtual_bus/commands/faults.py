@@ -7,6 +7,7 @@ import time
 from pathlib import Path
 
 from heavylift.gateway.cli_args import SEED, OutputDir
+from heavylift.gateway.progress import Progress, add_progress
 
 log = logging.getLogger("heavylift.faults")
 CAMPAIGNS = ("all", "comms", "drives", "sensors", "bus", "integrity", "estop", "gateway", "contact")
@@ -23,6 +24,7 @@ def register(subparsers) -> None:
     p.add_argument("--short", action="store_true", help="the short form (as in the test suite)")
     p.add_argument("--only", default=None, metavar="NAME", help="run only the faults whose name contains NAME")
     p.add_argument("--no-capture", action="store_true", help="do not write an MCAP capture per fault")
+    add_progress(p)
     p.set_defaults(handler=run)
 
 
@@ -43,11 +45,14 @@ def run(args) -> int:
     start = time.perf_counter()
     results = []
     try:
-        for fault in faults:
-            r = runner.run(fault)
-            log.info("%-26s %s (%.1f s wall)", fault.name, "PASS" if r.passed else "FAIL " + "; ".join(r.failures),
-                     r.wall_s)
-            results.append(r)
+        # a fault's simulated length depends on its recovery: the progress counts faults
+        with Progress(len(faults), mode=args.progress, desc="heavylift faults", unit="faults") as progress:
+            for fault in faults:
+                r = runner.run(fault)
+                log.info("%-26s %s (%.1f s wall)", fault.name, "PASS" if r.passed else "FAIL " + "; ".join(r.failures),
+                         r.wall_s)
+                results.append(r)
+                progress.advance(1, f"{sum(not x.passed for x in results)} failed")
     finally:
         runner.close()
     wall = time.perf_counter() - start

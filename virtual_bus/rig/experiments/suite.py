@@ -22,14 +22,17 @@ EXPERIMENTS = {  # name -> module with scenarios(quick, seed), analyse(runs, out
 
 
 def run_experiments(names, out: Path, *, quick: bool = False, seed: int = 0, jobs: int = 1, log=None,
-                    keep_runs: bool = False, sea_state: str = "calm") -> dict:
+                    keep_runs: bool = False, sea_state: str = "calm", on_plan=None) -> dict:
     """keep_runs: also pickle the runs (runs.pkl) so the analyses can be redone without re-simulating.
     sea_state: the deck's motion in every run; the analyses see the runs under their own
-    (calm) scenarios, since the sea is a condition of the whole suite."""
+    (calm) scenarios, since the sea is a condition of the whole suite.
+    on_plan(n): told the number of distinct closed-loop runs before the first starts (a progress display)."""
     out.mkdir(parents=True, exist_ok=True)
     wanted = {n: EXPERIMENTS[n].scenarios(quick, seed) for n in names}
     start = time.perf_counter()
     at_sea = {sc: dataclasses.replace(sc, sea_state=sea_state) for scs in wanted.values() for sc in scs}
+    if on_plan is not None:
+        on_plan(len(set(at_sea.values())))  # run_all runs each distinct scenario once
     ran = run_all(list(at_sea.values()), jobs=jobs, log=log)
     runs = {sc: ran[s] for sc, s in at_sea.items()}
     if keep_runs:
