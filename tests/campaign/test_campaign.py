@@ -88,6 +88,33 @@ def test_a_run_that_raises_is_recorded_and_the_others_complete(tmp_path):
     assert store.row(runs[1])["status"] == "ok" and store.row(runs[1])["error"] == ""
 
 
+def _dies_for_seed_1(spec, duration_s):
+    """A worker that dies mid-run (as if killed or out of memory) on seed 1; the others return at once."""
+    if spec["seed"] == 1:
+        os._exit(3)
+    return {"summary": {"seed": spec["seed"], "tracking_ok": True, "inserted": False}, "cpu_seconds": 0.0,
+            "wall_seconds": 0.0, "worker": "w", "pid": os.getpid(), "host": "h"}
+
+
+def test_a_lost_worker_is_a_failed_run_and_the_campaign_goes_on(tmp_path):
+    import dask
+    from distributed import Client, LocalCluster
+
+    from heavylift.virtual_bus.rig.campaign.execute import run_grid
+
+    runs = expand(range(3), {"payload": ("light",)})
+    store = Store(tmp_path)
+    # no second chance on another worker: the first loss fails the run (the default moves it up to 3 times)
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}), \
+            LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        outcome = run_grid(client, runs, store, 0.3, task=_dies_for_seed_1)
+    assert sorted(r.seed for r in outcome.ran) == [0, 2]
+    ((lost, error),) = outcome.failed
+    assert lost.seed == 1 and error.startswith("KilledWorker")
+    assert store.row(lost)["status"] == "failed" and store.row(lost)["error"].startswith("KilledWorker")
+
+
 def _free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -97,18 +124,17 @@ def _free_port() -> int:
 def test_against_an_external_cluster_the_worker_runs_the_runs(tmp_path):
     port = _free_port()
     address = f"tcp://127.0.0.1:{port}"
-    env = {**os.environ, "DASK_DISTRIBUTED__WORKER__DAEMON": "False"}
     logs = tmp_path / "logs"
     logs.mkdir()
     scheduler = subprocess.Popen([str(BIN / "dask"), "scheduler", "--host", "127.0.0.1", "--port", str(port),
                                   "--no-dashboard"], stdout=subprocess.DEVNULL,
-                                 stderr=open(logs / "scheduler.log", "w"), env=env)
+                                 stderr=open(logs / "scheduler.log", "w"))
     worker = None
     try:
         # the worker without a nanny: the process that runs the tasks is the one started here
         worker = subprocess.Popen([str(BIN / "dask"), "worker", address, "--nthreads", "1", "--no-nanny",
                                    "--no-dashboard"], stdout=subprocess.DEVNULL,
-                                  stderr=open(logs / "worker.log", "w"), env=env)
+                                  stderr=open(logs / "worker.log", "w"))
         out = tmp_path / "c"
         done = subprocess.run([str(BIN / "heavylift"), "campaign", "--scheduler", address, "--seeds", "2",
                                "--payload", "light", "--duration", "1", "--out", str(out)],

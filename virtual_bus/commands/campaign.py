@@ -101,7 +101,8 @@ def run(args) -> int:
                 counts["failed"] += not ok
                 progress.advance(durations[r.key], f"{counts['done']}/{len(todo)} runs, {counts['failed']} failed")
 
-            outcome = run_grid(client, runs, store, args.duration, on_done=on_done)
+            outcome = run_grid(client, runs, store, args.duration, on_done=on_done,
+                               on_tick=lambda: progress.update(progress.done))
     skipped = {r.key for r in outcome.skipped}
     rows = [store.row(r, resumed=r.key in skipped) for r in runs]
     store.write_table(rows)

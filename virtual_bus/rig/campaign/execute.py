@@ -34,6 +34,10 @@ def client_for(scheduler: str | None, workers: int) -> Iterator:
     processes with one thread each (the simulation holds the GIL: threads would not run in parallel)."""
     from distributed import Client, LocalCluster
 
+    # Dask's scheduler and nannies log every connection at INFO in this process: its warnings only,
+    # unless the command runs with -vv
+    if logging.getLogger().getEffectiveLevel() > logging.DEBUG:
+        logging.getLogger("distributed").setLevel(logging.WARNING)
     if scheduler is not None:
         with Client(scheduler) as client:  # waits distributed.comm.timeouts.connect (30 s) for it
             yield client
@@ -50,11 +54,13 @@ def error_text(exc: BaseException) -> str:
 
 
 def run_grid(client, runs: list[Run], store: Store, duration_s: float | None, *,
-             on_done: Callable[[Run, bool], None] | None = None, task: Callable = run_one) -> Outcome:
+             on_done: Callable[[Run, bool], None] | None = None, on_tick: Callable[[], None] | None = None,
+             tick_s: float = 1.0, task: Callable = run_one) -> Outcome:
     """Run every run of `runs` without a summary in `store` on `client`; record each as it finishes.
-    `on_done(run, ok)` after each (the progress display); `task` is the worker's function (a test's
-    stand-in)."""
-    from distributed import as_completed
+    `on_done(run, ok)` after each, `on_tick()` every `tick_s` seconds while none finishes (the progress
+    display: a line every few seconds in a CI log even while every run is long); `task` is the worker's
+    function (a test's stand-in)."""
+    from distributed import wait
 
     outcome = Outcome()
     todo = []
@@ -65,21 +71,29 @@ def run_grid(client, runs: list[Run], store: Store, duration_s: float | None, *,
     tag = uuid.uuid4().hex[:8]
     futures = {client.submit(task, run.as_dict(), duration_s, key=f"sim-{run.key}-{tag}", retries=0): run
                for run in todo}
-    for future in as_completed(futures):
-        run = futures[future]
+    pending = set(futures)
+    while pending:
         try:
-            result = future.result()
-        except Exception as exc:  # noqa: BLE001 - any run's failure is recorded, the campaign goes on
-            error = error_text(exc)
-            log.warning("%s failed: %s", run.key, error)
-            store.record_failure(run, error)
-            outcome.failed.append((run, error))
-            ok = False
-        else:
-            store.record_ok(run, result)
-            outcome.ran.append(run)
-            ok = True
-        future.release()
-        if on_done is not None:
-            on_done(run, ok)
+            finished, pending = wait(pending, timeout=tick_s, return_when="FIRST_COMPLETED")
+        except TimeoutError:  # none finished within tick_s
+            if on_tick is not None:
+                on_tick()
+            continue
+        for future in sorted(finished, key=lambda f: futures[f].key):
+            run = futures[future]
+            try:
+                result = future.result()
+            except Exception as exc:  # noqa: BLE001 - any run's failure is recorded, the campaign goes on
+                error = error_text(exc)
+                log.warning("%s failed: %s", run.key, error)
+                store.record_failure(run, error)
+                outcome.failed.append((run, error))
+                ok = False
+            else:
+                store.record_ok(run, result)
+                outcome.ran.append(run)
+                ok = True
+            future.release()
+            if on_done is not None:
+                on_done(run, ok)
     return outcome

@@ -80,12 +80,13 @@ def plot(rows: list[dict], path: Path) -> Path:
     fig, (ax_rate, ax_err) = plt.subplots(1, 2, figsize=(8, 3.2))
     for j, payload in enumerate(payloads):
         offset = (j - (len(payloads) - 1) / 2) * width
-        rates, errors = [], []
+        rates = []
         for i, sea in enumerate(seas):
             members = [r for r in rows if r["sea_state"] == sea and r["payload"] == payload]
-            rates.append(100 * sum(bool(r["success"]) for r in members if r["status"] == "ok") / max(1, len(members)))
+            wins = sum(bool(r["success"]) for r in members if r["status"] == "ok")
+            rates.append(100 * wins / max(1, len(members)))
+            ax_rate.text(i + offset, rates[-1] + 1, f"{wins}/{len(members)}", ha="center", va="bottom", fontsize=7)
             e = [r["max_tracking_error_m"] * 100 for r in members if r["status"] == "ok" and finite(r["max_tracking_error_m"])]
-            errors.append(e)
             ax_err.scatter(np.full(len(e), i + offset), e, s=12, color=f"C{j}", alpha=0.7,
                            label=payload if i == 0 else None)
             if e:
