@@ -91,6 +91,7 @@ def test_a_run_that_raises_is_recorded_and_the_others_complete(tmp_path):
 def _dies_for_seed_1(spec, duration_s):
     """A worker that dies mid-run (as if killed or out of memory) on seed 1; the others return at once."""
     if spec["seed"] == 1:
+        time.sleep(1.0)  # mid-run: the worker has told the scheduler of the run before this one
         os._exit(3)
     return {"summary": {"seed": spec["seed"], "tracking_ok": True, "inserted": False}, "cpu_seconds": 0.0,
             "wall_seconds": 0.0, "worker": "w", "pid": os.getpid(), "host": "h"}
@@ -104,8 +105,10 @@ def test_a_lost_worker_is_a_failed_run_and_the_campaign_goes_on(tmp_path):
 
     runs = expand(range(3), {"payload": ("light",)})
     store = Store(tmp_path)
-    # no second chance on another worker: the first loss fails the run (the default moves it up to 3 times)
-    with dask.config.set({"distributed.scheduler.allowed-failures": 0}), \
+    # no second chance on another worker: the first loss fails the run (the default moves it up to 3
+    # times); one run on the worker at a time, as client_for sets it: the loss takes only that run
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0,
+                          "distributed.scheduler.worker-saturation": 1.0}), \
             LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
         outcome = run_grid(client, runs, store, 0.3, task=_dies_for_seed_1)

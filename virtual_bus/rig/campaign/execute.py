@@ -42,8 +42,13 @@ def client_for(scheduler: str | None, workers: int) -> Iterator:
         with Client(scheduler) as client:  # waits distributed.comm.timeouts.connect (30 s) for it
             yield client
         return
-    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                      silence_logs=logging.WARNING) as cluster, Client(cluster) as client:
+    # a run goes to a worker only when the worker is free (saturation 1): a run never waits queued
+    # behind another on a worker that may die, and a lost worker takes only the run it was running
+    import dask
+
+    with dask.config.set({"distributed.scheduler.worker-saturation": 1.0}), \
+            LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                         silence_logs=logging.WARNING) as cluster, Client(cluster) as client:
         yield client
 
 
