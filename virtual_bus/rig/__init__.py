@@ -6,6 +6,7 @@
     experiments/   the paper's experiments (`heavylift experiment`)
     faults/        fault campaigns (`heavylift faults`)
     soak/          soaks (`heavylift soak bus|gateway`)
+    campaign/      Monte Carlo grids of sim runs on Dask (`heavylift campaign`)
 
 The rig imports the gateway; nothing of the gateway imports the rig.
 """
