@@ -104,8 +104,9 @@ class Progress:
         now = self.clock()
         if self._start is None:
             self._start, self._last, self._done0 = now, now, self.done
-            if self._bar is not None:
-                self._bar.reset(total=self.total)  # tqdm's clock too: its time left from the run's rate
+            if self._bar is not None:  # tqdm's clock too (its time left from the run's rate), without a redraw
+                self._bar.total = self.total
+                self._bar.start_t = self._bar.last_print_t = self._bar._time()
         if self.mode == "bar":
             if now - self._last >= BAR_INTERVAL_S:
                 self._last = now
@@ -139,6 +140,7 @@ class Progress:
     def close(self) -> None:
         if self._bar is not None:
             self._draw_bar()
+            self._bar.refresh()  # the last state even of a run shorter than the bar's delay
             self._bar.close()
             self._bar = None
         elif self.mode == "lines" and self.done > 0:
