@@ -43,34 +43,19 @@ def best_of(runs: int, fn) -> float:
     return min(fn() for _ in range(runs))
 
 
-def in_process_pair(frames: int) -> float:
+def in_process_pair(frames: int, raw: bool = False) -> float:
+    """raw: send_raw/recv_raw (no Message made), else send/recv."""
     network = Network(["base"])
     sender, receiver = network.bus("base", node="tx"), network.bus("base", node="rx")
-    msg = can.Message(arbitration_id=0x181, is_extended_id=False, data=bytes(8))
+    data = bytes(8)
+    msg = can.Message(arbitration_id=0x181, is_extended_id=False, data=data)
+    send, args = (sender.send_raw, (0x181, data, 0)) if raw else (sender.send, (msg,))
+    recv = receiver.recv_raw if raw else receiver.recv
     batch = 7  # what a 1 Mbit/s bus carries per millisecond
     started = time.perf_counter()
     for _ in range(frames // batch):
         for _ in range(batch):
-            sender.send(msg)
-        network.run_until(network.now + 1e-3)
-        while receiver.recv(0) is not None:
-            pass
-    elapsed = time.perf_counter() - started
-    sender.shutdown()
-    receiver.shutdown()
-    return elapsed / (frames // batch * batch)
-
-
-def in_process_pair_raw(frames: int) -> float:
-    network = Network(["base"])
-    sender, receiver = network.bus("base", node="tx"), network.bus("base", node="rx")
-    data = bytes(8)
-    batch = 7
-    send, recv = sender.send_raw, receiver.recv_raw
-    started = time.perf_counter()
-    for _ in range(frames // batch):
-        for _ in range(batch):
-            send(0x181, data, 0)
+            send(*args)
         network.run_until(network.now + 1e-3)
         while recv(0) is not None:
             pass
@@ -80,9 +65,20 @@ def in_process_pair_raw(frames: int) -> float:
     return elapsed / (frames // batch * batch)
 
 
-def in_process_simulator_pattern_raw(frames: int) -> float:
+def _simulator_nodes() -> tuple[Network, dict]:
+    """3 buses, a gateway and two drives on each: {bus: [gateway, drive_a, drive_b]}."""
     network = Network(["base", "end", "tool"])
-    nodes = {ch: [network.bus(ch, node=n) for n in ("gateway", "drive-a", "drive-b")] for ch in network.channels}
+    return network, {ch: [network.bus(ch, node=n) for n in ("gateway", "drive-a", "drive-b")] for ch in network.channels}
+
+
+def _shut_down(nodes: dict) -> None:
+    for buses in nodes.values():
+        for bus in buses:
+            bus.shutdown()
+
+
+def in_process_simulator_pattern_raw(frames: int) -> float:
+    network, nodes = _simulator_nodes()
     data = bytes(8)
     per_bus = 7
     cycles = frames // (per_bus * 3)
@@ -104,15 +100,12 @@ def in_process_simulator_pattern_raw(frames: int) -> float:
         network.play(end + 1e-12, after_delivery)  # every delivery at or before end
         network.run_until(end)
     elapsed = time.perf_counter() - started
-    for buses in nodes.values():
-        for bus in buses:
-            bus.shutdown()
+    _shut_down(nodes)
     return elapsed / (cycles * per_bus * 3)
 
 
 def in_process_simulator_pattern(frames: int) -> float:
-    network = Network(["base", "end", "tool"])
-    nodes = {ch: [network.bus(ch, node=n) for n in ("gateway", "drive-a", "drive-b")] for ch in network.channels}
+    network, nodes = _simulator_nodes()
     msg = can.Message(arbitration_id=0x200, is_extended_id=False, data=bytes(8))
     per_bus = 7
     cycles = frames // (per_bus * 3)
@@ -133,9 +126,7 @@ def in_process_simulator_pattern(frames: int) -> float:
                     pass
         network.run_until(end)
     elapsed = time.perf_counter() - started
-    for buses in nodes.values():
-        for bus in buses:
-            bus.shutdown()
+    _shut_down(nodes)
     return elapsed / (cycles * per_bus * 3)
 
 
@@ -398,7 +389,7 @@ def main() -> int:
     args = parser.parse_args()
 
     pair = best_of(3, lambda: in_process_pair(args.frames))
-    pair_raw = best_of(3, lambda: in_process_pair_raw(args.frames))
+    pair_raw = best_of(3, lambda: in_process_pair(args.frames, raw=True))
     pattern = best_of(3, lambda: in_process_simulator_pattern(args.frames))
     pattern_raw = best_of(3, lambda: in_process_simulator_pattern_raw(args.frames))
     virtual = best_of(3, lambda: python_can_virtual_pair(args.frames))
