@@ -13,6 +13,7 @@ says whether the others hold anything).
 
 from __future__ import annotations
 
+import functools
 import struct
 from typing import TYPE_CHECKING
 
@@ -76,17 +77,13 @@ _F64 = struct.Struct("<d")
 _TRUE, _FALSE = b"\x01", b"\x00"
 # a cycle without commands: computed false, then each field empty (a count of 0), 0.0 or false
 _NOT_COMPUTED = b"".join({"bool": _FALSE, "float64": bytes(8)}.get(f.type, bytes(4)) for f in FIELDS[len(_ALWAYS):])
-_strings: dict[str, bytes] = {}  # encoded strings by value: phases, modes, faults and sources are a few names
 
 
+@functools.lru_cache(maxsize=1024)  # phases, modes, faults and friction sources are a few names
 def _string(text: str) -> bytes:
-    encoded = _strings.get(text)
-    if encoded is None:
-        raw = str(text).encode()
-        encoded = _U32.pack(len(raw)) + raw
-        if len(_strings) < 1024:
-            _strings[text] = encoded
-    return encoded
+    """A ROS 1 string: its UTF-8 length, then the bytes."""
+    raw = str(text).encode()
+    return _U32.pack(len(raw)) + raw
 
 
 def _strings_of(items) -> bytes:
