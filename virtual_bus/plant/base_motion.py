@@ -71,8 +71,8 @@ class BaseMotion:
             sea_state = SEA_STATES[sea_state]
         self.tilt_roll, self.tilt_pitch = float(tilt_roll), float(tilt_pitch)
         self.lever = np.asarray(lever_arm, dtype=float)
-        self._moving = sea_state is not None and (
-            sea_state.heave_amplitude or sea_state.roll_amplitude or sea_state.pitch_amplitude)
+        self._moving = bool(sea_state is not None and (
+            sea_state.heave_amplitude or sea_state.roll_amplitude or sea_state.pitch_amplitude))
         self._g = np.zeros(3)
         if self._moving:
             if rng is None:
@@ -91,7 +91,7 @@ class BaseMotion:
 
     @property
     def moving(self) -> bool:
-        return bool(self._moving)
+        return self._moving
 
     def motion(self, t: float):
         """(x, xd, xdd) each (heave m, roll rad, pitch rad) of the ship motion part."""
@@ -106,6 +106,11 @@ class BaseMotion:
 
     def gravity(self, t: float) -> np.ndarray:
         """Effective gravity in the base frame at time t (view; valid until next call)."""
+        self.gravity_into(t, self._g)
+        return self._g
+
+    def gravity_into(self, t: float, out) -> None:
+        """gravity(t), written into `out` (3 floats: the plant's model.opt.gravity)."""
         roll, pitch = self.tilt_roll, self.tilt_pitch
         ax = ay = 0.0
         az = 0.0
@@ -134,11 +139,9 @@ class BaseMotion:
         y1 = cr * vy + sr * vz
         z1 = -sr * vy + cr * vz
         # Ry^T (.)
-        g = self._g
-        g[0] = cp * vx - sp * z1
-        g[1] = y1
-        g[2] = sp * vx + cp * z1
-        return g
+        out[0] = cp * vx - sp * z1
+        out[1] = y1
+        out[2] = sp * vx + cp * z1
 
 
 def _cross(a, b):

@@ -27,8 +27,8 @@ from heavylift.drives.io import DirectDriveSensors, Frame, LinearActuatorSensors
 from heavylift.drives.linear_actuator import LinearActuatorConfig, LinearActuatorDrive
 from heavylift.virtual_bus.plant import seams
 from heavylift.virtual_bus.plant.physics import Plant
-from heavylift.virtual_bus.plant.sensor_nodes import AccelerometerNode, JoystickNode, SyncMaster, WrenchNode, rotate_to_frame
-from heavylift.virtual_bus.plant.sensors import SensorSample
+from heavylift.virtual_bus.plant.sensor_nodes import AccelerometerNode, JoystickNode, SyncMaster, WrenchNode, rotate_into
+from heavylift.virtual_bus.plant.sensors import ACCEL, FT_WRENCH, HANDLE_WRENCH, LOAD_CELL, Q, QD, SensorSample
 
 JOYSTICK_PERIOD_S = 0.01
 STUCK_LOAD_CELL_SAMPLES = 10  # 10 ms of bit-identical readings: about 1e-17 likely with 20 N of noise on 1 N counts
@@ -62,7 +62,7 @@ class PlantHost:
         self.plant = plant
         self.operator = operator if operator is not None else IdleOperator()
         self.period = 1.0 / rate_hz
-        m = plant.model
+        m, d = plant.model, plant.data
         machine = plant.machine
         machine.check_protocol(protocol)
         # the simulated load cells carry noise of many counts, so a stuck one is recognisable
@@ -78,6 +78,7 @@ class PlantHost:
 
         self.drive_names = machine.drive_names
         self.drives = {d.name: drive_node(d) for d in machine.drives}
+        self._drive_list = tuple(self.drives[name] for name in self.drive_names)  # the plant's channel order
         self._drive_bus = {d.name: d.bus for d in machine.drives}
         # route received frames by ID to the drives that consume them
         self._routes: dict[int, list] = {}
@@ -97,22 +98,38 @@ class PlantHost:
         self._sensor_nodes = (self.imu, self.ft, self.handle, self.joystick)
         self._sync_id = self.sync.codec.frame_id
         self._handle_site = m.site(machine.sensor("HANDLE").model_site).id
-        # per drive: the joint whose encoder it reports, and the tendon it acts through (if any)
+        # per drive, in channel order, what its sensor record is read from: where in the sample its
+        # encoder's position and velocity and its load cell sit, the tendon it acts through (-1: none),
+        # the dof of its rotor
         joint_index = {j.name: k for k, j in enumerate(machine.joints)}
-        self._encoder_joint = {j.encoder: joint_index[j.name] for j in machine.joints}
-        self._drive_tendon = {d.name: m.tendon(d.model_tendon).id for d in machine.drives if d.model_tendon}
-        self._moved_joint = {d.name: joint_index[d.moves[0]] for d in machine.drives}
+        encoder_joint = {j.encoder: joint_index[j.name] for j in machine.joints}
+        linear = plant.names.linear
+        self._position_at = np.array([Q + encoder_joint[n] for n in self.drive_names], dtype=np.intp)
+        self._velocity_at = np.array([QD + encoder_joint[n] for n in self.drive_names], dtype=np.intp)
+        self._load_cell_at = np.array([LOAD_CELL + linear.index(n) if n in linear else -1 for n in self.drive_names],
+                                      dtype=np.intp)
+        self._tendon_of = np.array([m.tendon(machine.drive(n).model_tendon).id if machine.drive(n).model_tendon else -1
+                                    for n in self.drive_names], dtype=np.intp)
+        dofs = [int(i) for i in plant.active_dof]
+        self._rotor_dof_of = np.array([dofs[joint_index[machine.drive(n).moves[0]]] for n in self.drive_names],
+                                      dtype=np.intp)
+        # the MuJoCo state the records read beside the sample (views, stable for the life of the data)
+        self._ten_length, self._ten_velocity, self._qvel = d.ten_length, d.ten_velocity, d.qvel
+        self._site_xmat = d.site_xmat
         self.sensor_filters: list[seams.SensorFilter] = []
         self.drive_taps: dict[str, list[seams.DriveTap]] = {name: [] for name in self.drives}
-        self._dofs = [int(i) for i in plant.active_dof]
         self._next_joystick = 0.0
         self._operator_input = OperatorInput(axes=np.zeros(6))
+        self._torques = np.zeros(6)  # the drives' commands, channel order (brakes: 1.0 engaged)
+        self._brakes = np.zeros(6)
+        self._handle_local = np.zeros(6)  # the handle wrench in the handle site's frame
         self.sample = self.read_sensors(plant.time)
         self.cycle = 0
         self.unrouted = 0
-        # the drives' sensor records of one (sample, physics time): SYNC and the control step share them
-        self._sensors_key: tuple | None = None
-        self._sensors: dict = {}
+        # the drives' sensor records of one (sample, its time, physics time): SYNC and the control step share them
+        self._records_of = None
+        self._records_t = self._records_time = 0.0
+        self._records = ()
 
     def read_sensors(self, now: float) -> SensorSample:
         """The plant's sensors at `now`, through the sensor filters."""
@@ -141,19 +158,23 @@ class PlantHost:
         frames = self.sync.frames(self.cycle)
         sync_data = frames[0][1].data
         self.sample = self.read_sensors(now)
-        for name, drive in self.drives.items():
-            taps = self.drive_taps[name]
+        records = self._drive_records()
+        for k in range(len(self._drive_list)):
+            drive = self._drive_list[k]
+            taps = self.drive_taps[drive.name]
             if taps and not seams.hears(taps, now, self._sync_id, sync_data):
                 continue  # no SYNC heard: no answer, no heartbeat this cycle
-            replies = drive.on_frame(now, self._sync_id, sync_data, self._drive_sensors(name)) + drive.poll(now)
+            replies = drive.on_frame(now, self._sync_id, sync_data, records[k]) + drive.poll(now)
             if taps:
                 replies = seams.sends(taps, now, replies)
-            frames += [(self._drive_bus[name], f) for f in replies]
-        s = self.sample
-        frames.append(self.imu.frame(s.accel))
-        frames.append(self.ft.frame(s.ft_wrench))
-        rotation = self.plant.data.site_xmat[self._handle_site].reshape(3, 3)
-        frames.append(self.handle.frame(rotate_to_frame(rotation, s.handle_wrench)))
+            bus = self._drive_bus[drive.name]
+            for reply in replies:
+                frames.append((bus, reply))
+        values = self.sample.values
+        frames.append(self.imu.frame(_floats(values, ACCEL, 3)))
+        frames.append(self.ft.frame(_floats(values, FT_WRENCH, 6)))
+        rotate_into(self._site_xmat[self._handle_site], values[HANDLE_WRENCH:HANDLE_WRENCH + 6], self._handle_local)
+        frames.append(self.handle.frame(_floats(self._handle_local, 0, 6)))
         op = self._operator_input = self.operator(now, self.plant)
         if now + 1e-9 >= self._next_joystick:
             self._next_joystick += JOYSTICK_PERIOD_S
@@ -187,36 +208,36 @@ class PlantHost:
         """One plant timestep from `now`: every drive's inner loop, then the physics."""
         sample = self.read_sensors(now) if now != self.sample.t else self.sample
         self.sample = sample
-        torques = np.empty(6)
-        brakes = np.empty(6, dtype=bool)
-        for i, name in enumerate(self.drive_names):
-            cmd = self.drives[name].control_step(now, self._drive_sensors(name))
-            torques[i] = cmd.motor_torque
-            brakes[i] = cmd.brake_engaged
-        self.plant.step(now, torques, brakes, self._operator_input.handle_wrench)
+        records = self._drive_records()
+        for k in range(len(self._drive_list)):
+            drive = self._drive_list[k]
+            command = drive.control_step(now, records[k])
+            self._torques[k] = command.motor_torque
+            self._brakes[k] = 1.0 if command.brake_engaged else 0.0
+        self.plant.step_commands(now, self._torques, self._brakes, self._operator_input.handle_wrench)
 
-    def _drive_sensors(self, name: str):
+    def _drive_records(self) -> tuple:
+        """The drives' sensor records (channel order) of the current sample, made once per sample
+        and physics time."""
         s = self.sample
-        key = (s, s.t, self.plant.time)
-        cached = self._sensors_key
-        if cached is None or cached[0] is not s or cached[1] != key[1] or cached[2] != key[2]:
-            self._sensors_key, self._sensors = key, {}
-        sensors = self._sensors.get(name)
-        if sensors is None:
-            sensors = self._sensors[name] = self._read_drive_sensors(name)
-        return sensors
+        if s is not self._records_of or s.t != self._records_t or self.plant.time != self._records_time:
+            self._records_of, self._records_t, self._records_time = s, s.t, self.plant.time
+            self._records = tuple([self._read_drive_sensors(k, s.values) for k in range(len(self._drive_list))])
+        return self._records
 
-    def _read_drive_sensors(self, name: str):
-        s = self.sample
-        j = self._encoder_joint[name]
-        if name in self.plant.names.linear:
-            i = self.plant.names.linear.index(name)  # its load cell
-            t = self._drive_tendon.get(name)
-            if t is not None:  # the base pair: a joint encoder (J1/J2), its own stroke from the motor encoder
-                d = self.plant.data
-                return LinearActuatorSensors(float(s.q[j]), float(s.qd[j]), float(s.load_cell[i]),
-                                             float(d.ten_length[t]), float(d.ten_velocity[t]))
-            return LinearActuatorSensors(float(s.q[j]), float(s.qd[j]), float(s.load_cell[i]))
+    def _read_drive_sensors(self, k: int, values):
+        position, velocity = values[self._position_at[k]], values[self._velocity_at[k]]
+        load_cell = self._load_cell_at[k]
+        if load_cell >= 0:
+            t = self._tendon_of[k]
+            if t >= 0:  # the base pair: a joint encoder (J1/J2), its own stroke from the motor encoder
+                return LinearActuatorSensors(position, velocity, values[load_cell], self._ten_length[t],
+                                             self._ten_velocity[t])
+            return LinearActuatorSensors(position, velocity, values[load_cell])
         # the drive's back-EMF speed estimate sees the rotor itself, not the encoder
-        rotor = self.plant.data.qvel[self._dofs[self._moved_joint[name]]]
-        return DirectDriveSensors(float(s.q[j]), float(s.qd[j]), float(rotor))
+        return DirectDriveSensors(position, velocity, self._qvel[self._rotor_dof_of[k]])
+
+
+def _floats(values, start: int, n: int) -> list:
+    """values[start:start + n] as a list of floats."""
+    return [values[start + i] for i in range(n)]

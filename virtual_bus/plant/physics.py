@@ -19,14 +19,13 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from .base_motion import BaseMotion
-from .friction import FrictionConfig
-from .friction_actuation import FrictionActuation
 from heavylift.dbc.machine import Machine, load_machine
-
-from .names import PlantNames
-from .sensors import N_RAW, SensorConfig, SensorModel, SensorSample
-from .transmission import direct_drives, linear_transmissions, nominal_q
+from heavylift.virtual_bus.plant.base_motion import BaseMotion
+from heavylift.virtual_bus.plant.friction import FrictionConfig
+from heavylift.virtual_bus.plant.friction_actuation import FrictionActuation
+from heavylift.virtual_bus.plant.names import PlantNames
+from heavylift.virtual_bus.plant.sensors import N_RAW, SensorConfig, SensorModel, SensorSample
+from heavylift.virtual_bus.plant.transmission import direct_drives, linear_transmissions, nominal_q
 
 # Holding brake level as a multiple of the drive's max force/torque.
 BRAKE_FACTOR = 3.0
@@ -65,6 +64,9 @@ class Plant:
         noise: False = noise-free sensors (quantisation kept).
         sensor_config: full sensor specification (overrides `noise`).
         machine: the machine description (default: the packaged one).
+
+    The per-step state lives in small float64 buffers owned here (typed when
+    compiled, physics.pxd); the arrays read from outside are numpy views of them.
     """
 
     def __init__(self, payload: str = "heavy", friction: str | FrictionConfig = "paper",
@@ -86,35 +88,34 @@ class Plant:
         lin = [self.linear[n] for n in names.linear]
         dd = [self.direct[n] for n in names.direct]
         # motor torque -> force at the nut for linear, 1 for direct drives
-        self.force_per_torque = np.array([t.force_per_torque for t in lin] + [1.0] * 3)
-        self.max_force = np.array([t.max_force for t in lin] + [x.max_torque for x in dd])
-        self.reflected_mass = np.array([t.reflected_mass for t in lin])
-        self.brake_level = BRAKE_FACTOR * self.max_force
-        self._neg_max_force = -self.max_force  # for the per-step clip
+        self._force_per_torque = np.array([t.force_per_torque for t in lin] + [1.0] * 3)
+        max_force = np.array([t.max_force for t in lin] + [x.max_torque for x in dd])
+        self._max_force = max_force
+        self._reflected_mass = reflected_mass = np.array([t.reflected_mass for t in lin])
+        self._brake_level = BRAKE_FACTOR * max_force
 
-        self.active_qpos = np.array([m.joint(n).qposadr[0] for n in names.active_joints])
-        self.active_dof = np.array([m.joint(n).dofadr[0] for n in names.active_joints])
-        self.flex_qpos = np.array([m.joint(j).qposadr[0] for j in range(m.njnt)
-                                   if m.joint(j).name.startswith(names.flex_prefix)])
-        self.flex_dof = np.array([m.joint(j).dofadr[0] for j in range(m.njnt)
-                                  if m.joint(j).name.startswith(names.flex_prefix)])
+        self._active_qpos = np.array([m.joint(n).qposadr[0] for n in names.active_joints], dtype=np.intp)
+        self._active_dof = np.array([m.joint(n).dofadr[0] for n in names.active_joints], dtype=np.intp)
+        flex = [j for j in range(m.njnt) if m.joint(j).name.startswith(names.flex_prefix)]
+        self._flex_qpos = np.array([m.joint(j).qposadr[0] for j in flex], dtype=np.intp)
+        self._flex_dof = np.array([m.joint(j).dofadr[0] for j in flex], dtype=np.intp)
         direct_dofs = [m.joint(names.drive_joint[n]).dofadr[0] for n in names.drives if n in names.drive_joint]
         self._j3_dof = direct_dofs[0]  # the one linear actuator acting on its joint directly
-        self._dd_dofs = np.array(direct_dofs[1:])
-        self._act_ids = np.array([m.actuator(n).id for n in names.actuators])
-        assert list(self._act_ids) == list(range(6)), "the model's actuators expected in the machine's drive order"
-        self._ten_ids = [m.tendon(n).id for n in names.tendons]
+        self._channel_dofs = np.array(direct_dofs, dtype=np.intp)  # the channels after the tendons: J3, J4..J6
+        self._dd_dofs = np.array(direct_dofs[1:], dtype=np.intp)  # the direct drives' dofs
+        act_ids = [m.actuator(n).id for n in names.actuators]
+        assert act_ids == list(range(6)), "the model's actuators expected in the machine's drive order"
+        self._ten_ids = np.array([m.tendon(n).id for n in names.tendons], dtype=np.intp)
+        self._n_ten = len(self._ten_ids)
         self._site_payload = m.site(names.payload_site).id
         self._site_handle = m.site(self.machine.sensor("HANDLE").model_site).id
         self._body_handle = m.body(names.tool_body).id
         self._body_payload = m.body(names.payload_body).id
         self._payload_geoms = set(np.flatnonzero(m.geom_bodyid == self._body_payload).tolist())
-        self._sens_f = m.sensor_adr[m.sensor("ft_force").id]
-        self._sens_t = m.sensor_adr[m.sensor("ft_torque").id]
-        self._sens_a = m.sensor_adr[m.sensor("imu_acc").id]
+        self._sens_f = int(m.sensor_adr[m.sensor("ft_force").id])
+        self._sens_t = int(m.sensor_adr[m.sensor("ft_torque").id])
+        self._sens_a = int(m.sensor_adr[m.sensor("imu_acc").id])
         assert self._sens_t == self._sens_f + 3, "ft_torque expected right after ft_force"
-        self._sens_ft = slice(int(self._sens_f), int(self._sens_f) + 6)
-        self._sens_acc = slice(int(self._sens_a), int(self._sens_a) + 3)
 
         self.friction = FrictionActuation(m, d, cfg, names, np.random.default_rng(ss_friction))
         scfg = sensor_config if sensor_config is not None else SensorConfig(noise=noise)
@@ -124,31 +125,68 @@ class Plant:
         self._ctrl = np.zeros(6)
         self._tau_dd = np.zeros(3)
         self._brake = np.zeros(6)
+        self._no_brake = np.zeros(6)
         self._v = np.zeros(6)
         self._v_old = np.zeros(m.nv)
+        self._dv = np.zeros(m.nv)
         self._fric = np.zeros(6)
         self._lc = np.zeros(3)
-        self._acc = np.zeros(3)
-        self._J = np.zeros((len(names.tendons), m.nv))
-        self._J_prev = np.zeros((len(names.tendons), m.nv))
-        self._tmp_nv = np.zeros(m.nv)
         self._handle = np.zeros(6)
         self._raw = np.zeros(N_RAW)
-        self._r = np.zeros(3)
-        self._dJ = np.zeros((len(names.tendons), m.nv))
-        self._a2 = np.zeros(len(names.tendons))
-        self._mr_over_dt = self.reflected_mass / self.timestep
+        # the tendon Jacobian as MuJoCo keeps it, sparse: its values now and one step ago; the pattern
+        # (rows' start and length, columns) is the model's, the same every step
+        self._J = np.zeros(len(d.ten_J))
+        self._J_prev = np.zeros(len(d.ten_J))
+        self._J_rowadr = np.asarray(m.ten_J_rowadr, dtype=np.intp)
+        self._J_rownnz = np.asarray(m.ten_J_rownnz, dtype=np.intp)
+        self._J_colind = np.asarray(m.ten_J_colind, dtype=np.intp)
+        self._mr_over_dt = reflected_mass / self.timestep
         self._handle_on = False
-        self._ten_all = list(self._ten_ids) == list(range(m.ntendon))
-        self._drive_dofs = np.array([self._j3_dof, *self._dd_dofs])
-        self._drive_dofs = (slice(int(self._drive_dofs[0]), int(self._drive_dofs[-1]) + 1)
-                            if np.all(np.diff(self._drive_dofs) == 1) else self._drive_dofs)
-        # cached views into MuJoCo arrays (stable for the life of model/data)
+        # views into MuJoCo's arrays (stable for the life of model and data)
         self._qvel, self._qpos, self._d_ctrl = d.qvel, d.qpos, d.ctrl
+        self._ten_J = d.ten_J
         self._grav = m.opt.gravity
         self._sensordata = d.sensordata
+        self._xfrc_applied, self._site_xpos, self._xipos = d.xfrc_applied, d.site_xpos, d.xipos
         self.time = 0.0
         self.set_state(nominal_q(m))
+
+    # ------------------------------------------------------------- read-only views
+    @property
+    def force_per_torque(self) -> np.ndarray:
+        """Per drive channel, the force at the nut per motor torque (1 for the direct drives)."""
+        return np.asarray(self._force_per_torque)
+
+    @property
+    def max_force(self) -> np.ndarray:
+        """Per drive channel, the saturation of the applied force / torque."""
+        return np.asarray(self._max_force)
+
+    @property
+    def reflected_mass(self) -> np.ndarray:
+        """Motor + screw inertia seen at the nut, per linear actuator (kg)."""
+        return np.asarray(self._reflected_mass)
+
+    @property
+    def brake_level(self) -> np.ndarray:
+        """Per drive channel, the holding brake's stiction level (BRAKE_FACTOR x max force)."""
+        return np.asarray(self._brake_level)
+
+    @property
+    def active_qpos(self) -> np.ndarray:
+        return np.asarray(self._active_qpos)
+
+    @property
+    def active_dof(self) -> np.ndarray:
+        return np.asarray(self._active_dof)
+
+    @property
+    def flex_qpos(self) -> np.ndarray:
+        return np.asarray(self._flex_qpos)
+
+    @property
+    def flex_dof(self) -> np.ndarray:
+        return np.asarray(self._flex_dof)
 
     # ------------------------------------------------------------------ state
     def set_state(self, q_active, qd_active=None, t: float = 0.0, settle_flex: bool = True):
@@ -160,19 +198,21 @@ class Plant:
         if qd_active is not None:
             d.qvel[self.active_dof] = qd_active
         m.opt.gravity[:] = self.base_motion.gravity(t)
-        if settle_flex and self.flex_dof.size:
+        if settle_flex and len(self._flex_dof):
             self._settle_flex()
         self.friction.reset()
         self._ctrl[:] = 0.0
         mujoco.mj_forward(m, d)
-        self._dense_ten_J(self._J)
-        np.copyto(self._J_prev, self._J)
+        self._copy_ten_J()
+        self._J_prev[:] = self._J
         self.friction.check_rows()
         self.time = t
         # static load for eq. (1) and the first load-cell reading: hold forces
-        self._ctrl[:] = self.hold_forces()
-        np.copyto(self._lc, self._ctrl[:3])
-        np.copyto(self._tau_dd, self._ctrl[3:])
+        hold = self.hold_forces()
+        for i in range(6):
+            self._ctrl[i] = hold[i]
+        self._lc[:] = self._ctrl[:3]
+        self._tau_dd[:] = self._ctrl[3:]
         self._handle[:] = 0.0
         self.sensors.reset(d.qpos[self.active_qpos], t)
 
@@ -195,7 +235,7 @@ class Plant:
         # bias at zero velocity is the gravity torque (qvel kept as is if nonzero)
         g = d.qfrc_bias[self.active_dof]
         A = np.zeros((6, 6))  # A[i, j] = d(channel i)/d(active dof j)
-        J = self._dense_ten_J(np.zeros((len(self.names.tendons), m.nv)))
+        J = self._dense_ten_J()
         A[0:2, :] = J[:, self.active_dof]
         A[2, 2] = A[3, 3] = A[4, 4] = A[5, 5] = 1.0
         return np.linalg.solve(A.T, g)
@@ -204,13 +244,31 @@ class Plant:
         """Motor torques (DRIVES order, N m at the motor shaft) that hold the pose."""
         return self.hold_forces() / self.force_per_torque
 
-    def _dense_ten_J(self, out):
+    def _dense_ten_J(self) -> np.ndarray:
+        """The channels' tendon Jacobian rows, dense (n_tendons x nv)."""
         m, d = self.model, self.data
-        full = np.zeros((m.ntendon, m.nv)) if m.ntendon != out.shape[0] else out
+        full = np.zeros((m.ntendon, m.nv))
         mujoco.mju_sparse2dense(full, d.ten_J, m.ten_J_rownnz, m.ten_J_rowadr, m.ten_J_colind)
-        if full is not out:
-            out[:] = full[self._ten_ids]
-        return out
+        return full[self._ten_id_list()]
+
+    def _ten_id_list(self) -> list:
+        return [int(t) for t in self._ten_ids]
+
+    def _copy_ten_J(self) -> None:
+        """Take MuJoCo's tendon Jacobian (after mj_step1 / mj_forward: at the current positions)."""
+        for k in range(len(self._J)):
+            self._J[k] = self._ten_J[k]
+
+    def _row_dot(self, J, row: int, x) -> float:
+        """Row `row` of the sparse tendon Jacobian `J` (the model's pattern) times x, summed
+        left to right over its columns: the fixed order both paths share, and what np.dot
+        of the dense row gave (two nonzeros per row here)."""
+        t = self._ten_ids[row]
+        start = self._J_rowadr[t]
+        total = 0.0
+        for k in range(start, start + self._J_rownnz[t]):
+            total = total + J[k] * x[self._J_colind[k]]
+        return total
 
     # ------------------------------------------------------------------- step
     def step(self, now: float, motor_torque, brake=None, handle_wrench=None) -> None:
@@ -224,35 +282,41 @@ class Plant:
         handle_wrench: optional 6 values (N, N m, base frame) the operator applies
             at handle_site.
         """
+        self.step_commands(now, np.ascontiguousarray(motor_torque, dtype=float),
+                           self._no_brake if brake is None else np.ascontiguousarray(brake, dtype=float),
+                           handle_wrench)
+
+    def step_commands(self, now: float, motor_torque, brake, handle_wrench=None) -> None:
+        """step() on float64 buffers of 6 (brake: 1.0 engaged, 0.0 released), as a host that
+        owns its command buffers calls it: no conversion."""
         m, d = self.model, self.data
         ctrl = self._ctrl
-        np.multiply(motor_torque, self.force_per_torque, out=ctrl)
-        # = np.clip(ctrl, -max_force, max_force, out=ctrl), without clip's Python wrapper
-        np.maximum(ctrl, self._neg_max_force, out=ctrl)
-        np.minimum(ctrl, self.max_force, out=ctrl)
-        self._d_ctrl[:] = ctrl
-        self._tau_dd[:] = ctrl[3:]
-        if brake is None:
-            self._brake.fill(0.0)
-        else:
-            np.multiply(brake, self.brake_level, out=self._brake)
-        self._grav[:] = self.base_motion.gravity(now)
+        for i in range(6):
+            # np.clip(torque * force_per_torque, -max_force, max_force): a maximum, then a minimum
+            force = min(max(motor_torque[i] * self._force_per_torque[i], -self._max_force[i]), self._max_force[i])
+            ctrl[i] = force
+            self._d_ctrl[i] = force
+            self._brake[i] = brake[i] * self._brake_level[i]
+        for k in range(3):
+            self._tau_dd[k] = ctrl[3 + k]
+        self.base_motion.gravity_into(now, self._grav)
 
         # channel velocities at the current state (J from the last step1: same q)
-        qv = self._qvel
-        v = self._v
-        np.dot(self._J, qv, out=v[:2])
-        v[2:] = qv[self._drive_dofs]
+        qv, v, n_ten = self._qvel, self._v, self._n_ten
+        for r in range(n_ten):
+            v[r] = self._row_dot(self._J, r, qv)
+        for i in range(6 - n_ten):
+            v[n_ten + i] = qv[self._channel_dofs[i]]
         self.friction.apply(now, v, self._lc, self._tau_dd, self._brake, self.timestep)
 
         if handle_wrench is not None or self._handle_on:
             self._apply_handle(handle_wrench)
 
-        np.copyto(self._v_old, qv)
+        for k in range(len(qv)):
+            self._v_old[k] = qv[k]
         mujoco.mj_step1(m, d)
         self._J_prev, self._J = self._J, self._J_prev
-        mujoco.mju_sparse2dense(self._J, d.ten_J, m.ten_J_rownnz, m.ten_J_rowadr,
-                                m.ten_J_colind) if self._ten_all else self._dense_ten_J(self._J)
+        self._copy_ten_J()
         mujoco.mj_step2(m, d)
 
         self.friction.realised(v, self._fric)
@@ -260,37 +324,47 @@ class Plant:
         self.time = now + self.timestep
 
     def _apply_handle(self, w):
-        m, d = self.model, self.data
-        xf = d.xfrc_applied[self._body_handle]
         if w is None:
-            self._handle[:] = 0.0
-            xf[:] = 0.0
+            for i in range(6):
+                self._handle[i] = 0.0
+                self._xfrc_applied[self._body_handle, i] = 0.0
             self._handle_on = False
             return
         self._handle_on = True
-        np.copyto(self._handle, w)
-        # xfrc_applied acts at the body's centre of mass: shift the torque
-        np.subtract(d.site_xpos[self._site_handle], d.xipos[self._body_handle], out=self._r)
-        xf[:3] = self._handle[:3]
-        xf[3:] = self._handle[3:] + np.cross(self._r, self._handle[:3])
+        h = self._handle
+        for i in range(6):
+            h[i] = w[i]
+        # xfrc_applied acts at the body's centre of mass: shift the torque by r x F
+        site, body = self._site_handle, self._body_handle
+        rx = self._site_xpos[site, 0] - self._xipos[body, 0]
+        ry = self._site_xpos[site, 1] - self._xipos[body, 1]
+        rz = self._site_xpos[site, 2] - self._xipos[body, 2]
+        xf = self._xfrc_applied
+        xf[body, 0] = h[0]
+        xf[body, 1] = h[1]
+        xf[body, 2] = h[2]
+        xf[body, 3] = h[3] + (ry * h[2] - rz * h[1])
+        xf[body, 4] = h[4] + (rz * h[0] - rx * h[2])
+        xf[body, 5] = h[5] + (rx * h[1] - ry * h[0])
 
     def _load_cells(self):
         """F_lc = F_motor + F_friction - m_refl * a_actuator (rod force after the
         transmission; friction and the motor/screw inertia are before it).
         a = J dv/dt + (dJ/dt) v, with dv over the step just taken."""
-        dt = self.timestep
-        qv = self._qvel
-        dv = self._tmp_nv
-        np.subtract(qv, self._v_old, out=dv)
-        a = self._acc
-        np.dot(self._J, dv, out=a[:2])
-        np.subtract(self._J, self._J_prev, out=self._dJ)
-        np.dot(self._dJ, self._v_old, out=self._a2)
-        a[:2] += self._a2
-        a[2] = dv[self._j3_dof]
-        a *= self._mr_over_dt
-        np.add(self._ctrl[:3], self._fric[:3], out=self._lc)
-        self._lc -= a
+        qv, dv = self._qvel, self._dv
+        for k in range(len(qv)):
+            dv[k] = qv[k] - self._v_old[k]
+        for r in range(self._n_ten):
+            # (J dv) + (J - J_prev) v_old, each a left-to-right row sum
+            t = self._ten_ids[r]
+            start = self._J_rowadr[t]
+            drift = 0.0
+            for k in range(start, start + self._J_rownnz[t]):
+                drift = drift + (self._J[k] - self._J_prev[k]) * self._v_old[self._J_colind[k]]
+            a = self._row_dot(self._J, r, dv) + drift
+            self._lc[r] = (self._ctrl[r] + self._fric[r]) - a * self._mr_over_dt[r]
+        a = dv[self._j3_dof]
+        self._lc[2] = (self._ctrl[2] + self._fric[2]) - a * self._mr_over_dt[2]
 
     @property
     def payload_body(self) -> int:
@@ -302,12 +376,15 @@ class Plant:
         """Sensor readings at `now` (normally the time reached by the last step).
         Pass `out` to fill a preallocated sample (no allocation)."""
         raw = self._raw
-        np.take(self._qpos, self.active_qpos, out=raw[0:6])
-        raw[6:9] = self._lc
-        raw[9:12] = self._tau_dd
-        raw[12:18] = self._sensordata[self._sens_ft]
-        raw[18:24] = self._handle
-        raw[24:27] = self._sensordata[self._sens_acc]
+        for j in range(6):
+            raw[j] = self._qpos[self._active_qpos[j]]
+        for i in range(3):
+            raw[6 + i] = self._lc[i]
+            raw[9 + i] = self._tau_dd[i]
+            raw[24 + i] = self._sensordata[self._sens_a + i]
+        for i in range(6):
+            raw[12 + i] = self._sensordata[self._sens_f + i]
+            raw[18 + i] = self._handle[i]
         return self.sensors.measure(now, raw, out if out is not None else SensorSample())
 
     def payload_contact(self) -> bool:
@@ -322,18 +399,19 @@ class Plant:
     def truth(self) -> Truth:
         m, d = self.model, self.data
         mujoco.mj_kinematics(m, d)  # poses at the current (post-step) state
+        ten_ids = self._ten_id_list()
         return Truth(
             t=self.time,
             q=d.qpos[self.active_qpos].copy(),
             qd=d.qvel[self.active_dof].copy(),
             q_flex=d.qpos[self.flex_qpos].copy(),
-            drive_velocity=self._v.copy(),
-            drive_length=d.ten_length[self._ten_ids].copy(),
-            motor_force=self._ctrl.copy(),
-            friction=self._fric.copy(),
+            drive_velocity=np.array(self._v),
+            drive_length=d.ten_length[ten_ids].copy(),
+            motor_force=np.array(self._ctrl),
+            friction=np.array(self._fric),
             friction_coulomb=self.friction.coulomb.copy(),
             friction_viscous=self.friction.viscous.copy(),
-            load_cell=self._lc.copy(),
+            load_cell=np.array(self._lc),
             payload_pos=d.site_xpos[self._site_payload].copy(),
             payload_rot=d.site_xmat[self._site_payload].reshape(3, 3).copy(),
             ft_wrench=np.concatenate([d.sensordata[self._sens_f:self._sens_f + 3],

@@ -18,11 +18,16 @@ the heavy payload it reads about +m*g along the site's -gravity direction
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 N_RAW = 27
+SAMPLE_SIZE = N_RAW + 6  # the raw layout above, then qd (6)
+# where each reading sits in SensorSample.values
+Q, LOAD_CELL, MOTOR_TORQUE, FT_WRENCH, HANDLE_WRENCH, ACCEL, QD = 0, 6, 9, 12, 18, 24, 27
+NOISE_BLOCK = 64  # samples of noise drawn at once (14 KB: stays in cache)
 _SL_Q = slice(0, 6)
 _SL_LC = slice(6, 9)
 _SL_TAU = slice(9, 12)
@@ -75,26 +80,45 @@ class SensorConfig:
 
 
 class SensorSample:
-    """What the sensors read at time t. The fields are views into one flat
-    `values` array (33 floats), so filling or copying a sample is one operation.
+    """What the sensors read at time t, all in one flat `values` array (33 floats),
+    so filling or copying a sample is one operation. The named fields are views
+    into it (writing one writes the sample), at the offsets below.
 
     q, qd: j1..j6 (rad, m for j3); load_cell: la_a, la_b, la_j3 (N);
     motor_torque: j4..j6 (N m); ft_wrench: fx fy fz tx ty tz (ft_site frame);
     handle_wrench: (base frame); accel: specific force (imu_site frame)."""
 
-    __slots__ = ("t", "values", "q", "qd", "load_cell", "motor_torque", "ft_wrench",
-                 "handle_wrench", "accel")
-
     def __init__(self):
         self.t = 0.0
-        v = self.values = np.zeros(N_RAW + 6)
-        self.q = v[0:6]
-        self.load_cell = v[6:9]
-        self.motor_torque = v[9:12]
-        self.ft_wrench = v[12:18]
-        self.handle_wrench = v[18:24]
-        self.accel = v[24:27]
-        self.qd = v[27:33]
+        self.values = np.zeros(SAMPLE_SIZE)
+
+    @property
+    def q(self) -> np.ndarray:
+        return self.values[Q:Q + 6]
+
+    @property
+    def load_cell(self) -> np.ndarray:
+        return self.values[LOAD_CELL:LOAD_CELL + 3]
+
+    @property
+    def motor_torque(self) -> np.ndarray:
+        return self.values[MOTOR_TORQUE:MOTOR_TORQUE + 3]
+
+    @property
+    def ft_wrench(self) -> np.ndarray:
+        return self.values[FT_WRENCH:FT_WRENCH + 6]
+
+    @property
+    def handle_wrench(self) -> np.ndarray:
+        return self.values[HANDLE_WRENCH:HANDLE_WRENCH + 6]
+
+    @property
+    def accel(self) -> np.ndarray:
+        return self.values[ACCEL:ACCEL + 3]
+
+    @property
+    def qd(self) -> np.ndarray:
+        return self.values[QD:QD + 6]
 
     def copy(self) -> "SensorSample":
         s = SensorSample()
@@ -103,48 +127,69 @@ class SensorSample:
         return s
 
 
+def _rint(x: float) -> float:
+    """x rounded to an integer, halves to even: np.rint's result, bit for bit (sign of zero included).
+
+    Below 2**52 adding 2**52 leaves no fraction bits, so the addition rounds (to even, the
+    IEEE default) and the subtraction is exact; at or above it every double is an integer."""
+    if not abs(x) < 4503599627370496.0:  # 2**52; also inf and NaN, returned as they are
+        return x
+    return math.copysign((abs(x) + 4503599627370496.0) - 4503599627370496.0, x)
+
+
 class SensorModel:
-    """Turns a true raw vector into a SensorSample. Deterministic given its rng."""
+    """Turns a true raw vector into a SensorSample. Deterministic given its rng.
+
+    The noise is drawn from the rng in blocks of NOISE_BLOCK samples: the same draws in
+    the same order as one standard_normal(N_RAW) per sample, a fraction of the calls."""
 
     def __init__(self, config: SensorConfig, rng: np.random.Generator, dt: float):
         self.config = config
         self._rng = rng
         self._res, self._sd = config.vectors()
         self._any_noise = bool(np.any(self._sd))
-        self._n = np.zeros(N_RAW)
-        self._meas = np.zeros(N_RAW)
+        self._quantise = config.quantise
+        self._noise = np.zeros(N_RAW * NOISE_BLOCK)
+        self._next_noise = len(self._noise)  # where the next sample's draws start; at the end: draw a block
         self._q_prev = np.zeros(6)
         self._t_prev = None
         self._dt = dt
 
-    def reset(self, q_true: np.ndarray, t: float | None = None):
+    def reset(self, q_true, t: float | None = None):
         """Forget the previous encoder reading (velocity restarts at 0)."""
-        np.copyto(self._q_prev, self._quantise_q(q_true))
+        first = Q
+        for j in range(6):
+            q = float(q_true[j])
+            self._q_prev[j] = _rint(q / self._res[first + j]) * self._res[first + j] if self._quantise else q
         self._t_prev = t
 
-    def _quantise_q(self, q):
-        if not self.config.quantise:
-            return q
-        return np.round(q / self._res[_SL_Q]) * self._res[_SL_Q]
+    def _draws(self) -> int:
+        """Where this sample's N_RAW standard normal draws start in the noise block."""
+        if self._next_noise == len(self._noise):
+            self._rng.standard_normal(out=np.asarray(self._noise))
+            self._next_noise = 0
+        start = self._next_noise
+        self._next_noise = start + N_RAW
+        return start
 
-    def measure(self, t: float, raw: np.ndarray, out: SensorSample) -> SensorSample:
-        m = out.values[:N_RAW]
-        if self._any_noise:
-            n = self._n
-            self._rng.standard_normal(out=n)
-            n *= self._sd
-            np.add(raw, n, out=m)
-        else:
-            np.copyto(m, raw)
-        if self.config.quantise:
-            m /= self._res
-            np.rint(m, out=m)
-            m *= self._res
+    def measure(self, t: float, raw, out: SensorSample) -> SensorSample:
+        m = out.values
+        k = self._draws() if self._any_noise else -1
+        # per reading, the operations of raw + n * sd, then x / res rounded, times res
+        for i in range(N_RAW):
+            x = raw[i]
+            if k >= 0:
+                x = x + self._noise[k + i] * self._sd[i]
+            if self._quantise:
+                x = _rint(x / self._res[i]) * self._res[i]
+            m[i] = x
         out.t = t
         # velocity from successive encoder readings over the elapsed sim time
         dt = self._dt if self._t_prev is None or t <= self._t_prev else t - self._t_prev
-        np.subtract(out.q, self._q_prev, out=out.qd)
-        out.qd /= dt
-        np.copyto(self._q_prev, out.q)
+        q_at, qd_at = Q, QD
+        for j in range(6):
+            q = m[q_at + j]
+            m[qd_at + j] = (q - self._q_prev[j]) / dt
+            self._q_prev[j] = q
         self._t_prev = t
         return out
