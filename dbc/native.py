@@ -42,8 +42,13 @@ class Selection:
 
 
 def source_sha256(path: Path) -> str:
-    """What the build records of a compiled module's source, and what is compared at import."""
-    return hashlib.sha256(path.read_bytes()).hexdigest()
+    """What the build records of a compiled module's source, and what is compared at import:
+    the .py and the .pxd beside it, since both define the compiled module."""
+    digest = hashlib.sha256(path.read_bytes())
+    pxd = path.with_suffix(".pxd")
+    if pxd.is_file():
+        digest.update(b"\0pxd\0" + pxd.read_bytes())
+    return digest.hexdigest()
 
 
 def module_name(source: Path, root: Path = _ROOT) -> str:

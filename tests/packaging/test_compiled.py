@@ -65,6 +65,19 @@ def test_one_edited_source_sends_the_whole_process_to_the_sources(tmp_path):
     assert not sel.compiled and sel.reason.startswith("stale: heavylift.dbc.b (source changed)")
 
 
+def test_an_edited_pxd_sends_the_whole_process_to_the_sources(tmp_path):
+    """The .pxd types the compiled module as much as the .py defines it: a build from an older
+    .pxd is as stale as one from an older .py."""
+    root = _tree(tmp_path, {"a": "x = 1\n"})
+    source = root / "dbc" / "a.py"
+    source.with_suffix(".pxd").write_text("cdef int x\n")
+    (root / "dbc" / native.MANIFEST.name).write_text(json.dumps({"heavylift.dbc.a": native.source_sha256(source)}))
+    assert native.decide({}, root).compiled
+    source.with_suffix(".pxd").write_text("cdef double x\n")
+    sel = native.decide({}, root)
+    assert not sel.compiled and sel.reason.startswith("stale: heavylift.dbc.a (source changed)")
+
+
 def test_a_missing_or_unreadable_manifest_or_extension_is_stale(tmp_path):
     root = _tree(tmp_path, {"a": "x = 1\n"})
     (root / "dbc" / f"a{SUFFIX}").unlink()
