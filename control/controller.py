@@ -183,46 +183,24 @@ class DirectDriveFriction:
 
 
 def default_observer_gains() -> tuple[ObserverGains, ...]:
-    # mu = 1: constant adaptation rate k (time constant 1/k = 20 ms), no singular
-    # power near rest. Cut-off 20 mrad/s (the fit's transient speed): below it the
-    # plant's Coulomb part is partly *sticking* (the friction force is whatever
-    # holds the joint, below the level), and an observer adapting there learns a
-    # level far too low at every stop (light J6: 380 -> 190 N m, then stuck).
-    # settle_time (ObserverGains): adapting only after some sliding one way keeps the
-    # observer off dynamic (LuGre) friction's pre-sliding transients after each start
-    # and reversal (light LuGre task: 0 -> 75 mm, 0.05 -> 50 mm, 0.075 -> 17 mm,
-    # 0.1 -> 14 mm), but from 0.05 on the drift case degrades (18 -> 26 mm) and from
-    # 0.075 on the light paper-friction task no longer inserts: off by default. (Measured
-    # before contact in position mode kept the position-mode rules and the breakaway
-    # correction reached the creeping band: with it off LuGre is now 5.7 mm.)
+    # mu = 1: constant adaptation rate k (time constant 1/k = 20 ms), no singular power
+    # near rest. Cut-off 20 mrad/s, the fit's transient speed: below it the Coulomb part is
+    # partly sticking (the friction is whatever holds the joint), and an observer adapting
+    # there learns a level too low at every stop. settle_time off (docs/friction.md).
     return tuple(ObserverGains(k=50.0, mu=1.0, v_cutoff=0.02, max_rate=500.0, sign_smoothing=0.002,
                                settle_time=0.0) for _ in range(3))
 
 
 # The narrow zone of s(v_ref) behind a moving reference (SchedulerConfig.
-# moving_reference_smoothing; 2 mrad/s elsewhere), J4-J6: J4 only. With 2 mrad/s
-# everywhere the heavy J4 stuck 0.62 mrad behind a reference slowing to a stop, the heavy
-# run's worst moment (2.27 mm against 2.03 frictionless). Narrow on J4: heavy 2.02 mm,
-# light 1.49 mm (1.52 before, 1.37 frictionless). Narrow on J4 and J5: light 1.49 mm too.
-# Narrow on J4-J6: heavy 2.14 mm, light 1.51 mm, and the J6 identification sweeps, which
-# reverse through zero speed on every leg, fitted a3 2.7 % low (1.1 % with J6 wide; Table I's
-# bound is 2 %).
+# moving_reference_smoothing; 2 mrad/s elsewhere), J4-J6: J4 only, the joint whose
+# wide-zone dead band w / (Kp/Kd) lags its reference most (docs/friction.md).
 MOVING_REFERENCE_SMOOTHING = (0.0005, 0.002, 0.002)  # rad/s
 
 
-# J4 with the heavy payload, commissioning identification: the paper's fit pipeline
-# (control.friction.fit, downsample 10) on the observer's data from
-# gateway.experiments.operators.JointSweeps on J4 (heavy plant, paper friction,
-# compensated, seed 0, start pose = the heavy task's, peaks 0.06 rad/s x 3, 0.4 rad
-# legs, data after the warm-up leg): usable, max 3.9 %, mean 0.93 % at the fit
-# points, over a 13 kN m span of motor torque. Why J4 needs its own: the heavy task loads J4 with
-# 13-21 kN m of gravity, where the scaled Table I row below is 3-4 % under the level
-# (a3 0.182), i.e. 150 N m; J4 rarely exceeds the observer's 0.02 rad/s cut-off there
-# (not before t = 11.4 s), the PID's stiffness is ~20 kN m/rad, and that deficit
-# alone was the 12.5 mm of the compensated run's 13.8 mm peak (with the plant's true
-# parameters as the prior: 3.5 mm). Eq. (2) fitted over one payload's torque range
-# does not extrapolate to another's (this fit is 6 % low at the light payload's
-# ~1.5 kN m), so the prior is scheduled by payload, like the gains.
+# J4 with the heavy payload: an identification fit on this plant (docs/friction.md),
+# scheduled by payload like the gains, since eq. (2) fitted over one payload's torque
+# range does not extrapolate to another's. A prior fitted on the plant: the friction
+# issue replaces it with a commissioned friction file.
 HEAVY_J4_PRIOR = DirectDriveFrictionParams(a1=10.43, a2=794.3, a3=0.194, a4=-6.89e-7)
 
 
@@ -244,24 +222,16 @@ def default_friction_prior(payload: str | None = None) -> tuple[DirectDriveFrict
 
 # The admittance's own pole D/M must sit well inside the position loop's bandwidth:
 # the F/T-based contact estimate reads the payload's inertial reaction (-m a) as
-# contact, and with a fast admittance on a slow (0.5 Hz) arm that delayed feedback
-# turns a heavy insertion into a growing pitch oscillation (seen: +-15 kN m on the
-# 1350 kg payload with M = 50 kg m^2). At a third of the loop bandwidth the
-# arm follows the admittance with little lag and the inertial term only adds mass.
+# contact, and a fast admittance on a slow arm turns that delayed feedback into a
+# growing oscillation. At a third of the loop bandwidth the arm follows the admittance
+# with little lag and the inertial term only adds mass.
 ADMITTANCE_POLE_FRACTION = 0.3
 # The rotational virtual masses are this many times the translational pole's (the
-# rotational pole 4x slower), same damping. In the 2 mm-clearance light slot a wall
-# contact at the payload's front end (0.25 m ahead of its centre) is an impulsive
-# moment, and the admittance turns an impulse into a velocity (impulse / M): with
-# the translational pole the rotation it gave pitched the front across the 2 mm gap
-# into the opposite wall within ~50 ms, and the end joints' stick-slip under those
-# reversals kept it bouncing (light, friction compensated: 2-6 kN contacts, stuck
-# 0.08 m deep). Four times the mass gives a quarter of that rebound; the steady
-# response to a moment (T / D) is unchanged. The translations keep the fast pole:
-# the operator's lateral alignment before the mouth needs it (4x on y and z too
-# stopped the reduced frictionless light insertion at the mouth, 3-4 mm off axis),
-# and the push along the slot sets the insertion speed (the 0.15 pole fraction on
-# every axis had fixed the bounce but jammed that test and halved the speed).
+# rotational pole 4x slower), same damping: a wall contact at the payload's front end is
+# an impulsive moment, and the admittance turns an impulse into a velocity (impulse / M),
+# so four times the mass gives a quarter of the rebound; the steady response to a moment
+# (T / D) is unchanged. The translations keep the fast pole the operator's alignment and
+# push need (docs/friction.md).
 ADMITTANCE_ROTATION_MASS_RATIO = 4.0
 
 
