@@ -17,7 +17,7 @@ from collections import Counter
 
 from heavylift.dbc import DecodeStatus, Protocol
 from heavylift.dbc.e2e import E2EReceiver, E2EStatus
-from heavylift.dbc.frame_flags import FLAG_ERROR, FLAG_EXTENDED, FLAG_FD, FLAG_REMOTE
+from heavylift.dbc.frame_flags import FLAG_ERROR, FLAG_EXTENDED, FLAG_FD, FLAG_REMOTE, flags_of
 from heavylift.dbc.generated_codec import crc16
 
 _OK, _INITIAL, _SOME_LOST = E2EStatus.OK, E2EStatus.INITIAL, E2EStatus.OK_SOME_LOST
@@ -141,8 +141,7 @@ class InputStore:
                extended: bool = False, is_fd: bool | None = None, error_frame: bool = False,
                remote: bool = False) -> str | None:
         """Store a frame if valid; returns its message name, or None if dropped. is_fd None: not checked."""
-        flags = ((FLAG_EXTENDED if extended else 0) | (FLAG_FD if is_fd else 0) | (FLAG_ERROR if error_frame else 0)
-                 | (FLAG_REMOTE if remote else 0))
+        flags = flags_of(extended, bool(is_fd), False, False, error_frame, remote)
         latest = self._take(bus, frame_id, data, flags, is_fd is not None, cycle, timestamp)
         return None if latest is None else latest.name
 

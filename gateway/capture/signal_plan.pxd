@@ -1,6 +1,7 @@
 # Types for the compiled form of signal_plan.py (Cython pure-Python mode; see setup.py).
 cimport cython
 
+from heavylift.dbc.generated_codec cimport crc16
 from heavylift.gateway.capture.chunk cimport ChunkBuffer
 
 cdef int _OK, _KIND_INT

@@ -20,8 +20,8 @@ from __future__ import annotations
 
 import math
 from array import array
-from binascii import crc_hqx
 
+from heavylift.dbc.generated_codec import crc16
 from heavylift.gateway.capture import ros1
 from heavylift.gateway.capture.chunk import ChunkBuffer
 
@@ -111,7 +111,7 @@ class MessagePlan:
         self.length = codec.length
         self.is_fd = bool(codec.is_fd)
         self.e2e = bool(codec.e2e)
-        self.crc_seed = crc_hqx(codec.frame_id.to_bytes(2, "little"), 0xFFFF) if codec.e2e else 0
+        self.crc_seed = codec.crc_seed if codec.e2e else 0  # the codec's: the CRC of the data ID
         self.signals = [SignalPlan(s) for s in codec.signals]
         self.n = len(self.signals)
         self.fixed_size = sum(s.size + (4 if s.labels is not None else 0) for s in self.signals)
@@ -130,7 +130,7 @@ class MessagePlan:
         if is_fd != self.is_fd:
             return WRONG_FORMAT
         p = data
-        if self.e2e and crc_hqx(data[:n - 2], self.crc_seed) != p[n - 2] | (p[n - 1] << 8):
+        if self.e2e and crc16(data, n - 2, self.crc_seed) != p[n - 2] | (p[n - 1] << 8):
             return CRC_ERROR
         return _OK
 
