@@ -11,6 +11,7 @@ import ast
 from pathlib import Path
 
 import heavylift.virtual_bus
+from tests.import_graph import import_cycles
 
 PACKAGE = "heavylift.virtual_bus"
 
@@ -46,41 +47,6 @@ def _imports(name: str, path: Path, modules: dict[str, Path]) -> set[str]:
                     found.add(module)
     found.discard(name)
     return found
-
-
-def import_cycles(graph: dict[str, set[str]]) -> list[list[str]]:
-    """The strongly connected components of more than one module (Tarjan)."""
-    index: dict[str, int] = {}
-    low: dict[str, int] = {}
-    stack: list[str] = []
-    on_stack: set[str] = set()
-    cycles = []
-
-    def visit(v: str) -> None:
-        index[v] = low[v] = len(index)
-        stack.append(v)
-        on_stack.add(v)
-        for w in sorted(graph[v]):
-            if w not in index:
-                visit(w)
-                low[v] = min(low[v], low[w])
-            elif w in on_stack:
-                low[v] = min(low[v], index[w])
-        if low[v] == index[v]:
-            component = []
-            while True:
-                w = stack.pop()
-                on_stack.discard(w)
-                component.append(w)
-                if w == v:
-                    break
-            if len(component) > 1:
-                cycles.append(sorted(component))
-
-    for v in sorted(graph):
-        if v not in index:
-            visit(v)
-    return cycles
 
 
 def test_the_cycle_finder_finds_a_circle():

@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import heavylift.dbc
+from tests.import_graph import import_cycles
 
 REPO = Path(heavylift.dbc.__file__).resolve().parents[1]
 FOLDERS = ("dbc", "virtual_bus", "drives", "control", "gateway")
@@ -119,34 +120,7 @@ def test_no_import_circle_in_the_tree():
     graph = {m: {i for i in _imports(p, m) if i in files and i != m} for m, p in files.items()}
     # a package's __init__ importing its own modules is the package, not a circle
     graph = {m: {i for i in deps if not (m == i.rsplit(".", 1)[0] or i.startswith(m + "."))} for m, deps in graph.items()}
-    index, low, stack, on_stack, circles, counter = {}, {}, [], set(), [], [0]
-
-    def strongly_connect(v):  # Tarjan's strongly connected components
-        index[v] = low[v] = counter[0]
-        counter[0] += 1
-        stack.append(v)
-        on_stack.add(v)
-        for w in graph[v]:
-            if w not in index:
-                strongly_connect(w)
-                low[v] = min(low[v], low[w])
-            elif w in on_stack:
-                low[v] = min(low[v], index[w])
-        if low[v] == index[v]:
-            component = []
-            while True:
-                w = stack.pop()
-                on_stack.discard(w)
-                component.append(w)
-                if w == v:
-                    break
-            if len(component) > 1:
-                circles.append(sorted(component))
-
-    sys.setrecursionlimit(10_000)
-    for v in graph:
-        if v not in index:
-            strongly_connect(v)
+    circles = import_cycles(graph)
     assert not circles, circles
 
 
