@@ -28,6 +28,9 @@ class Outcome:
     skipped: list[Run] = field(default_factory=list)  # completed by an earlier campaign (resume)
 
 
+WORKER_WAIT_S = 60.0  # s: for the first worker of an external cluster
+
+
 @contextlib.contextmanager
 def client_for(scheduler: str | None, workers: int) -> Iterator:
     """A Dask client: on `scheduler` (tcp://HOST:PORT) if given, else on a LocalCluster of `workers`
@@ -40,6 +43,12 @@ def client_for(scheduler: str | None, workers: int) -> Iterator:
         logging.getLogger("distributed").setLevel(logging.WARNING)
     if scheduler is not None:
         with Client(scheduler) as client:  # waits distributed.comm.timeouts.connect (30 s) for it
+            # a scheduler answers before its workers have joined: wait for one, so the campaign
+            # reports the cluster it ran on and never waits for ever on an empty one
+            try:
+                client.wait_for_workers(1, timeout=WORKER_WAIT_S)
+            except TimeoutError:
+                raise TimeoutError(f"no worker joined it within {WORKER_WAIT_S:g} s") from None
             yield client
         return
     # a run goes to a worker only when the worker is free (saturation 1): a run never waits queued
