@@ -30,7 +30,6 @@ from heavylift.dbc.machine import Machine, Payload
 from .actuators import BaseActuators
 from .admittance import Admittance, AdmittanceParams, contact_wrench_into, rotate_wrench_into, shift_wrench_into
 from .feedforward import AccelerationEstimate
-from .friction.models import DirectDriveFrictionParams
 from .friction.observer import ObserverGains
 from .friction.scheduler import FrictionScheduler, SchedulerConfig
 from .gravity import DEFAULT_ACCEL_CUTOFF_HZ, GravityCompensation, LowPass
@@ -195,29 +194,7 @@ def default_observer_gains() -> tuple[ObserverGains, ...]:
 # moving_reference_smoothing; 2 mrad/s elsewhere), J4-J6: J4 only, the joint whose
 # wide-zone dead band w / (Kp/Kd) lags its reference most (docs/friction.md).
 MOVING_REFERENCE_SMOOTHING = (0.0005, 0.002, 0.002)  # rad/s
-
-
-# J4 with the heavy payload: an identification fit on this plant (docs/friction.md),
-# scheduled by payload like the gains, since eq. (2) fitted over one payload's torque
-# range does not extrapolate to another's. A prior fitted on the plant: the friction
-# issue replaces it with a commissioned friction file.
-HEAVY_J4_PRIOR = DirectDriveFrictionParams(a1=10.43, a2=794.3, a3=0.194, a4=-6.89e-7)
-
-
-def default_friction_prior(payload: str | None = None) -> tuple[DirectDriveFrictionParams, ...]:
-    """Nominal eq. (2) models of J4-J6, the compensation's model-based term at start-up.
-
-    J5 and J6 carry the same 8 kN m motor as the paper's joint 6: its *identified*
-    Table I row (a previous run's fit). J4, the larger end-pitch motor: the same row
-    with the level scaled x 2.5 (a4 / 2.5 keeps the load curve's shape over its
-    torque range), except with the heavy payload (HEAVY_J4_PRIOR, its own fit at
-    that load). The observer refines the level online and the refits
-    replace the whole model in insertion mode."""
-    j6 = DirectDriveFrictionParams(a1=10.19, a2=352.29, a3=0.182, a4=-1.3e-6)
-    j4 = DirectDriveFrictionParams(a1=j6.a1, a2=2.5 * j6.a2, a3=j6.a3, a4=j6.a4 / 2.5)
-    if payload == "heavy":
-        j4 = HEAVY_J4_PRIOR
-    return (j4, j6, j6)
+BREAKAWAY_LIMIT = SchedulerConfig.breakaway_limit  # b <= this x the level (SchedulerConfig)
 
 
 # The admittance's own pole D/M must sit well inside the position loop's bandwidth:
@@ -266,9 +243,9 @@ class ControllerConfig:
     admittance: AdmittanceParams | None = None  # default: the payload's, see default_admittance
     observer_gains: tuple = field(default_factory=default_observer_gains)
     scheduler: SchedulerConfig | None = None  # overrides observer_gains and friction_prior if given
-    # nominal friction model per end joint (None: the paper's observer from a_hat = 0, a1 = 0)
-    # "payload": default_friction_prior(payload)
-    friction_prior: tuple | str | None = "payload"
+    # eq. (2) model per end joint from the machine's commissioning (a friction file, see
+    # gateway/friction_file.py), or None: the paper's observer from a_hat = 0, learning as it goes
+    friction_prior: tuple | None = None
     integral_torque_fraction: float = 0.3  # i_limit as a fraction of each joint's torque limit
     clik_gain: float = 5.0
     force_limits: tuple | None = None  # [la_a, la_b, la_j3] N; default from the MJCF custom numerics
@@ -331,11 +308,13 @@ class Controller:
         if config.friction_compensation == "none":
             self.friction: FrictionCompensator = NoFriction()
         elif config.friction_compensation == "compensated":
+            # With no level known yet, a stuck joint's breakaway correction may grow to the
+            # integrator's own bound: at most what the PID could push with (see _breakaway).
+            unknown = config.integral_torque_fraction * self.torque_limits / BREAKAWAY_LIMIT
             self.friction = DirectDriveFriction(config.scheduler or SchedulerConfig(
-                tuple(config.observer_gains),
-                prior=(default_friction_prior(config.payload) if config.friction_prior == "payload"
-                       else config.friction_prior),
-                moving_reference_smoothing=MOVING_REFERENCE_SMOOTHING))
+                tuple(config.observer_gains), prior=config.friction_prior,
+                moving_reference_smoothing=MOVING_REFERENCE_SMOOTHING, breakaway_limit=BREAKAWAY_LIMIT,
+                unknown_level_scale=tuple(float(x) for x in unknown)))
         else:
             raise ValueError(f"friction_compensation must be 'none' or 'compensated', got {config.friction_compensation!r}")
         self.payload_inertia = _body_diag_inertia(m.path, machine.model.payload_body)

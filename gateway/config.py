@@ -65,6 +65,13 @@ class Controller:
 
 
 @dataclass(frozen=True)
+class Friction:
+    # the machine's commissioned friction (`heavylift commission friction --out FILE.toml`), a path
+    # relative to the configuration file; None: the observer learns from zero as the machine runs
+    file: str | None = None
+
+
+@dataclass(frozen=True)
 class Capture:
     path: str | None = None  # None: no capture
     # rotation, as `heavylift capture --max-size MB / --rotate-seconds S`: a new file <stem>-0002.mcap ... at
@@ -84,6 +91,7 @@ class GatewayConfig:
     limits: Limits = field(default_factory=Limits)
     supervision: Supervision = field(default_factory=Supervision)
     capture: Capture = field(default_factory=Capture)
+    friction: Friction = field(default_factory=Friction)
     source: str | None = None
 
 
@@ -105,7 +113,7 @@ _RANGES: dict[str, tuple[float, float]] = {
 }
 # keys whose default is None: the type a given value must have
 _OPTIONAL = {"controller.bandwidth_hz": float, "controller.damping_ratio": float, "controller.model": str,
-             "capture.path": str, "capture.max_size_mb": float, "capture.rotate_seconds": float,
+             "capture.path": str, "friction.file": str, "capture.max_size_mb": float, "capture.rotate_seconds": float,
              "limits.joint_speed": tuple}
 _LIST_LENGTH = {"limits.joint_speed": 6}
 _CHOICES = {"controller.friction": FRICTION_MODES}
@@ -173,7 +181,7 @@ def _section(cls, table: Mapping[str, Any], prefix: str, source: str | None):
 
 def parse_config(data: Mapping[str, Any], source: str | None = None) -> GatewayConfig:
     """Validate a parsed TOML document into a GatewayConfig."""
-    sections = {"buses", "controller", "limits", "supervision", "capture"}
+    sections = {"buses", "controller", "limits", "supervision", "capture", "friction"}
     if not isinstance(data, Mapping):
         raise ConfigError("file", f"expected a table of sections, got {type(data).__name__}", source)
     for key in data:
@@ -193,12 +201,18 @@ def parse_config(data: Mapping[str, Any], source: str | None = None) -> GatewayC
     capture = _section(Capture, data.get("capture", {}), "capture", source)
     if capture.path == "":  # as no path: no capture
         capture = replace(capture, path=None)
+    friction = _section(Friction, data.get("friction", {}), "friction", source)
+    if friction.file == "":
+        friction = Friction()
+    elif friction.file is not None and source is not None:  # relative to the configuration file
+        friction = Friction(str(Path(source).parent / Path(friction.file).expanduser()))
     return GatewayConfig(
         buses=buses,
         controller=_section(Controller, data.get("controller", {}), "controller", source),
         limits=_section(Limits, data.get("limits", {}), "limits", source),
         supervision=_section(Supervision, data.get("supervision", {}), "supervision", source),
         capture=capture,
+        friction=friction,
         source=source,
     )
 

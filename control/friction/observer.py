@@ -222,6 +222,7 @@ class LevelObserver:
         self.lower = float(lower)  # < 0 when the level is a correction to a prior model
         self.directional = bool(directional)
         self._levels = [float(level0), float(level0)]  # sliding negative, positive (one shared if not directional)
+        self._learned = [False, False]  # whether each level has adapted yet
         self._last_time: float | None = None
         self._last_qd = 0.0
         self._last_u = 0.0
@@ -240,6 +241,17 @@ class LevelObserver:
     def level_toward(self, direction: float) -> float:
         """The level of sliding in the direction of ``direction``'s sign."""
         return self._levels[self._index(direction)]
+
+    def learned(self, direction: float) -> bool:
+        """Whether the level toward ``direction`` has adapted at least once."""
+        return self._learned[self._index(direction)]
+
+    def seed_level(self, direction: float, level: float) -> None:
+        """Start a level that has not adapted yet from ``level`` (a measurement from elsewhere:
+        the torque a stuck joint broke away at); a learned level is left alone."""
+        i = self._index(direction)
+        if not self._learned[i]:
+            self._levels[i] = min(max(float(level), self.lower), self.gains.a_max)
 
     def factor(self, qd: float) -> float:
         return 1.0 + self.a1 * abs(qd)
@@ -282,6 +294,7 @@ class LevelObserver:
                     level = (old + dt * rate * (self._last_u * sign - w * old)
                              - inertia * (g.phi(abs(qd)) - g.phi(prev_speed)))
                     self._levels[i] = min(max(level, self.lower), g.a_max)
+                    self._learned[i] = True
         self._last_time = now
         self._last_qd = qd
         self._last_u = u

@@ -17,8 +17,8 @@ magnitude is (1 + a1|qd|)(a2 + a3|tau_m| + a4 tau_m^2 + delta_hat), where the ob
 estimates the correction delta_hat online (it sees the applied torque minus the
 prior's friction) and tau_m is the motor torque this very command will ask for,
 compensation included (a fixed point, solved by a few substitutions; it converges while
-a3 (1 + a1|qd|) < 1). Without a prior (None) the observer starts at 0 with a1 = 0: the
-paper's observer.
+a3 (1 + a1|qd|) < 1). Without a prior (None: a machine not commissioned) the observer
+starts at 0 with a1 = 0: the paper's observer.
 
 Sign: the Coulomb part is applied in the direction the joint is *meant* to move,
 s(v_ref) with v_ref = qd_des + lambda (q_des - q), linear inside a zone
@@ -88,6 +88,10 @@ class SchedulerConfig:
     breakaway_decay_s: float = 0.05
     # one observer level per direction of sliding (observer.LevelObserver, directional)
     directional_levels: bool = True
+    # N m per joint: with no model (a machine not commissioned), the least level the breakaway
+    # correction's rate and bound take: the observer knows only a sliding level, if any, and
+    # that does not bound the level at rest. None: the observer's level alone.
+    unknown_level_scale: tuple[float, ...] | None = None
 
     def __post_init__(self):
         if not 0 <= self.contact_off <= self.contact_on:
@@ -245,7 +249,7 @@ class FrictionScheduler:
             learns = adapt and not (qdes_l is not None and q_i * qdes_l[i] < 0.0)
             obs.step(now, q_i, ta_l[i] - known, in_l[i], learns)
             if breakaway:
-                self._breakaway(i, dt, q_i, qdes_l[i], vr_l[i], tm, sign[i])
+                self._breakaway(i, dt, q_i, qdes_l[i], vr_l[i], tm, sign[i], ta_l[i])
             other = None if other_l is None else other_l[i]
             if adapt:
                 if learns:
@@ -298,7 +302,7 @@ class FrictionScheduler:
         return zones
 
     def _breakaway(self, i: int, dt: float, qd: float, qd_des: float, v_ref: float, tau_motor: float,
-                   sign: float) -> None:
+                   sign: float, applied: float) -> None:
         """Learn the low-speed level from a stuck joint that should move; the observer
         cannot (no information below its cut-off). Stuck, the friction holds the whole
         applied torque, so a joint that stays stuck while its reference runs away shows
@@ -321,7 +325,15 @@ class FrictionScheduler:
         """
         c = self.config
         speed = abs(qd)
-        if speed >= self.observers[i].gains.v_cutoff:
+        obs = self.observers[i]
+        if speed >= c.stuck_speed and self.prior[i] is None and self.static[i] > 0.0 and not obs.learned(qd):
+            # With no model, the torque a joint breaks away at is the one measurement of this
+            # direction's level (the friction held all of it) until the observer learns it: the
+            # level starts there. Else b, fading with speed, holds the joint creeping just below
+            # the observer's cut-off, where nothing learns.
+            obs.seed_level(qd, abs(applied))
+            self.static[i] = 0.0
+        if speed >= obs.gains.v_cutoff:
             if c.breakaway_decay_s > 0.0:
                 self.static[i] *= math.exp(-dt / c.breakaway_decay_s)
             return
@@ -340,7 +352,9 @@ class FrictionScheduler:
         else:
             return
         prior = self._prior_level(self.prior[i], tau_motor)
-        level = max(prior + self.observers[i].level_toward(qd_des), 0.0)
+        level = max(prior + obs.level_toward(qd_des), 0.0)
+        if prior <= 0.0 and c.unknown_level_scale is not None:
+            level = max(level, c.unknown_level_scale[i])
         bound = c.breakaway_limit * prior if prior > 0.0 else c.breakaway_limit * level
         b = self.static[i] + dt * c.breakaway_gain * level * lag
         self.static[i] = min(max(b, 0.0), bound)

@@ -24,10 +24,15 @@ KP, KD = J * WN ** 2, 2 * 0.7 * WN * J
 GAINS = ObserverGains(k=50.0, mu=1.0, v_cutoff=0.02, max_rate=500.0, sign_smoothing=0.002)
 
 
-def run(breakaway_gain, prior_level=0.97 * LEVEL, speed=0.005, insertion=False, profile=None, offset=0.0):
-    """Returns (times, tracking errors, largest breakaway correction b, observer correction)."""
-    prior = DirectDriveFrictionParams(a1=0.0, a2=prior_level, a3=0.0, a4=0.0)
-    sched = FrictionScheduler(SchedulerConfig((GAINS,), prior=(prior,), breakaway_gain=breakaway_gain))
+def run(breakaway_gain, prior_level=0.97 * LEVEL, speed=0.005, insertion=False, profile=None, offset=0.0,
+        unknown_level_scale=None, scheduler_out=None):
+    """Returns (times, tracking errors, largest breakaway correction b, observer correction).
+    prior_level None: no model (a machine not commissioned)."""
+    prior = None if prior_level is None else DirectDriveFrictionParams(a1=0.0, a2=prior_level, a3=0.0, a4=0.0)
+    sched = FrictionScheduler(SchedulerConfig((GAINS,), prior=(prior,), breakaway_gain=breakaway_gain,
+                                              unknown_level_scale=unknown_level_scale))
+    if scheduler_out is not None:
+        scheduler_out.append(sched)
     profile = profile or (lambda t: speed if 0.5 <= t < 2.5 else (-speed if 2.5 <= t < 4.5 else 0.0))
     q = qd = 0.0
     q_des = offset
@@ -227,3 +232,32 @@ def test_the_observer_does_not_learn_from_sliding_against_a_moving_reference():
     assert learned(-0.03, 0.01) == 0.0  # sliding backwards against a forward reference
     assert learned(-0.03, -0.01) > 190.0  # along it: the 200 N m the prior misses is learned (20 ms)
     assert learned(-0.03, 0.0) > 190.0  # at a hold
+
+
+def test_from_zero_the_breakaway_torque_starts_the_observer_and_the_joint_tracks():
+    """No model: b grows to the integrator-sized bound's scale, the joint breaks away, and the torque
+    it broke away at starts that direction's observer level (the friction held all of it). Without
+    the scale (no level known, so no b) the PD alone must build the whole level from the error."""
+    profile = lambda t: 0.05 if 0.5 <= t < 2.5 else (-0.05 if 2.5 <= t < 4.5 else 0.0)  # above the cut-off
+    scheds = []
+    _, err, _, _ = run(1000.0, prior_level=None, profile=profile, unknown_level_scale=(3.0 * LEVEL,),
+                       scheduler_out=scheds)
+    _, err_none, _, _ = run(1000.0, prior_level=None, profile=profile)
+    obs = scheds[0].observers[0]
+    assert obs.learned(1.0) and obs.learned(-1.0)
+    assert abs(obs.level_toward(1.0) - LEVEL) < 0.05 * LEVEL and abs(obs.level_toward(-1.0) - LEVEL) < 0.05 * LEVEL
+    assert np.abs(err).max() < 0.25 * np.abs(err_none).max()
+    assert np.abs(err).max() < 0.01  # rad: the first breakaway of each direction, with nothing known
+
+
+def test_a_learned_level_is_not_reseeded_by_a_later_breakaway():
+    from heavylift.control.friction.observer import LevelObserver
+
+    obs = LevelObserver(GAINS, directional=True)
+    obs.seed_level(1.0, 300.0)
+    assert obs.level_toward(1.0) == 300.0 and obs.level_toward(-1.0) == 0.0
+    for k in range(50):  # sliding forward above the cut-off: it adapts
+        obs.step(k * DT, 0.05, 350.0, J)
+    learned = obs.level_toward(1.0)
+    obs.seed_level(1.0, 10.0)
+    assert obs.learned(1.0) and obs.level_toward(1.0) == learned

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from heavylift.gateway.cli_args import SEED, OutputDir, seconds
 from heavylift.gateway.progress import Progress, add_progress
-from heavylift.virtual_bus.commands import add_sea_state
+from heavylift.virtual_bus.commands import add_friction_file, add_sea_state
 from heavylift.virtual_bus.rig.cases import FRICTION_CASES, TASK_NAMES
 
 log = logging.getLogger("heavylift.sim")
@@ -27,6 +27,7 @@ def register(subparsers) -> None:
                    help="representative task (default: the payload's own)")
     p.add_argument("--seed", type=SEED, default=0, help="seeds sensor noise, friction drift and the sea (default 0)")
     add_sea_state(p)
+    add_friction_file(p)
     p.add_argument("--duration", type=seconds(1e6), default=None, metavar="S", help="stop after S simulated seconds")
     p.add_argument("--out", type=OutputDir("run's results"), default=None,
                    help="output folder (default: a new folder under runs/)")
@@ -59,11 +60,13 @@ class SimConfig:
     seed: int = 0
     sea_state: str = "calm"
     duration_s: float | None = None  # default: the task's own
+    friction_file: str | None = None  # the commissioned friction the gateway loads; None: learning from zero
 
 
 def run(args) -> int:
     config = SimConfig(payload=args.payload, friction=args.friction, task=args.task, seed=args.seed,
-                       sea_state=args.sea_state, duration_s=args.duration)
+                       sea_state=args.sea_state, duration_s=args.duration,
+                       friction_file=None if args.friction_file is None else str(args.friction_file))
     out = _out_dir(args)
     with Progress(simulated_duration(config), mode=args.progress, desc="heavylift sim") as progress:
         summary = simulate(config, out, plot=not args.no_plot, capture=not args.no_capture,
@@ -106,7 +109,8 @@ def simulate(config: SimConfig, out: Path | None, *, plot: bool = True, capture:
     capture = capture and out is not None
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
-    setup = SimSetup(payload=config.payload, friction=config.friction, seed=config.seed)
+    setup = SimSetup(payload=config.payload, friction=config.friction, seed=config.seed,
+                     friction_file=config.friction_file)
     writer = None
     if capture:
         writer = CaptureWriter(out / "capture.mcap", BUSES, protocol=load_protocol(),
@@ -142,7 +146,7 @@ def simulate(config: SimConfig, out: Path | None, *, plot: bool = True, capture:
     insertion = task.insertion_error(sim.plant)
     summary = {
         "payload": config.payload, "friction": config.friction, "task": task_name, "seed": config.seed,
-        "sea_state": config.sea_state, "sim_seconds": duration, "wall_seconds": wall,
+        "sea_state": config.sea_state, "friction_file": config.friction_file, "sim_seconds": duration, "wall_seconds": wall,
         "real_time_factor": duration / wall, "cpu_seconds": cpu, "cpu_real_time_factor": duration / cpu,
         "max_tracking_error_m": max_err, "rms_tracking_error_m": rms_err,
         "tracking_ok": bool(max_err <= TRACKING_SPEC_M),

@@ -25,6 +25,7 @@ import numpy as np
 from heavylift.dbc import Protocol, load_protocol
 from heavylift.dbc.machine import Machine, load_machine
 from heavylift.gateway.config import Controller as ControllerSection
+from heavylift.gateway.config import Friction as FrictionSection
 from heavylift.gateway.config import GatewayConfig
 from heavylift.gateway.controller_setup import build_controller
 from heavylift.gateway.cycle import CycleResult, GatewayCycle
@@ -136,6 +137,7 @@ class SimSetup:
     noise: bool = True
     rate_hz: float = 1000.0
     plant_friction: str | None = None  # override the plant's friction form (e.g. 'lugre')
+    friction_file: str | None = None  # the gateway's commissioned friction ([friction] file); None: from zero
 
 
 class Simulation:
@@ -166,7 +168,8 @@ class Simulation:
         self.plant_buses = {b: self.network.bus(b, node="plant", reaction_delay=PLANT_REACTION_S) for b in BUSES}
         gateway_buses = {b: self.network.bus(b, node="gateway", reaction_delay=GATEWAY_COMPUTE_S) for b in BUSES}
         self.config = GatewayConfig(controller=ControllerSection(payload=setup.payload, rate_hz=setup.rate_hz,
-                                                                 friction=compensation))
+                                                                 friction=compensation),
+                                    friction=FrictionSection(setup.friction_file))
         self.controller = build_controller(self.config, self.machine, **(controller_overrides or {}))
         self.cycle = GatewayCycle(self.protocol, self.machine, self.config, self.controller)
         # a listen-only node per bus, like candump on the ship: it sees every frame on the wire

@@ -13,6 +13,10 @@ sweeps over 0.6 rad, back and forth without stopping, at 0.1 rad/s peak; only
 the sweeps after the warm-up are recorded for the fit. The peak is kept low
 because at ~0.2 rad/s the current closed loop runs J6 away to the torque limit
 (see the report). The light task's data are fitted too, as the paper did.
+
+The motion runs as the machine's commissioning does (`heavylift.virtual_bus.rig.commissioning`):
+the first pass from zero, each later one from the last fit, until a pass changes a1..a3 by
+less than 0.5 %. Nothing of Table I reaches the controller.
 """
 
 from __future__ import annotations
@@ -24,6 +28,8 @@ import numpy as np
 from heavylift.control.friction.fit import PARAM_NAMES, FitOptions, fit_direct_drive_friction, select_fit_points
 from heavylift.control.friction.models import DirectDriveFrictionParams, direct_drive_friction_magnitude
 
+from heavylift.virtual_bus.rig.commissioning import CommissionSetup, commission_joint
+
 from . import paper
 from .output import md_table, mark, pyplot, save
 from .scenarios import RunResult, Scenario
@@ -32,6 +38,7 @@ JOINT = 2  # J6 among J4..J6
 DOWNSAMPLE = 10  # 1 kHz -> 100 Hz: the observer's 20 ms time constant makes neighbours redundant
 FULL_PEAKS, FULL_EXCURSION = (0.1, 0.1, 0.1, 0.1), 0.6  # first leg: warm-up
 QUICK_PEAKS, QUICK_EXCURSION = (0.1, 0.1), 0.6
+MAX_PASSES = 4  # commissioning passes at most (they stop once converged)
 
 
 def sweep_scenario(quick: bool, seed: int, **kw) -> Scenario:
@@ -40,10 +47,9 @@ def sweep_scenario(quick: bool, seed: int, **kw) -> Scenario:
 
 
 def scenarios(quick: bool, seed: int) -> list[Scenario]:
-    out = [sweep_scenario(quick, seed)]
-    if not quick:  # the paper's data source, for comparison
-        out.append(Scenario("task", "light", "compensated", seed))
-    return out
+    # the identification motion itself is the commissioning's passes (see analyse); the full form
+    # also fits the light task's data, the paper's data source, for comparison
+    return [] if quick else [Scenario("task", "light", "compensated", seed)]
 
 
 def fit_run(run: RunResult, truth: DirectDriveFrictionParams | None = paper.TABLE_I_ACTUAL,
@@ -79,9 +85,31 @@ def fit_run(run: RunResult, truth: DirectDriveFrictionParams | None = paper.TABL
     return out
 
 
+def commission_j6(quick: bool, seed: int) -> dict:
+    """J6 commissioned from zero as `heavylift commission friction` does (passes, each from the last
+    fit), in fit_run's terms: the final pass's fit, its errors against the plant's truth, its points."""
+    peaks, excursion = (QUICK_PEAKS, QUICK_EXCURSION) if quick else (FULL_PEAKS, FULL_EXCURSION)
+    done = commission_joint(CommissionSetup(payload="light", seed=seed, joints=(JOINT,), peaks=peaks,
+                                            excursion=excursion, max_passes=MAX_PASSES), JOINT)
+    final, truth = done.final, done.truth
+    out = {"usable": final.usable, "reason": final.reason, "n_points": final.n_points, "params": final.fit,
+           "max_percent_error": None if final.max_error is None else 100 * final.max_error,
+           "mean_percent_error": None if final.mean_error is None else 100 * final.mean_error,
+           "param_errors": None, "passes": [p.report() for p in done.passes], "truth": truth}
+    if final.fit is not None and truth is not None:
+        out["param_errors"] = {k: (final.fit[k] - truth[k]) / abs(truth[k]) for k in PARAM_NAMES}
+        points = final.points
+        out.update(model_vs_truth_max_percent=100 * final.truth_max_error,
+                   model_vs_truth_mean_percent=100 * final.truth_mean_error,
+                   estimate_vs_truth_mean_percent=float(np.mean(100 * np.abs(points["a_hat"] - points["true"])
+                                                                / points["true"])),
+                   points=points)
+    return out
+
+
 def analyse(runs: dict, out: Path, quick: bool, seed: int) -> dict:
-    sweep = fit_run(runs[sweep_scenario(quick, seed)])
-    results = {"actual": dict(zip(PARAM_NAMES, paper.TABLE_I_ACTUAL.as_array())),
+    sweep = commission_j6(quick, seed)
+    results = {"actual": sweep["truth"] or dict(zip(PARAM_NAMES, paper.TABLE_I_ACTUAL.as_array())),
                "paper_identified": dict(zip(PARAM_NAMES, paper.TABLE_I_IDENTIFIED)),
                "identification_motion": _strip(sweep), "figures": []}
     if sweep.get("points") is not None:
@@ -92,8 +120,8 @@ def analyse(runs: dict, out: Path, quick: bool, seed: int) -> dict:
     errors = sweep["param_errors"] or {}
     results["specs"] = {
         "a1_a3_within_2pct_ok": bool(errors) and all(abs(errors[k]) <= paper.FIT_PARAM_TOLERANCE for k in ("a1", "a2", "a3")),
-        "max_error_ok": bool(sweep["max_percent_error"] <= paper.FIT_MAX_PERCENT),
-        "mean_error_ok": bool(sweep["mean_percent_error"] <= paper.FIT_MEAN_PERCENT),
+        "max_error_ok": sweep["max_percent_error"] is not None and sweep["max_percent_error"] <= paper.FIT_MAX_PERCENT,
+        "mean_error_ok": sweep["mean_percent_error"] is not None and sweep["mean_percent_error"] <= paper.FIT_MEAN_PERCENT,
     }
     return results
 

@@ -112,6 +112,11 @@ class JointSweeps:
         self.duration_s = t + dwell_s
         self.record_from_s = self.legs[0][0] + self.legs[0][1] if len(self.legs) > 1 else 0.0
 
+    @staticmethod
+    def length(peaks, excursion: float = 1.0, dwell_s: float = 0.5) -> float:
+        """The motion's duration in s: start-up, a dwell, the legs, a dwell."""
+        return STARTUP_S + 2 * dwell_s + sum(math.pi * excursion / (2 * v) for v in peaks)
+
     def rate(self, now: float) -> float:
         for t0, duration, v in self.legs:
             if t0 <= now < t0 + duration:
