@@ -193,8 +193,10 @@ def one_line(exc: BaseException) -> str | None:
     from heavylift.gateway.capture.candump import CandumpFormatError
     from heavylift.gateway.capture.reader import NotFinalisedError
     from heavylift.gateway.config import ConfigError
+    from heavylift.gateway.friction_file import FrictionFileError
 
-    if isinstance(exc, (ConfigError, CandumpFormatError, NotFinalisedError, can.CanInitializationError)):
+    if isinstance(exc, (ConfigError, CandumpFormatError, NotFinalisedError, FrictionFileError,
+                        can.CanInitializationError)):
         return str(exc)
     return None
 
