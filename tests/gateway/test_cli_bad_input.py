@@ -116,6 +116,19 @@ class Files:
                 for p in sorted(self.root.rglob("*"))}
 
 
+# --plant-friction / --plant-variation (virtual_bus/commands add_plant_options): every command that has them,
+# after the arguments it needs first
+def plant_cases(*first: str) -> list[tuple[str, object, str]]:
+    return [
+        ("plant-friction-not-toml", lambda f: [*first, "--plant-friction", str(f.toml["bad"])], "not valid TOML"),
+        ("plant-friction-not-a-friction-file", lambda f: [*first, "--plant-friction", str(f.toml["key"])],
+         "controller: unknown table; expected [drives.<name>] or [plant]"),
+        ("plant-variation-not-a-number", lambda f: [*first, "--plant-variation", "three"],
+         "'three' is not a variation; expected 'nominal' or a seed in [0, 4294967295]"),
+        ("plant-variation-negative", lambda f: [*first, "--plant-variation", "-3"], "expected 'nominal' or a seed"),
+    ]
+
+
 V = "virtual:cli-bad"  # a python-can virtual bus: opens in process, no server
 # (id, argv after the command words, text the error line must hold); argv is a function of Files
 CASES: dict[str, list[tuple[str, object, str]]] = {
@@ -223,14 +236,17 @@ CASES: dict[str, list[tuple[str, object, str]]] = {
         ("bus-interface", lambda f: ["--bus", "nosuch:x"], "unknown python-can interface 'nosuch'"),
         ("bus-name", lambda f: ["--bus", "arm=virtual:x", "--bus", "end=virtual:y"], "unknown bus 'arm'"),
         ("stats-folder-is-a-file", lambda f: ["--bus", V, "--stats", str(f.under_file)], "is not a directory"),
+        *plant_cases("--bus", V),
     ],
     "heavylift sim": [
         ("out-is-a-file", lambda f: ["--out", str(f.file)], "is not a directory"),
         ("out-under-a-file", lambda f: ["--out", str(f.under_file)], "is not a directory"),
         ("seed-negative", lambda f: ["--seed", "-1"], "expected a seed in [0, 4294967295]"),
+        *plant_cases(),
     ],
     "heavylift experiment": [
         ("out-under-a-file", lambda f: ["tracking", "--out", str(f.under_file)], "is not a directory"),
+        *plant_cases("tracking"),
     ],
     "heavylift faults": [
         ("only-matches-nothing", lambda f: ["--campaign", "estop", "--short", "--only", "nomatch"],

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from heavylift.gateway.cli_args import SEED, Number, OutputDir
 from heavylift.gateway.progress import Progress, add_progress
-from heavylift.virtual_bus.commands import add_sea_state
+from heavylift.virtual_bus.commands import add_plant_options, add_sea_state, plant_options
 
 log = logging.getLogger("heavylift.experiment")
 
@@ -29,6 +29,7 @@ def register(subparsers) -> None:
     p.add_argument("--quick", action="store_true", help="reduced forms: shorter tasks, fewer repetitions")
     p.add_argument("--seed", type=SEED, default=0)
     add_sea_state(p)
+    add_plant_options(p)
     p.add_argument("--jobs", type=Number("worker processes", 1, 64, integer=True), default=min(2, os.cpu_count() or 1),
                    help="closed-loop runs in parallel worker processes (default: up to 2)")
     p.add_argument("--keep-runs", action="store_true", help="also save the runs (runs.pkl) for re-analysis")
@@ -39,6 +40,7 @@ def register(subparsers) -> None:
 def run(args) -> int:
     from heavylift.virtual_bus.rig.experiments.suite import run_experiments
 
+    friction_file, variation = plant_options(args)
     out = args.out or Path("runs") / f"{time.strftime('%Y%m%d-%H%M%S')}-experiment-{args.which}"
     names = CHOICES[args.which]
 
@@ -52,7 +54,8 @@ def run(args) -> int:
             progress.total = float(n)
 
         results = run_experiments(names, out, quick=args.quick, seed=args.seed, jobs=max(1, args.jobs), log=on_run,
-                                  keep_runs=args.keep_runs, sea_state=args.sea_state, on_plan=on_plan)
+                                  keep_runs=args.keep_runs, sea_state=args.sea_state, on_plan=on_plan,
+                                  plant_friction_file=friction_file, plant_variation=variation)
     print((out / "results.md").read_text(), end="")
     print(f"results in {out}/ ({results['wall_s']:.0f} s wall)")
     return 0

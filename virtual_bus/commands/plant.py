@@ -9,7 +9,7 @@ import threading
 from heavylift.gateway.cli_args import SEED, OutputFile, seconds
 from heavylift.gateway.commands.gateway import write_json
 from heavylift.gateway.config import ConfigError, parse_bus_arguments
-from heavylift.virtual_bus.commands import add_sea_state
+from heavylift.virtual_bus.commands import add_plant_options, add_sea_state, plant_options
 from heavylift.virtual_bus.rig.cases import TASK_NAMES
 
 log = logging.getLogger("heavylift.plant")
@@ -27,6 +27,7 @@ def register(subparsers) -> None:
                         "in position mode, for as long as the plant runs")
     p.add_argument("--seed", type=SEED, default=0)
     add_sea_state(p)
+    add_plant_options(p)
     p.add_argument("--no-screw-friction", action="store_true",
                    help="the actuator drives without their screw friction feed-forward (the force loop alone)")
     p.add_argument("--realtime", action="store_true",
@@ -57,7 +58,7 @@ def run(args) -> int:
     from heavylift.gateway.buses import close_buses, exact_id_filters, open_buses
     from heavylift.virtual_bus.plant.base_motion import ship_motion
     from heavylift.virtual_bus.plant.host import PlantHost
-    from heavylift.virtual_bus.plant.physics import Plant
+    from heavylift.virtual_bus.plant.plant_friction import build_plant
     from heavylift.virtual_bus.plant.process import PlantProcess
 
     protocol = load_protocol()
@@ -65,8 +66,9 @@ def run(args) -> int:
         specs = parse_bus_arguments(args.bus)
     except ConfigError as e:
         raise SystemExit(f"heavylift plant: {e}")
-    plant = Plant(args.payload, friction=args.friction, seed=args.seed,
-                  base_motion=ship_motion(args.sea_state, args.seed))
+    friction_file, variation = plant_options(args)
+    plant = build_plant(args.payload, args.friction, friction_file=friction_file, variation=variation, seed=args.seed,
+                        base_motion=ship_motion(args.sea_state, args.seed))
     host = PlantHost(protocol, plant, screw_friction=not args.no_screw_friction)
     operator = build_operator(args.task, args.payload, plant)
     if operator is not None:
@@ -93,7 +95,8 @@ def run(args) -> int:
     log.info("plant stopped after %d cycles (%d waits timed out, %d overruns, %.1f s slipped, longest cycle %.1f ms)",
              stats.cycles, stats.waits_timed_out, stats.overruns, stats.slip_s, stats.longest_cycle_s * 1e3)
     if args.stats:
-        data = stats.as_dict(host.period) | {"task": args.task, "realtime": args.realtime}
+        data = stats.as_dict(host.period) | {"task": args.task, "realtime": args.realtime,
+                                             "plant_variation": variation.as_dict() if variation else None}
         if hasattr(operator, "laps"):
             data |= {"legs": operator.legs, "laps": operator.laps}
         write_json(args.stats, data)

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from heavylift.gateway.cli_args import SEED, OutputDir, seconds
 from heavylift.gateway.progress import Progress, add_progress
-from heavylift.virtual_bus.commands import add_sea_state
+from heavylift.virtual_bus.commands import add_plant_options, add_sea_state, plant_options
 from heavylift.virtual_bus.rig.cases import FRICTION_CASES, TASK_NAMES
 
 log = logging.getLogger("heavylift.sim")
@@ -27,6 +27,7 @@ def register(subparsers) -> None:
                    help="representative task (default: the payload's own)")
     p.add_argument("--seed", type=SEED, default=0, help="seeds sensor noise, friction drift and the sea (default 0)")
     add_sea_state(p)
+    add_plant_options(p)
     p.add_argument("--duration", type=seconds(1e6), default=None, metavar="S", help="stop after S simulated seconds")
     p.add_argument("--out", type=OutputDir("run's results"), default=None,
                    help="output folder (default: a new folder under runs/)")
@@ -59,11 +60,15 @@ class SimConfig:
     seed: int = 0
     sea_state: str = "calm"
     duration_s: float | None = None  # default: the task's own
+    plant_friction_file: object = None  # a FrictionFile (read once, so a campaign's workers need no file)
+    plant_variation: int | None = None  # the plausible machine's seed; None: the nominal machine
 
 
 def run(args) -> int:
+    friction_file, _ = plant_options(args)
     config = SimConfig(payload=args.payload, friction=args.friction, task=args.task, seed=args.seed,
-                       sea_state=args.sea_state, duration_s=args.duration)
+                       sea_state=args.sea_state, duration_s=args.duration, plant_friction_file=friction_file,
+                       plant_variation=args.plant_variation)
     out = _out_dir(args)
     with Progress(simulated_duration(config), mode=args.progress, desc="heavylift sim") as progress:
         summary = simulate(config, out, plot=not args.no_plot, capture=not args.no_capture,
@@ -73,6 +78,13 @@ def run(args) -> int:
     print(format_table(summary), end="")
     print(f"results in {out}/")
     return 0
+
+
+def plant_record(config: SimConfig, variation) -> dict:
+    """The plant's machine for summary.json and the capture: the friction file read, the variation drawn."""
+    ff = config.plant_friction_file
+    return {"plant_friction_file": None if ff is None else str(ff.source),
+            "plant_variation": None if variation is None else variation.as_dict()}
 
 
 def simulated_duration(config: SimConfig) -> float:
@@ -106,13 +118,18 @@ def simulate(config: SimConfig, out: Path | None, *, plot: bool = True, capture:
     capture = capture and out is not None
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
-    setup = SimSetup(payload=config.payload, friction=config.friction, seed=config.seed)
+    from heavylift.virtual_bus.plant.variation import PlantVariation
+
+    variation = PlantVariation.draw(config.plant_variation) if config.plant_variation is not None else None
+    setup = SimSetup(payload=config.payload, friction=config.friction, seed=config.seed,
+                     plant_friction_file=config.plant_friction_file, plant_variation=variation)
     writer = None
     if capture:
         writer = CaptureWriter(out / "capture.mcap", BUSES, protocol=load_protocol(),
                                config=dataclasses.asdict(setup),
                                run={"payload": config.payload, "friction": config.friction, "task": task_name,
-                                    "seed": config.seed, "sea_state": config.sea_state, "duration_s": duration},
+                                    "seed": config.seed, "sea_state": config.sea_state, "duration_s": duration,
+                                    **plant_record(config, variation)},
                                sources={b: f"heavylift:{b} (in-process simulation)" for b in BUSES})
     period = 1.0 / setup.rate_hz
 
@@ -142,7 +159,7 @@ def simulate(config: SimConfig, out: Path | None, *, plot: bool = True, capture:
     insertion = task.insertion_error(sim.plant)
     summary = {
         "payload": config.payload, "friction": config.friction, "task": task_name, "seed": config.seed,
-        "sea_state": config.sea_state, "sim_seconds": duration, "wall_seconds": wall,
+        "sea_state": config.sea_state, **plant_record(config, variation), "sim_seconds": duration, "wall_seconds": wall,
         "real_time_factor": duration / wall, "cpu_seconds": cpu, "cpu_real_time_factor": duration / cpu,
         "max_tracking_error_m": max_err, "rms_tracking_error_m": rms_err,
         "tracking_ok": bool(max_err <= TRACKING_SPEC_M),

@@ -32,7 +32,7 @@ from heavylift.gateway.daemon import GatewayDaemon
 from heavylift.gateway.supervision import ControlMode
 from heavylift.virtual_bus.network import Network
 from heavylift.virtual_bus.plant.host import PlantHost
-from heavylift.virtual_bus.plant.physics import Plant
+from heavylift.virtual_bus.plant.plant_friction import build_plant
 from heavylift.virtual_bus.plant.seams import TransmitFilter
 from heavylift.virtual_bus.rig.cases import FRICTION_CASES
 from heavylift.virtual_bus.rig.lockstep import Lockstep, RawSink
@@ -135,7 +135,9 @@ class SimSetup:
     seed: int = 0
     noise: bool = True
     rate_hz: float = 1000.0
-    plant_friction: str | None = None  # override the plant's friction form (e.g. 'lugre')
+    plant_friction: str | None = None  # override the plant's friction form (e.g. 'lugre') or a FrictionConfig
+    plant_friction_file: object = None  # a FrictionFile (gateway/friction_file.py): the plant's true friction
+    plant_variation: object = None  # a PlantVariation (plant/variation.py): applied to the plant only
 
 
 class Simulation:
@@ -156,8 +158,9 @@ class Simulation:
         self.protocol = protocol or load_protocol()
         self.machine = machine or load_machine()
         plant_friction, compensation = FRICTION_CASES[setup.friction]
-        self.plant = Plant(setup.payload, friction=setup.plant_friction or plant_friction,
-                           base_motion=base_motion, seed=setup.seed, noise=setup.noise, machine=self.machine)
+        self.plant = build_plant(setup.payload, setup.plant_friction or plant_friction,
+                                 friction_file=setup.plant_friction_file, variation=setup.plant_variation,
+                                 base_motion=base_motion, seed=setup.seed, noise=setup.noise, machine=self.machine)
         # the actuator drives' friction feed-forward belongs to the compensation: off in the
         # uncompensated case, as the controller's J4-J6 compensation is
         self.host = PlantHost(self.protocol, self.plant, operator, rate_hz=setup.rate_hz,

@@ -45,6 +45,9 @@ class Scenario:
     repeat_speed: float = 0.1
     repeat_max_m: float = 0.3
     sea_state: str = "calm"
+    plant_variation: object = None  # a PlantVariation: the plant (not the controller) a plausible machine
+    # a FrictionFile, the plant's true friction; out of the hash (its tables are dicts): a suite's runs share it
+    plant_friction_file: object = field(default=None, hash=False)
 
     @property
     def key(self) -> str:
@@ -89,7 +92,8 @@ def _plant_friction(sc: Scenario):
 
 def run_scenario(sc: Scenario) -> RunResult:
     sim = Simulation(SimSetup(payload=sc.payload, friction=sc.friction, seed=sc.seed,
-                              plant_friction=_plant_friction(sc)), operator=None,
+                              plant_friction=_plant_friction(sc), plant_friction_file=sc.plant_friction_file,
+                              plant_variation=sc.plant_variation), operator=None,
                      base_motion=ship_motion(sc.sea_state, sc.seed))
     if sc.operator == "task":
         spec = TASKS[sc.payload]()

@@ -22,15 +22,18 @@ EXPERIMENTS = {  # name -> module with scenarios(quick, seed), analyse(runs, out
 
 
 def run_experiments(names, out: Path, *, quick: bool = False, seed: int = 0, jobs: int = 1, log=None,
-                    keep_runs: bool = False, sea_state: str = "calm", on_plan=None) -> dict:
+                    keep_runs: bool = False, sea_state: str = "calm", on_plan=None,
+                    plant_friction_file=None, plant_variation=None) -> dict:
     """keep_runs: also pickle the runs (runs.pkl) so the analyses can be redone without re-simulating.
     sea_state: the deck's motion in every run; the analyses see the runs under their own
     (calm) scenarios, since the sea is a condition of the whole suite.
+    plant_friction_file, plant_variation: the plant's machine in every run (a FrictionFile, a PlantVariation).
     on_plan(n): told the number of distinct closed-loop runs before the first starts (a progress display)."""
     out.mkdir(parents=True, exist_ok=True)
     wanted = {n: EXPERIMENTS[n].scenarios(quick, seed) for n in names}
     start = time.perf_counter()
-    at_sea = {sc: dataclasses.replace(sc, sea_state=sea_state) for scs in wanted.values() for sc in scs}
+    at_sea = {sc: dataclasses.replace(sc, sea_state=sea_state, plant_friction_file=plant_friction_file,
+                                      plant_variation=plant_variation) for scs in wanted.values() for sc in scs}
     if on_plan is not None:
         on_plan(len(set(at_sea.values())))  # run_all runs each distinct scenario once
     ran = run_all(list(at_sea.values()), jobs=jobs, log=log)
@@ -38,7 +41,9 @@ def run_experiments(names, out: Path, *, quick: bool = False, seed: int = 0, job
     if keep_runs:
         with open(out / "runs.pkl", "wb") as f:
             pickle.dump(runs, f)
-    results = {"quick": quick, "seed": seed, "sea_state": sea_state, "jobs": jobs, "wall_s": time.perf_counter() - start, "experiments": {},
+    results = {"quick": quick, "seed": seed, "sea_state": sea_state,
+               "plant_friction_file": None if plant_friction_file is None else str(plant_friction_file.source),
+               "plant_variation": None if plant_variation is None else plant_variation.as_dict(), "jobs": jobs, "wall_s": time.perf_counter() - start, "experiments": {},
                "runs": {sc.key + ("" if sc.duration_s is None else f"-{sc.duration_s}s"): {"sim_s": r.sim_s, "wall_s": r.wall_s}
                         for sc, r in runs.items()}}
     sections = [f"# heavylift experiments{' (reduced, --quick)' if quick else ''}\n",
