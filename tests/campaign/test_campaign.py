@@ -31,7 +31,7 @@ def test_a_tiny_campaign_writes_everything_and_a_rerun_skips_it(tmp_path, capsys
     printed = capsys.readouterr().out
     assert "2 ran, 0 done before, 0 failed" in printed
     rows = _table(out)
-    assert [r["key"] for r in rows] == ["light-compensated-calm-seed0", "light-compensated-calm-seed1"]
+    assert [r["key"] for r in rows] == ["light-compensated-calm-nominal-seed0", "light-compensated-calm-nominal-seed1"]
     for row in rows:
         assert row["status"] == "ok" and row["error"] == "" and row["resumed"] is False
         summary = json.loads((out / "runs" / row["key"] / "summary.json").read_text())
@@ -42,7 +42,7 @@ def test_a_tiny_campaign_writes_everything_and_a_rerun_skips_it(tmp_path, capsys
     # the seeds differ, so the runs do
     assert rows[0]["max_tracking_error_m"] != rows[1]["max_tracking_error_m"]
     md = (out / "results.md").read_text()
-    assert "| light | compensated | calm | 2 | 2 |" in md and "median / p90 / max" in md
+    assert "| light | compensated | calm | nominal | 2 | 2 |" in md and "median / p90 / max" in md
     png = out / "campaign.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and 5_000 < png.stat().st_size < 100_000
 

@@ -12,15 +12,16 @@ from heavylift.virtual_bus.rig.cases import FRICTION_CASES
 def test_the_grid_is_every_combination_with_the_seed_slowest():
     runs = expand(range(3, 5), {"payload": ("heavy", "light"), "sea_state": ("calm", "rough")})
     assert len(runs) == 2 * 2 * 2
-    assert [r.key for r in runs[:4]] == ["heavy-compensated-calm-seed3", "heavy-compensated-rough-seed3",
-                                         "light-compensated-calm-seed3", "light-compensated-rough-seed3"]
+    assert [r.key for r in runs[:4]] == ["heavy-compensated-calm-nominal-seed3", "heavy-compensated-rough-nominal-seed3",
+                                         "light-compensated-calm-nominal-seed3", "light-compensated-rough-nominal-seed3"]
     assert {r.seed for r in runs[4:]} == {4}
     assert len({r.key for r in runs}) == len(runs)  # a key per run: its folder
 
 
 def test_an_axis_not_chosen_takes_its_default_and_the_config_carries_every_axis():
     (run,) = expand(range(7, 8), {})
-    assert run.as_dict() == {"payload": "heavy", "friction": "compensated", "sea_state": "calm", "seed": 7}
+    assert run.as_dict() == {"payload": "heavy", "friction": "compensated", "sea_state": "calm",
+                              "plant_variation": "nominal", "seed": 7}
     config = run.config(1.5)
     assert (config.payload, config.friction, config.sea_state, config.seed, config.duration_s) == \
         ("heavy", "compensated", "calm", 7, 1.5)
@@ -55,3 +56,19 @@ def test_seed_ranges_and_name_lists():
         names("heavy,medium")
     with pytest.raises(argparse.ArgumentTypeError, match="each once"):
         names("heavy,heavy")
+
+
+def test_plant_variation_is_an_axis_of_nominal_seeds_and_ranges():
+    from heavylift.virtual_bus.rig.campaign.grid import variation_list
+
+    assert variation_list("nominal,3,5-7") == ("nominal", "plant3", "plant5", "plant6", "plant7")
+    runs = expand(range(1), {"plant_variation": variation_list("0-1,nominal")})
+    assert [r.key for r in runs] == ["heavy-compensated-calm-plant0-seed0", "heavy-compensated-calm-plant1-seed0",
+                                     "heavy-compensated-calm-nominal-seed0"]
+    assert [r.config(1.0).plant_variation for r in runs] == [0, 1, None]
+    # a campaign's own options reach every run's configuration
+    assert runs[0].config(1.0, plant_friction_file="a file").plant_friction_file == "a file"
+    for bad, why in (("3,3", "each once"), ("nominal,x", "'x' is not a variation"), ("9-3", "not a variation"),
+                     ("", "not a variation")):
+        with pytest.raises(argparse.ArgumentTypeError, match=why):
+            variation_list(bad)

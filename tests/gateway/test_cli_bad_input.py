@@ -263,6 +263,10 @@ CASES: dict[str, list[tuple[str, object, str]]] = {
         ("friction-empty", lambda f: ["--friction", ""], "expected a comma-separated list of none, uncompensated"),
         ("scheduler-syntax", lambda f: ["--scheduler", "127.0.0.1:8786"], "expected tcp://HOST:PORT"),
         ("scheduler-port", lambda f: ["--scheduler", "tcp://127.0.0.1:99999"], "expected tcp://HOST:PORT"),
+        *plant_cases()[:2],  # --plant-friction; --plant-variation is an axis there, a list:
+        ("plant-variation-not-a-number", lambda f: ["--plant-variation", "0-3,three"],
+         "'three' is not a variation; expected a comma-separated list of nominal, seeds N and ranges A-B"),
+        ("plant-variation-twice", lambda f: ["--plant-variation", "0-3,2"], "names one twice"),
     ],
     "heavylift soak": [("unknown-kind", lambda f: ["melt"], "invalid choice: 'melt'")],
     "heavylift soak bus": [("out-is-a-file", lambda f: ["--out", str(f.file)], "is not a directory")],

@@ -30,13 +30,18 @@ def variation_seed(text: str) -> int | None:
 variation_seed.__name__ = "variation"
 
 
-def add_plant_options(parser) -> None:
-    """--plant-friction and --plant-variation: the plant's true machine (sim, plant, experiment, ...)."""
+def add_plant_friction(parser) -> None:
+    """--plant-friction FILE.toml: the plant's true friction (sim, plant, experiment, campaign)."""
     from heavylift.gateway.cli_args import InputFile
 
     parser.add_argument("--plant-friction", type=InputFile("friction file (.toml)"), default=None, metavar="FILE.toml",
                         help="the plant's true friction from a friction file (docs/friction_files.md); drives not "
                              "in it keep the plant's default")
+
+
+def add_plant_options(parser) -> None:
+    """--plant-friction and --plant-variation: the plant's true machine (sim, plant, experiment, ...)."""
+    add_plant_friction(parser)
     parser.add_argument("--plant-variation", type=variation_seed, default=None, metavar="SEED",
                         help="a plausible machine drawn from SEED (friction levels +-30 %%, payload mass +-5 %%, "
                              "structural stiffness +-10 %%), independent of --seed; default nominal")

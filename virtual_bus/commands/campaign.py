@@ -1,6 +1,7 @@
 """`heavylift campaign`: a Monte Carlo grid of `heavylift sim` runs on Dask distributed.
 
-Seeds x the grid's axes (virtual_bus/rig/campaign/grid.py: payload, friction case, sea state), each
+Seeds x the grid's axes (virtual_bus/rig/campaign/grid.py: payload, friction case, sea state, plant
+variation), each
 run a full sim (the sim command's own run function), on a LocalCluster of this machine's cores or an
 existing cluster (`--scheduler`). Dask loads only when the command runs: `heavylift gateway` and
 `heavylift --help` never import it.
@@ -17,6 +18,7 @@ from pathlib import Path
 
 from heavylift.gateway.cli_args import CommandError, Number, OutputDir, seconds
 from heavylift.gateway.progress import Progress, add_progress
+from heavylift.virtual_bus.commands import add_plant_friction
 from heavylift.virtual_bus.rig.campaign.grid import AXES, MAX_RUNS, NameList, expand, seed_range
 
 log = logging.getLogger("heavylift.campaign")
@@ -43,9 +45,10 @@ def register(subparsers) -> None:
                    help=f"seeds 0 to N-1 (default {DEFAULT_SEEDS})")
     p.add_argument("--seed", type=seed_range, default=None, metavar="A-B", help="seeds A to B inclusive")
     for axis in AXES:
-        p.add_argument(axis.option, dest=axis.name, type=NameList(axis.option, axis.choices), default=None,
-                       metavar=",".join(axis.choices),
+        p.add_argument(axis.option, dest=axis.name, type=axis.parse or NameList(axis.option, axis.choices),
+                       default=None, metavar=axis.metavar or ",".join(axis.choices),
                        help=f"{axis.help} (default {','.join(axis.default)})")
+    add_plant_friction(p)
     p.add_argument("--duration", type=seconds(1e6), default=None, metavar="S",
                    help="stop each run after S simulated seconds (default: the task's own length)")
     p.add_argument("--out", type=OutputDir("campaign's results"), default=None,
@@ -77,6 +80,12 @@ def run(args) -> int:
     from heavylift.virtual_bus.rig.campaign.store import Store
 
     runs = _grid(args)
+    options = {}
+    if args.plant_friction is not None:  # read here, once: the workers get its contents, not a path
+        from heavylift.dbc.machine import load_machine
+        from heavylift.virtual_bus.plant.plant_friction import load_plant_friction
+
+        options["plant_friction_file"] = load_plant_friction(args.plant_friction, load_machine())
     out = args.out or Path("runs") / f"campaign-{time.strftime('%Y%m%d-%H%M%S')}"
     start = time.perf_counter()
     with contextlib.ExitStack() as stack:
@@ -93,7 +102,7 @@ def run(args) -> int:
         todo = [r for r in runs if not store.done(r)]
         log.info("campaign: %d runs, %d done before, %d to run on %s -> %s", len(runs), len(runs) - len(todo),
                  len(todo), where, out)
-        durations = {r.key: simulated_duration(r.config(args.duration)) for r in todo}
+        durations = {r.key: simulated_duration(r.config(args.duration, **options)) for r in todo}
         counts = {"done": 0, "failed": 0}
         with Progress(sum(durations.values()), mode=args.progress, desc="heavylift campaign") as progress:
             def on_done(r, ok: bool) -> None:  # the runs' simulated seconds, as each finishes
@@ -101,7 +110,7 @@ def run(args) -> int:
                 counts["failed"] += not ok
                 progress.advance(durations[r.key], f"{counts['done']}/{len(todo)} runs, {counts['failed']} failed")
 
-            outcome = run_grid(client, runs, store, args.duration, on_done=on_done,
+            outcome = run_grid(client, runs, store, args.duration, options=options, on_done=on_done,
                                on_tick=lambda: progress.update(progress.done))
     skipped = {r.key for r in outcome.skipped}
     rows = [store.row(r, resumed=r.key in skipped) for r in runs]
@@ -109,7 +118,8 @@ def run(args) -> int:
     seeds = sorted({r.seed for r in runs})
     title = (f"heavylift campaign: seeds {seeds[0]}-{seeds[-1]}, "
              + ", ".join(f"{a.name} {','.join(getattr(args, a.name) or a.default)}" for a in AXES)
-             + (f", {args.duration:g} s runs" if args.duration is not None else ""))
+             + (f", {args.duration:g} s runs" if args.duration is not None else "")
+             + (f", plant friction {args.plant_friction}" if args.plant_friction is not None else ""))
     md, _ = report.write(out, rows, title=title, wall_s=time.perf_counter() - start, workers=where)
     print(md.read_text(), end="")
     print(f"{len(outcome.ran)} ran, {len(outcome.skipped)} done before, {len(outcome.failed)} failed; "

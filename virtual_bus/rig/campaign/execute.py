@@ -67,13 +67,14 @@ def error_text(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
 
 
-def run_grid(client, runs: list[Run], store: Store, duration_s: float | None, *,
+def run_grid(client, runs: list[Run], store: Store, duration_s: float | None, *, options: dict | None = None,
              on_done: Callable[[Run, bool], None] | None = None, on_tick: Callable[[], None] | None = None,
              tick_s: float = 1.0, task: Callable = run_one) -> Outcome:
     """Run every run of `runs` without a summary in `store` on `client`; record each as it finishes.
     `on_done(run, ok)` after each, `on_tick()` every `tick_s` seconds while none finishes (the progress
     display: a line every few seconds in a CI log even while every run is long); `task` is the worker's
-    function (a test's stand-in)."""
+    function (a test's stand-in); `options`: the campaign's SimConfig fields for every run, sent to the task
+    only when there are any."""
     from distributed import wait
 
     outcome = Outcome()
@@ -83,7 +84,8 @@ def run_grid(client, runs: list[Run], store: Store, duration_s: float | None, *,
     # a key of its own per submission: on a shared cluster, another campaign's run of the same grid
     # point is another task
     tag = uuid.uuid4().hex[:8]
-    futures = {client.submit(task, run.as_dict(), duration_s, key=f"sim-{run.key}-{tag}", retries=0): run
+    extra = (options,) if options else ()
+    futures = {client.submit(task, run.as_dict(), duration_s, *extra, key=f"sim-{run.key}-{tag}", retries=0): run
                for run in todo}
     pending = set(futures)
     while pending:

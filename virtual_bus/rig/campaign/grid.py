@@ -1,20 +1,21 @@
 """The campaign's grid: the axes, their expansion into runs, and a run's key.
 
 An axis is one entry of AXES: its command-line option, the values it may take, its default and the
-`SimConfig` field it sets. Adding an axis (plant variation, when the plant has one) is adding an entry
-here and the field it sets; the expansion, the keys, the table and the report follow from the table.
+`SimConfig` field it sets. Adding an axis is adding an entry here and the field it sets; the expansion, the keys, the table and the report follow from the table.
 """
 
 from __future__ import annotations
 
 import argparse
 import itertools
+from collections.abc import Callable
 from dataclasses import dataclass
 
-from heavylift.virtual_bus.commands import SEA_STATES
+from heavylift.virtual_bus.commands import NOMINAL, SEA_STATES
 from heavylift.virtual_bus.rig.cases import FRICTION_CASES
 
 MAX_RUNS = 100_000  # a grid larger than this is a typing error, not a campaign
+VARIATION_PREFIX = "plant"  # a plant variation's value: plant3 (a number alone would read as a seed in a key)
 
 
 @dataclass(frozen=True)
@@ -25,6 +26,38 @@ class Axis:
     default: tuple[str, ...]
     field: str  # the SimConfig field it sets
     help: str
+    parse: Callable[[str], tuple[str, ...]] | None = None  # the option's type; None: a NameList of choices
+    to_config: Callable[[str], object] = str  # a value as the SimConfig field takes it
+    metavar: str | None = None  # None: the choices
+
+
+def variation_list(text: str) -> tuple[str, ...]:
+    """--plant-variation: comma-separated `nominal`, seeds N and ranges A-B (`0-9`, `nominal,3,5`);
+    the values are `nominal` and `plantN` (the run's key and its column)."""
+    expected = "expected a comma-separated list of nominal, seeds N and ranges A-B"
+    values: list[str] = []
+    for part in (p.strip() for p in text.split(",")):
+        if part == NOMINAL:
+            values.append(NOMINAL)
+            continue
+        try:
+            first, last = seed_range(part)
+        except argparse.ArgumentTypeError:
+            raise argparse.ArgumentTypeError(f"{text!r}: {part!r} is not a variation; {expected}") from None
+        values += [f"{VARIATION_PREFIX}{v}" for v in range(first, last + 1)]
+        if len(values) > MAX_RUNS:
+            raise argparse.ArgumentTypeError(f"{text!r} is more than {MAX_RUNS} variations; {expected}")
+    if len(set(values)) != len(values):
+        raise argparse.ArgumentTypeError(f"{text!r} names one twice; {expected}, each once")
+    return tuple(values)
+
+
+variation_list.__name__ = "variation list"
+
+
+def variation_seed_of(value: str) -> int | None:
+    """`nominal` -> None, `plantN` -> N (SimConfig.plant_variation)."""
+    return None if value == NOMINAL else int(value[len(VARIATION_PREFIX):])
 
 
 AXES: tuple[Axis, ...] = (
@@ -32,6 +65,9 @@ AXES: tuple[Axis, ...] = (
     Axis("friction", "--friction", tuple(FRICTION_CASES), ("compensated",), "friction",
          "friction cases, comma separated (the sim's --friction)"),
     Axis("sea_state", "--sea-state", SEA_STATES, ("calm",), "sea_state", "sea states, comma separated"),
+    Axis("plant_variation", "--plant-variation", (NOMINAL,), (NOMINAL,), "plant_variation",
+         "plausible machines (the sim's --plant-variation): nominal, seeds and ranges, comma separated",
+         parse=variation_list, to_config=variation_seed_of, metavar="nominal,A-B"),
 )
 GROUP_AXES = tuple(a.name for a in AXES)  # results.md groups by every axis but the seed
 
@@ -92,11 +128,12 @@ class Run:
     def as_dict(self) -> dict:
         return {**dict(self.values), "seed": self.seed}
 
-    def config(self, duration_s: float | None):
+    def config(self, duration_s: float | None, **options):
+        """The run's SimConfig; `options`: the campaign's own SimConfig fields (plant_friction_file)."""
         from heavylift.virtual_bus.commands.sim import SimConfig
 
-        fields = {axis.field: value for axis, (_, value) in zip(AXES, self.values)}
-        return SimConfig(seed=self.seed, duration_s=duration_s, **fields)
+        fields = {axis.field: axis.to_config(value) for axis, (_, value) in zip(AXES, self.values)}
+        return SimConfig(seed=self.seed, duration_s=duration_s, **fields, **options)
 
 
 def expand(seeds: range, chosen: dict[str, tuple[str, ...]]) -> list[Run]:

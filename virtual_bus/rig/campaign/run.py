@@ -22,13 +22,14 @@ def where() -> dict:
     return {"host": socket.gethostname(), "pid": os.getpid(), "worker": address}
 
 
-def run_one(spec: dict, duration_s: float | None) -> dict:
-    """Run the sim for one grid point (`Run.as_dict()`); return {"summary", "cpu_seconds", "wall_seconds", where}."""
+def run_one(spec: dict, duration_s: float | None, options: dict | None = None) -> dict:
+    """Run the sim for one grid point (`Run.as_dict()`) with the campaign's `options` (SimConfig fields);
+    return {"summary", "cpu_seconds", "wall_seconds", where}."""
     from heavylift.virtual_bus.commands.sim import simulate
     from heavylift.virtual_bus.rig.campaign.grid import AXES, Run
 
     run = Run(spec["seed"], tuple((a.name, spec[a.name]) for a in AXES))
     cpu, wall = time.thread_time(), time.perf_counter()  # the task's own thread: one task per worker thread
-    summary = simulate(run.config(duration_s), None, plot=False, capture=False)
+    summary = simulate(run.config(duration_s, **(options or {})), None, plot=False, capture=False)
     return {"summary": summary, "cpu_seconds": time.thread_time() - cpu,
             "wall_seconds": time.perf_counter() - wall, **where()}
