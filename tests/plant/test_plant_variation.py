@@ -74,6 +74,8 @@ def test_a_files_eq1_has_its_own_defaults_and_the_plant_section_overrides_the_fo
     # without a form in the file the run's form stays
     assert friction_config("lugre", FrictionFile({}, {"DD_J6": J6})).form == "lugre"
     assert friction_config("none", FrictionFile({}, {}, PlantSection())).form == "none"
+    # ... and a frictionless run (--friction none: the reference of the friction cases) stays frictionless
+    assert friction_config("none", ff).form == "none"
 
 
 @pytest.mark.parametrize("text, message", [

@@ -2,7 +2,7 @@
 it and a plausible-machine variation (variation.py).
 
 A file's drives replace the plant's defaults drive by drive (drives not in it keep default_eq1 /
-default_eq2); its [plant] form replaces the run's form only if given; its stribeck / lugre tables
+default_eq2); its [plant] form replaces the run's form only if given, and never a frictionless run's; its stribeck / lugre tables
 replace the named fields of the defaults (StribeckShape, LuGreParams) and its drift table builds a
 DriftConfig. The variation scales the result: it applies on top of the file.
 """
@@ -48,7 +48,8 @@ def friction_config(base: str | FrictionConfig, ff: FrictionFile | None = None, 
             "direct": {**cfg.direct, **{n: Eq2Params(**dataclasses.asdict(p)) for n, p in ff.direct.items()}}}
         plant = ff.plant
         if plant is not None:
-            if plant.form is not None:
+            # a frictionless run stays frictionless: it is the reference the friction cases are measured against
+            if plant.form is not None and cfg.form != "none":
                 changes["form"] = plant.form
             if plant.stribeck is not None:
                 changes["stribeck"] = _table(StribeckShape, cfg.stribeck, plant.stribeck, ff, "stribeck")
