@@ -78,6 +78,11 @@ class FrictionFile:
     plant: PlantSection | None = None
     source: Path | None = field(default=None, compare=False)  # where it was read, for messages
 
+    @property
+    def where(self) -> str:
+        """The file it was read from, for messages and records."""
+        return str(self.source) if self.source is not None else "<friction file>"
+
 
 # The keys that may not be negative (levels and slopes); a4 and the shaping b1..b3 keep their sign
 # because the paper's a4 is negative and b2 < 0 is a breakaway above the sliding level.

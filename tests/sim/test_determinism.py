@@ -4,10 +4,11 @@ import hashlib
 import struct
 
 from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
+from heavylift.virtual_bus.plant.variation import PlantVariation
 from heavylift.virtual_bus.rig.runner import SimSetup, Simulation
 
 
-def run_digest(seed: int, seconds: float = 0.6) -> tuple[str, int]:
+def run_digest(seed: int, seconds: float = 0.6, variation: int | None = None) -> tuple[str, int]:
     digest = hashlib.sha256()
     count = 0
 
@@ -16,7 +17,9 @@ def run_digest(seed: int, seconds: float = 0.6) -> tuple[str, int]:
         count += 1
         digest.update(bus.encode() + struct.pack("<dI", msg.timestamp, msg.arbitration_id) + bytes(msg.data))
 
-    sim = Simulation(SimSetup(payload="light", friction="compensated", seed=seed), None, frame_sink=sink)
+    plant = PlantVariation.draw(variation) if variation is not None else None
+    sim = Simulation(SimSetup(payload="light", friction="compensated", seed=seed, plant_variation=plant), None,
+                     frame_sink=sink)
     sim.attach_operator(RepresentativeTask(TASKS["light"](), sim.plant))
     sim.run(seconds)
     sim.close()
@@ -33,3 +36,9 @@ def test_same_seed_gives_identical_frames_and_timestamps():
 
 def test_another_seed_changes_the_frames():
     assert run_digest(3)[0] != run_digest(4)[0]
+
+
+def test_a_plant_variation_is_as_deterministic_and_changes_the_machine_not_the_seed():
+    first, n = run_digest(3, 0.3, variation=6)
+    assert run_digest(3, 0.3, variation=6) == (first, n)
+    assert first != run_digest(3, 0.3)[0]  # another machine answers otherwise

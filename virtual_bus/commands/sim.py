@@ -83,7 +83,7 @@ def run(args) -> int:
 def plant_record(config: SimConfig, variation) -> dict:
     """The plant's machine for summary.json and the capture: the friction file read, the variation drawn."""
     ff = config.plant_friction_file
-    return {"plant_friction_file": None if ff is None else str(ff.source),
+    return {"plant_friction_file": None if ff is None else ff.where,
             "plant_variation": None if variation is None else variation.as_dict()}
 
 

@@ -24,7 +24,7 @@ _NON_NEGATIVE = {"sigma1", "coulomb_walk", "viscous_walk"}
 
 def _table(cls, base, values: dict, ff: FrictionFile, name: str):
     known = [f.name for f in dataclasses.fields(cls)]
-    where = f"{ff.source or '<friction file>'}: plant.{name}"
+    where = f"{ff.where}: plant.{name}"
     for key, value in values.items():
         if key not in known:
             raise FrictionFileError(f"{where}.{key}: unknown key; expected {known}")

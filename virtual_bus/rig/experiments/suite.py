@@ -42,7 +42,7 @@ def run_experiments(names, out: Path, *, quick: bool = False, seed: int = 0, job
         with open(out / "runs.pkl", "wb") as f:
             pickle.dump(runs, f)
     results = {"quick": quick, "seed": seed, "sea_state": sea_state,
-               "plant_friction_file": None if plant_friction_file is None else str(plant_friction_file.source),
+               "plant_friction_file": None if plant_friction_file is None else plant_friction_file.where,
                "plant_variation": None if plant_variation is None else plant_variation.as_dict(), "jobs": jobs, "wall_s": time.perf_counter() - start, "experiments": {},
                "runs": {sc.key + ("" if sc.duration_s is None else f"-{sc.duration_s}s"): {"sim_s": r.sim_s, "wall_s": r.wall_s}
                         for sc, r in runs.items()}}
