@@ -1,10 +1,9 @@
 """`heavylift campaign`: a Monte Carlo grid of `heavylift sim` runs on Dask distributed.
 
 Seeds x the grid's axes (virtual_bus/rig/campaign/grid.py: payload, friction case, sea state, plant
-variation), each
-run a full sim (the sim command's own run function), on a LocalCluster of this machine's cores or an
-existing cluster (`--scheduler`). Dask loads only when the command runs: `heavylift gateway` and
-`heavylift --help` never import it.
+variation), each run a full sim (the sim command's own run function), on a LocalCluster of this
+machine's cores or an existing cluster (`--scheduler`). Dask loads only when the command runs:
+`heavylift gateway` and `heavylift --help` never import it.
 """
 
 from __future__ import annotations

@@ -1,7 +1,8 @@
 """The campaign's grid: the axes, their expansion into runs, and a run's key.
 
 An axis is one entry of AXES: its command-line option, the values it may take, its default and the
-`SimConfig` field it sets. Adding an axis is adding an entry here and the field it sets; the expansion, the keys, the table and the report follow from the table.
+`SimConfig` field it sets. Adding an axis is adding an entry here and the field it sets; the expansion,
+the keys, the table and the report follow from the table.
 """
 
 from __future__ import annotations
