@@ -129,6 +129,15 @@ def plant_cases(*first: str) -> list[tuple[str, object, str]]:
     ]
 
 
+# --friction-file (virtual_bus/commands add_friction_file): the gateway's commissioned friction
+def friction_file_cases(*first: str) -> list[tuple[str, object, str]]:
+    return [
+        ("friction-file-not-toml", lambda f: [*first, "--friction-file", str(f.toml["bad"])], "not valid TOML"),
+        ("friction-file-not-a-friction-file", lambda f: [*first, "--friction-file", str(f.toml["key"])],
+         "controller: unknown table; expected [drives.<name>] or [plant]"),
+    ]
+
+
 V = "virtual:cli-bad"  # a python-can virtual bus: opens in process, no server
 # (id, argv after the command words, text the error line must hold); argv is a function of Files
 CASES: dict[str, list[tuple[str, object, str]]] = {
@@ -243,6 +252,17 @@ CASES: dict[str, list[tuple[str, object, str]]] = {
         ("out-under-a-file", lambda f: ["--out", str(f.under_file)], "is not a directory"),
         ("seed-negative", lambda f: ["--seed", "-1"], "expected a seed in [0, 4294967295]"),
         *plant_cases(),
+        *friction_file_cases(),
+    ],
+    "heavylift commission": [
+        ("what-unknown", lambda f: ["brakes", "--out", str(f.root / "f.toml")], "invalid choice: 'brakes'"),
+        ("out-missing", lambda f: ["friction"], "the following arguments are required: --out"),
+        ("out-under-a-file", lambda f: ["friction", "--out", str(f.under_file)], "is not a directory"),
+        ("joints-unknown", lambda f: ["friction", "--joints", "J4,J7", "--out", str(f.root / "f.toml")],
+         "expected a comma-separated list of J4, J5, J6, each once"),
+        ("passes-zero", lambda f: ["friction", "--passes", "0", "--out", str(f.root / "f.toml")],
+         "expected a whole number of passes in [1, 10]"),
+        *plant_cases("friction", "--out", "f.toml"),
     ],
     "heavylift experiment": [
         ("out-under-a-file", lambda f: ["tracking", "--out", str(f.under_file)], "is not a directory"),
@@ -263,6 +283,7 @@ CASES: dict[str, list[tuple[str, object, str]]] = {
         ("friction-empty", lambda f: ["--friction", ""], "expected a comma-separated list of none, uncompensated"),
         ("scheduler-syntax", lambda f: ["--scheduler", "127.0.0.1:8786"], "expected tcp://HOST:PORT"),
         ("scheduler-port", lambda f: ["--scheduler", "tcp://127.0.0.1:99999"], "expected tcp://HOST:PORT"),
+        *friction_file_cases(),
         *plant_cases()[:2],  # --plant-friction; --plant-variation is an axis there, a list:
         ("plant-variation-not-a-number", lambda f: ["--plant-variation", "0-3,three"],
          "'three' is not a variation; expected a comma-separated list of nominal, seeds N and ranges A-B"),

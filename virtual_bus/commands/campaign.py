@@ -17,7 +17,7 @@ from pathlib import Path
 
 from heavylift.gateway.cli_args import CommandError, Number, OutputDir, seconds
 from heavylift.gateway.progress import Progress, add_progress
-from heavylift.virtual_bus.commands import add_plant_friction
+from heavylift.virtual_bus.commands import add_friction_file, add_plant_friction
 from heavylift.virtual_bus.rig.campaign.grid import AXES, MAX_RUNS, NameList, expand, seed_range
 
 log = logging.getLogger("heavylift.campaign")
@@ -48,6 +48,7 @@ def register(subparsers) -> None:
                        default=None, metavar=axis.metavar or ",".join(axis.choices),
                        help=f"{axis.help} (default {','.join(axis.default)})")
     add_plant_friction(p)
+    add_friction_file(p)
     p.add_argument("--duration", type=seconds(1e6), default=None, metavar="S",
                    help="stop each run after S simulated seconds (default: the task's own length)")
     p.add_argument("--out", type=OutputDir("campaign's results"), default=None,
@@ -85,6 +86,8 @@ def run(args) -> int:
         from heavylift.virtual_bus.plant.plant_friction import load_plant_friction
 
         options["plant_friction_file"] = load_plant_friction(args.plant_friction, load_machine())
+    if args.friction_file is not None:  # the gateway reads it as its [friction] file: workers share this filesystem
+        options["friction_file"] = str(Path(args.friction_file).resolve())
     out = args.out or Path("runs") / f"campaign-{time.strftime('%Y%m%d-%H%M%S')}"
     start = time.perf_counter()
     with contextlib.ExitStack() as stack:
@@ -118,7 +121,8 @@ def run(args) -> int:
     title = (f"heavylift campaign: seeds {seeds[0]}-{seeds[-1]}, "
              + ", ".join(f"{a.name} {','.join(getattr(args, a.name) or a.default)}" for a in AXES)
              + (f", {args.duration:g} s runs" if args.duration is not None else "")
-             + (f", plant friction {args.plant_friction}" if args.plant_friction is not None else ""))
+             + (f", plant friction {args.plant_friction}" if args.plant_friction is not None else "")
+             + (f", commissioned friction {args.friction_file}" if args.friction_file is not None else ""))
     md, _ = report.write(out, rows, title=title, wall_s=time.perf_counter() - start, workers=where)
     print(md.read_text(), end="")
     print(f"{len(outcome.ran)} ran, {len(outcome.skipped)} done before, {len(outcome.failed)} failed; "

@@ -10,7 +10,7 @@ from pathlib import Path
 
 from heavylift.gateway.cli_args import SEED, Number, OutputFile
 from heavylift.gateway.progress import Progress, add_progress
-from heavylift.virtual_bus.commands import add_sea_state
+from heavylift.virtual_bus.commands import add_plant_options, add_sea_state, plant_options
 
 log = logging.getLogger("heavylift.commission")
 
@@ -48,6 +48,7 @@ def register(subparsers) -> None:
                         "they stop once a pass moves a1-a3 by less than 0.5 %% (default 4)")
     p.add_argument("--seed", type=SEED, default=0, help="seeds the simulated machine's noise and sea (default 0)")
     add_sea_state(p)
+    add_plant_options(p)
     add_progress(p)
     p.set_defaults(handler=run)
 
@@ -63,8 +64,10 @@ def run(args) -> int:
     from heavylift.virtual_bus.rig.commissioning import CommissionSetup, commission_joint, pass_duration
 
     out = Path(args.out)
+    plant_file, variation = plant_options(args)
     setup = CommissionSetup(payload=args.payload, seed=args.seed, joints=args.joints, max_passes=args.passes,
-                            base_motion=ship_motion(args.sea_state, args.seed))
+                            base_motion=ship_motion(args.sea_state, args.seed),
+                            sim_options={"plant_friction_file": plant_file, "plant_variation": variation})
     drives = [d.name for d in load_machine().drives_of_kind("direct_drive")]
     per_pass = pass_duration(setup)
     results = []
@@ -72,7 +75,8 @@ def run(args) -> int:
                   desc="heavylift commission") as progress:
         def on_pass(i, n, result):
             errors = (f"model error max {100 * result.max_error:.2f} %, mean {100 * result.mean_error:.2f} %"
-                      if result.fit is not None else f"not usable: {result.reason}")
+                      if result.fit is not None else "")
+            errors += "" if result.usable else f" (not usable: {result.reason})"
             log.info("%s pass %d: %s", JOINTS[i], n + 1, errors)
 
         for k, i in enumerate(setup.joints):
@@ -80,7 +84,9 @@ def run(args) -> int:
             base = k * setup.max_passes * per_pass
             results.append(commission_joint(setup, i, on_pass=on_pass,
                                             on_time=lambda n, t, base=base: progress.update(base + n * per_pass + t)))
-    report = {"payload": args.payload, "seed": args.seed, "sea_state": args.sea_state, "joints": {}}
+    report = {"payload": args.payload, "seed": args.seed, "sea_state": args.sea_state,
+              "plant_friction_file": None if plant_file is None else plant_file.where,
+              "plant_variation": None if variation is None else variation.as_dict(), "joints": {}}
     direct, failed = {}, []
     for r in results:
         name, final = JOINTS[r.joint_index], r.final
@@ -93,7 +99,7 @@ def run(args) -> int:
                               for k in final.fit}),
             "passes": [p.report() for p in r.passes],
         }
-        if final.fit is None:
+        if not final.usable:
             failed.append(f"{name} ({final.reason})")
         else:
             direct[drives[r.joint_index]] = DirectFriction(**final.fit)
@@ -105,7 +111,7 @@ def run(args) -> int:
             f"heavylift commission friction --payload {args.payload} --seed {args.seed} --sea-state {args.sea_state}",
             f"(fits, their errors and the passes: {sidecar.name})"))
     for name, j in report["joints"].items():
-        if j["fit"] is not None:
+        if j["usable"]:
             f = j["fit"]
             print(f"{name}: a1 {f['a1']:.4g}  a2 {f['a2']:.4g}  a3 {f['a3']:.4g}  a4 {f['a4']:.3g}   model error max "
                   f"{100 * j['max_error']:.2f} %  mean {100 * j['mean_error']:.2f} %  ({len(j['passes'])} passes)")

@@ -41,8 +41,8 @@ class CommissionSetup:
 
 @dataclass
 class JointPass:
-    fit: dict | None  # a1..a4, None if the fit was not usable
-    usable: bool
+    fit: dict | None  # a1..a4 (usable or not), None if nothing could be fitted
+    usable: bool  # the fit passed the pipeline's checks (points, spans, conditioning, uncertainty, error)
     reason: str
     n_points: int
     max_error: float | None  # the model against the observer's estimates at the fit points, fractions
@@ -68,8 +68,9 @@ class JointCommissioning:
 
     @property
     def params(self) -> DirectDriveFrictionParams | None:
-        fit = self.final.fit
-        return None if fit is None else DirectDriveFrictionParams(**fit)
+        """The commissioned model: the final pass's fit if usable."""
+        final = self.final
+        return DirectDriveFrictionParams(**final.fit) if final.usable else None
 
 
 def _moved(a: dict, b: dict) -> float:
@@ -114,10 +115,11 @@ def one_pass(setup: CommissionSetup, joint_index: int, prior: DirectDriveFrictio
     tau, qd = tr["motor_torque"][keep, joint_index], tr["qd"][keep, 3 + joint_index]
     options = FitOptions(downsample=DOWNSAMPLE)
     res = fit_direct_drive_friction(t, a_hat, tau, qd, options)
-    if res.params is None or not res.usable:
+    if res.params is None:
         return JointPass(None, False, res.reason, res.n_points, None, None), truth
     fit = dict(zip(PARAM_NAMES, (float(x) for x in res.params.as_array())))
-    out = JointPass(fit, True, res.reason, res.n_points, res.max_percent_error / 100.0, res.mean_percent_error / 100.0)
+    out = JointPass(fit, res.usable, res.reason, res.n_points, res.max_percent_error / 100.0,
+                    res.mean_percent_error / 100.0)
     t_f, y_f, tau_f, qd_f = select_fit_points(t, a_hat, tau, qd, options)
     model = direct_drive_friction_magnitude(res.params, qd_f, tau_f)
     out.points = {"t": t_f, "qd": qd_f, "tau": tau_f, "a_hat": y_f, "model": model, "true": None}
@@ -148,9 +150,12 @@ def commission_joint(setup: CommissionSetup, joint_index: int, on_pass=None, on_
         passes.append(result)
         if on_pass is not None:
             on_pass(joint_index, n, result)
-        if result.fit is None:
-            break  # the motion did not excite the joint enough to fit: the next pass would start from the same
-        converged = len(passes) > 1 and passes[-2].fit is not None and _moved(result.fit, passes[-2].fit) < CONVERGED
+        # A fit refused by a usability check still starts the next pass (it only gives the observer
+        # its model; the file takes a usable final fit), unless it is not a friction at all.
+        if result.fit is None or min(result.fit[k] for k in ("a1", "a2", "a3")) < 0.0:
+            break  # the next pass would start from the same knowledge
+        converged = (result.usable and len(passes) > 1 and passes[-2].usable
+                     and _moved(result.fit, passes[-2].fit) < CONVERGED)
         prior = DirectDriveFrictionParams(**result.fit)
         if converged:
             break
