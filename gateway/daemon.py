@@ -45,7 +45,7 @@ from heavylift.dbc.frame_flags import message_flags
 from heavylift.gateway.cycle import CycleResult, GatewayCycle
 from heavylift.gateway.raw_bus import raw_view
 from heavylift.gateway.supervision import Phase
-from heavylift.gateway.telemetry import SCHEMA, TOPIC, telemetry_values
+from heavylift.gateway.transforms import CycleTelemetry
 
 log = logging.getLogger("heavylift.gateway")
 
@@ -220,8 +220,10 @@ class GatewayDaemon:
         poll() leaves the collector alone unless the caller has started the policy."""
         self.cycle = cycle
         self.buses = buses  # also their raw views (see the property)
-        self.capture = capture
+        self.capture = capture  # a CaptureWriter, a live.LiveServer, or both (live.fan_out)
         self.on_cycle = on_cycle
+        # what the capture gets after each cycle: the controller's state, and the arm's links at 50 Hz
+        self._telemetry = CycleTelemetry(capture, cycle.controller.model, cycle.rate_hz) if capture is not None else None
         # overrun: the setpoints miss the next SYNC (dbc/cycle_deadline.py); the budget is
         # #4's target for the cycle's compute, a quarter of the period, counted beside it
         self.compute = ComputeTimes(deadline_s=compute_deadline_s(cycle.protocol, cycle.rate_hz),
@@ -263,9 +265,8 @@ class GatewayDaemon:
         self.compute.add(self._clock() - start)
         for name, out in result.frames:
             self._send(name, out)
-        if self.capture is not None:
-            self.capture.add_telemetry(TOPIC, round(timestamp * 1e9), telemetry_values(result, self.cycle.cycle),
-                                       SCHEMA)
+        if self._telemetry is not None:
+            self._telemetry.add(result, self.cycle.cycle, round(timestamp * 1e9))
         if self.on_cycle is not None:
             self.on_cycle(result)
         self.gc_policy.idle()  # the cycle's idle time: setpoints sent (a no-op unless the policy is started)

@@ -55,15 +55,14 @@ import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from heavylift.gateway.capture import raw_frame, ros1, topics
+from heavylift.gateway.capture import channels, topics
 from heavylift.gateway.capture.inbox import Inbox
 from heavylift.gateway.capture.metadata import CONFIG_RECORD, PRODUCT_RECORD, RUN_RECORD, as_record, heavylift_version, product_record
 from heavylift.gateway.capture.recorder import BAD_BUS, TELEMETRY, Recorder
 from heavylift.gateway.capture.segment import (Attachment, ChannelSpec, Segment, next_rotated_index, rotated_path,
                                      set_aside)
 from heavylift.gateway.capture.signal_plan import Plans
-from heavylift.gateway.capture.signal_schema import schema_bytes
-from heavylift.gateway.capture.telemetry_schema import TelemetryEncoder, infer_schema
+from heavylift.gateway.capture.telemetry_schema import TelemetryEncoder
 
 log = logging.getLogger(__name__)
 
@@ -329,13 +328,7 @@ class CaptureWriter(Inbox):
         key = (topics.RAW_KIND, bus)
         spec = self._catalogue.get(key)
         if spec is None:
-            if not isinstance(bus, str) or not bus:
-                raise ValueError(f"bus names are non-empty strings, got {bus!r}")
-            meta = {topics.KIND_KEY: topics.RAW_KIND, topics.BUS_KEY: bus}
-            if bus in self._sources:
-                meta[topics.SOURCE_KEY] = self._sources[bus]
-            spec = ChannelSpec(topics.raw_topic(bus), raw_frame.SCHEMA_NAME, raw_frame.RAW_FRAME_SCHEMA_BYTES, meta,
-                               raw_frame.MESSAGE_ENCODING, raw_frame.SCHEMA_ENCODING)
+            spec = channels.raw_spec(bus, self._sources.get(bus) if isinstance(bus, str) else None)
             self._catalogue[key] = spec
         return segment.channel(key, spec)
 
@@ -343,10 +336,7 @@ class CaptureWriter(Inbox):
         key = (topics.DECODED_KIND, bus, plan.name)
         spec = self._catalogue.get(key)
         if spec is None:
-            meta = {topics.KIND_KEY: topics.DECODED_KIND, topics.BUS_KEY: bus, topics.MESSAGE_KEY: plan.name,
-                    "frame_id": str(plan.frame_id)}
-            spec = ChannelSpec(topics.decoded_topic(bus, plan.name), plan.schema.name, plan.schema.data, meta,
-                               ros1.MESSAGE_ENCODING, plan.schema.encoding)
+            spec = channels.decoded_spec(bus, plan)
             self._catalogue[key] = spec
         return segment.channel(key, spec)
 
@@ -362,14 +352,8 @@ class CaptureWriter(Inbox):
         key = (topics.TELEMETRY_KIND, topic)
         spec = self._catalogue.get(key)
         if spec is None:
-            if isinstance(schema, ros1.MessageSchema):
-                spec = ChannelSpec(topic, schema.name, schema.data, {topics.KIND_KEY: topics.TELEMETRY_KIND},
-                                   ros1.MESSAGE_ENCODING, schema.encoding)
-            else:
-                if schema is None:
-                    schema = infer_schema(topic, values)
-                name = schema.get("title") or f"heavylift.telemetry{topic.replace('/', '.')}"
-                spec = ChannelSpec(topic, name, schema_bytes(schema), {topics.KIND_KEY: topics.TELEMETRY_KIND})
+            spec = channels.telemetry_spec(topic, values, schema)
+            if channels.is_json(spec):
                 self._telemetry_encoders[topic] = TelemetryEncoder()
             self._catalogue[key] = spec
         return segment.channel(key, spec)

@@ -12,6 +12,7 @@ import threading
 from typing import TYPE_CHECKING
 
 from heavylift.gateway.cli_args import CommandError, InputFile, OutputFile
+from heavylift.gateway.live import add_live, fan_out, start_live
 from heavylift.gateway.config import (GatewayConfig, check_separate_channels, load_config, override_capture,
                                       parse_bus_arguments)
 
@@ -41,6 +42,7 @@ def register(subparsers) -> None:
                    help="a new capture file every S seconds (overrides [capture] rotate_seconds)")
     p.add_argument("--stats", type=OutputFile("statistics (JSON)", text=True), metavar="FILE.json",
                    help="on exit, write cycles, received/dropped frame counters and compute times as JSON")
+    add_live(p)
     p.set_defaults(handler=run)
 
 
@@ -92,13 +94,17 @@ def run(args) -> int:
     controller = load_controller(config, machine)
     buses = open_buses(config.buses)
     protocol = load_protocol()
-    try:
+    live = None
+    try:  # the live server first: a port in use is bad input, and no capture file is created for it
+        live = start_live(args.live, tuple(config.buses), protocol=protocol)
         capture = open_capture(config, protocol)
     except BaseException:  # no bus may be left open ("HeavyliftBus was not properly shut down")
         close_buses(buses)
+        if live is not None:
+            live.close()
         raise
     cycle = GatewayCycle(protocol, machine, config, controller)
-    daemon = GatewayDaemon(cycle, buses, capture=capture)
+    daemon = GatewayDaemon(cycle, buses, capture=fan_out(capture, live))
     stop = threading.Event()
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
@@ -106,6 +112,8 @@ def run(args) -> int:
         daemon.run(stop)
     finally:
         close_buses(buses)
+        if live is not None:
+            live.close()
         if capture is not None:
             stats = capture.close()
             log.info("capture %s: %s", config.capture.path, stats.report())

@@ -9,6 +9,7 @@ import threading
 from heavylift.gateway.cli_args import SEED, OutputFile, seconds
 from heavylift.gateway.commands.gateway import write_json
 from heavylift.gateway.config import ConfigError, parse_bus_arguments
+from heavylift.gateway.live import add_live, start_live
 from heavylift.virtual_bus.commands import add_sea_state
 from heavylift.virtual_bus.rig.cases import TASK_NAMES
 
@@ -36,6 +37,7 @@ def register(subparsers) -> None:
                    help="simulated clock: longest wall time to wait for a cycle's setpoints (default 0.2)")
     p.add_argument("--stats", type=OutputFile("statistics (JSON)", text=True), metavar="FILE.json",
                    help="on exit, write cycles, overruns, slipped seconds, longest cycle (and patrol laps) as JSON")
+    add_live(p)
     p.set_defaults(handler=run)
 
 
@@ -80,16 +82,25 @@ def run(args) -> int:
         buses = open_buses(specs, can_filters=filters)
     except ConfigError as e:
         raise SystemExit(f"heavylift plant: {e}")
+    try:
+        live = start_live(args.live, tuple(specs), protocol=protocol)
+    except BaseException:
+        close_buses(buses)
+        raise
     stop = threading.Event()
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
-    process = PlantProcess(host, buses, realtime=args.realtime, wait_s=args.wait)
+    from heavylift.virtual_bus.rig.live_view import watch_plant
+
+    process = PlantProcess(host, watch_plant(live, host, buses), realtime=args.realtime, wait_s=args.wait)
     log.info("plant running: payload %s, friction %s, %s clock, task %s", args.payload, args.friction,
              "real-time" if args.realtime else "simulated", args.task or "none")
     try:
         stats = process.run(stop, args.duration)
     finally:
         close_buses(buses)
+        if live is not None:
+            live.close()
     log.info("plant stopped after %d cycles (%d waits timed out, %d overruns, %.1f s slipped, longest cycle %.1f ms)",
              stats.cycles, stats.waits_timed_out, stats.overruns, stats.slip_s, stats.longest_cycle_s * 1e3)
     if args.stats:

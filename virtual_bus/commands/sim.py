@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from heavylift.gateway.cli_args import SEED, OutputDir, seconds
+from heavylift.gateway.live import add_live, fan_out, start_live
 from heavylift.gateway.progress import Progress, add_progress
 from heavylift.virtual_bus.commands import add_sea_state
 from heavylift.virtual_bus.rig.cases import FRICTION_CASES, TASK_NAMES
@@ -32,6 +33,7 @@ def register(subparsers) -> None:
                    help="output folder (default: a new folder under runs/)")
     p.add_argument("--no-plot", action="store_true", help="skip the tracking-error plot")
     p.add_argument("--no-capture", action="store_true", help="do not write DIR/capture.mcap")
+    add_live(p)
     add_progress(p)
     p.set_defaults(handler=run)
 
@@ -65,9 +67,16 @@ def run(args) -> int:
     config = SimConfig(payload=args.payload, friction=args.friction, task=args.task, seed=args.seed,
                        sea_state=args.sea_state, duration_s=args.duration)
     out = _out_dir(args)
-    with Progress(simulated_duration(config), mode=args.progress, desc="heavylift sim") as progress:
-        summary = simulate(config, out, plot=not args.no_plot, capture=not args.no_capture,
-                           on_time=progress.update)
+    from heavylift.virtual_bus.rig.runner import BUSES
+
+    live = start_live(args.live, BUSES)  # before any output: a port in use is bad input, nothing written
+    try:
+        with Progress(simulated_duration(config), mode=args.progress, desc="heavylift sim") as progress:
+            summary = simulate(config, out, plot=not args.no_plot, capture=not args.no_capture,
+                               on_time=progress.update, live=live)
+    finally:
+        if live is not None:
+            live.close()
     from heavylift.virtual_bus.rig.report import format_table
 
     print(format_table(summary), end="")
@@ -85,14 +94,15 @@ def simulated_duration(config: SimConfig) -> float:
 
 
 def simulate(config: SimConfig, out: Path | None, *, plot: bool = True, capture: bool = True,
-             on_time: Callable[[float], None] | None = None) -> dict:
+             on_time: Callable[[float], None] | None = None, live=None) -> dict:
     """Run one configured simulation and return its summary. With `out`, write summary.json there (and
     the capture and the plot, as asked); with out=None write nothing (a campaign's worker: the client
-    stores the summary). `on_time(t)` gets the simulated time after each control cycle."""
+    stores the summary). `on_time(t)` gets the simulated time after each control cycle. `live`: a
+    gateway.live.LiveServer that gets what the capture gets."""
     # heavy imports (MuJoCo, Pinocchio, scipy) only when a run starts: `heavylift --help` stays quick
     from heavylift.dbc import load_protocol
     from heavylift.gateway.capture import CaptureWriter
-    from heavylift.gateway.telemetry import SCHEMA, TOPIC, telemetry_values
+    from heavylift.gateway.transforms import CycleTelemetry
     from heavylift.virtual_bus.plant.base_motion import ship_motion
     from heavylift.virtual_bus.plant.tasks import TASKS, RepresentativeTask
     from heavylift.virtual_bus.rig.report import TRACKING_SPEC_M, plot_tracking, write_summary
@@ -118,15 +128,16 @@ def simulate(config: SimConfig, out: Path | None, *, plot: bool = True, capture:
 
     def on_cycle(result) -> None:
         # the callback only reads the cycle count: what the run computes does not depend on who watches
-        if writer is not None:
-            writer.add_telemetry(TOPIC, round(sim.cycle.cycle * 1e9 / setup.rate_hz),
-                                 telemetry_values(result, sim.cycle.cycle), SCHEMA)
+        if telemetry is not None:
+            telemetry.add(result, sim.cycle.cycle, round(sim.cycle.cycle * 1e9 / setup.rate_hz))
         if on_time is not None:
             on_time(sim.cycle.cycle * period)
 
+    sink = fan_out(writer, live)
     sim = Simulation(setup, operator=None, base_motion=ship_motion(config.sea_state, config.seed),
-                     raw_sink=writer.write_raw if writer else None,
-                     on_cycle=on_cycle if writer is not None or on_time is not None else None)
+                     raw_sink=sink.write_raw if sink else None,
+                     on_cycle=on_cycle if sink is not None or on_time is not None else None)
+    telemetry = CycleTelemetry(sink, sim.controller.model, setup.rate_hz) if sink is not None else None
     task = RepresentativeTask(spec, sim.plant)
     sim.attach_operator(task)
     log.info("running %s task, payload %s, friction %s, seed %d, %s sea, %.1f s simulated -> %s",
