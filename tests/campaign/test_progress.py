@@ -85,12 +85,15 @@ def test_lines_come_every_interval_with_rate_and_time_left():
     assert lines[0] == "x: 10.0/100.0 s simulated (10 %), 2.00x real time, 0:05 elapsed, 0:45 left"
 
 
-def test_the_gateway_imports_neither_dask_nor_tqdm_nor_matplotlib(tmp_path):
-    """`heavylift gateway` (its parser registers every command, the campaign's too) runs without them."""
+def test_the_gateway_imports_neither_dask_nor_tqdm_nor_matplotlib_nor_foxglove(tmp_path):
+    """`heavylift gateway` (its parser registers every command, the campaign's too, and --live) runs without
+    them: foxglove and the live server only when --live is given."""
     config = Path(__file__).parents[2] / "gateway" / "deploy" / "heavylift.toml"
     code = ("import sys, json\nfrom heavylift.gateway.cli import main\n"
             f"rc = main(['gateway', '--check-config', {str(config)!r}])\n"
-            "heavy = sorted({m.split('.')[0] for m in sys.modules} & {'dask', 'distributed', 'tqdm', 'matplotlib'})\n"
+            "heavy = sorted({m.split('.')[0] for m in sys.modules} & {'dask', 'distributed', 'tqdm', 'matplotlib', 'foxglove'})\n"
+            "import heavylift.gateway.daemon  # the daemon's own imports: the cycle, the capture's producer side\n"
+            "heavy += [m for m in ('heavylift.gateway.live.server',) if m in sys.modules]\n"
             "print(json.dumps({'rc': rc, 'heavy': heavy}))\n")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     result = json.loads(done.stdout.strip().splitlines()[-1])

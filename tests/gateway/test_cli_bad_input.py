@@ -22,6 +22,7 @@ import argparse
 import hashlib
 import math
 import re
+import socket
 import subprocess
 import sys
 from importlib.metadata import entry_points
@@ -104,6 +105,11 @@ class Files:
         self.existing_mcap.write_bytes(b"yesterday's capture")
         self.bad_dbc = root / "bad.dbc"
         self.bad_dbc.write_bytes(b"\x00\x01 not a dbc\n")
+        # a port something already listens on: --live there is bad input
+        self.busy = socket.socket()
+        self.busy.bind(("127.0.0.1", 0))
+        self.busy.listen()
+        self.busy_port = self.busy.getsockname()[1]
         self.toml = {}
         for name, text in {"bad": "[controller\npayload=", "interface": '[buses]\nbase = "nosuch:can0"\n',
                            "shared": '[buses]\nbase = "heavylift:x"\nend = "heavylift:x"\n',
@@ -117,6 +123,22 @@ class Files:
 
 
 V = "virtual:cli-bad"  # a python-can virtual bus: opens in process, no server
+GW_BUSES = ["--bus", "base=virtual:gw-a", "--bus", "end=virtual:gw-b", "--bus", "tool=virtual:gw-c"]
+
+
+def _live_cases(before) -> list:
+    """--live of a command, bad: `before(f)` the command's other arguments."""
+    return [
+        ("live-nonsense", lambda f: [*before(f), "--live", "nonsense"], "'nonsense' has no port 'nonsense' in 1..65535; "
+                                                                       "expected [HOST:]PORT"),
+        ("live-port-0", lambda f: [*before(f), "--live", "127.0.0.1:0"], "no port '0' in 1..65535"),
+        ("live-port-out-of-range", lambda f: [*before(f), "--live", "70000"], "no port '70000' in 1..65535"),
+        ("live-no-host", lambda f: [*before(f), "--live", ":8765"], "has no host before ':'"),
+        ("live-port-in-use", lambda f: [*before(f), "--live", f"127.0.0.1:{f.busy_port}"],
+         "cannot listen there"),
+    ]
+
+
 # (id, argv after the command words, text the error line must hold); argv is a function of Files
 CASES: dict[str, list[tuple[str, object, str]]] = {
     "heavylift bus": [("unknown-action", lambda f: ["melt"], "invalid choice: 'melt'")],
@@ -217,15 +239,20 @@ CASES: dict[str, list[tuple[str, object, str]]] = {
          "--capture-rotate-seconds: inf is outside"),
         ("capture-options-without-capture", lambda f: ["--capture-max-size", "100"], "need a capture file"),
         ("stats-folder-missing", lambda f: ["--stats", str(f.in_missing_dir)], "does not exist"),
+        # the capture file is not created: the live server starts first
+        *_live_cases(lambda f: [*GW_BUSES, "--capture", str(f.root / "live.mcap")]),
     ],
     "heavylift plant": [
         ("bus-syntax", lambda f: ["--bus", "nocolon"], "expected 'INTERFACE:CHANNEL'"),
         ("bus-interface", lambda f: ["--bus", "nosuch:x"], "unknown python-can interface 'nosuch'"),
         ("bus-name", lambda f: ["--bus", "arm=virtual:x", "--bus", "end=virtual:y"], "unknown bus 'arm'"),
         ("stats-folder-is-a-file", lambda f: ["--bus", V, "--stats", str(f.under_file)], "is not a directory"),
+        *_live_cases(lambda f: ["--bus", V, "--duration", "0.01"]),
     ],
     "heavylift sim": [
         ("out-is-a-file", lambda f: ["--out", str(f.file)], "is not a directory"),
+        # nothing written: the live server starts before the run's folder is made
+        *_live_cases(lambda f: ["--duration", "0.01", "--out", str(f.root / "sim-out")]),
         ("out-under-a-file", lambda f: ["--out", str(f.under_file)], "is not a directory"),
         ("seed-negative", lambda f: ["--seed", "-1"], "expected a seed in [0, 4294967295]"),
     ],
