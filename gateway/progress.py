@@ -51,7 +51,8 @@ class Progress:
 
     def __init__(self, total: float, *, mode: str = "auto", desc: str = "", unit: str = SIMULATED,
                  stream: TextIO | None = None, line_interval_s: float = LINE_INTERVAL_S,
-                 clock: Callable[[], float] = time.monotonic):
+                 clock: Callable[[], float] = time.monotonic, decimals: int | None = None):
+        """decimals: of the amounts shown (default: 1 for simulated seconds, 0 for counts)."""
         if mode not in MODES:
             raise ValueError(f"progress mode {mode!r}; expected one of {', '.join(MODES)}")
         self.stream = sys.stderr if stream is None else stream
@@ -60,6 +61,7 @@ class Progress:
             mode = "bar" if isatty is not None and isatty() else "lines"
         self.mode, self.total, self.desc, self.unit = mode, float(total), desc, unit
         self.clock, self.line_interval_s = clock, line_interval_s
+        self.decimals = (1 if unit == SIMULATED else 0) if decimals is None else decimals
         self.done = 0.0
         self.note = ""  # a short extra, e.g. "3/8 runs, 1 failed"
         self._start: float | None = None  # the first update: a run's set-up is not its simulated time
@@ -70,7 +72,7 @@ class Progress:
             from tqdm import tqdm
 
             columns, lines = _terminal_size(self.stream)
-            digits = 1 if unit == SIMULATED else 0
+            digits = self.decimals
             self._bar = tqdm(total=self.total, desc=desc, file=self.stream, ncols=columns, nrows=lines,
                              bar_format=f"{{desc}}: {{percentage:3.0f}}%|{{bar}}| {{n:.{digits}f}}/{{total:.{digits}f}} "
                                         f"{unit} [{{elapsed}}<{{remaining}}{{postfix}}]", mininterval=BAR_INTERVAL_S,
@@ -124,14 +126,15 @@ class Progress:
 
     def _draw_bar(self) -> None:
         bar = self._bar
+        if bar.total != self.total:  # a total known only once the work started (an export's frames)
+            bar.total = self.total
         bar.set_postfix_str(self._rate_text() + (f", {self.note}" if self.note else ""), refresh=False)
         bar.update(self.done - bar.n)
 
     def _line(self) -> None:
         left = self.remaining_s()
         pct = 100.0 * self.done / self.total if self.total > 0 else 100.0
-        amount = (f"{self.done:.1f}/{self.total:.1f}" if self.unit == SIMULATED
-                  else f"{self.done:.0f}/{self.total:.0f}")
+        amount = f"{self.done:.{self.decimals}f}/{self.total:.{self.decimals}f}"
         text = (f"{self.desc + ': ' if self.desc else ''}{amount} {self.unit} ({pct:.0f} %), "
                 f"{self._rate_text()}, {_duration(self.elapsed_s())} elapsed, "
                 f"{'?' if left is None else _duration(left)} left" + (f", {self.note}" if self.note else ""))

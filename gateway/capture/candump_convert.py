@@ -5,6 +5,7 @@ from __future__ import annotations
 import base64
 import os
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 
@@ -40,9 +41,23 @@ def _message(frame: candump.Frame) -> can.Message:
                        channel=frame.device, check=False)
 
 
-def _lines(path):
+_PROGRESS_EVERY = 4096  # lines or frames between progress reports: the report's cost stays out of the loop
+
+
+def _lines(path, on_bytes=None):
+    """The log's lines as bytes; `on_bytes(n)` hears of every n bytes read (every few thousand lines)."""
     with open(path, "rb") as f:  # bytes: a comment line need not be ASCII (parse_lines decodes frame lines)
-        yield from f
+        if on_bytes is None:
+            yield from f
+            return
+        read = 0
+        for k, line in enumerate(f, 1):
+            read += len(line)
+            if k % _PROGRESS_EVERY == 0:
+                on_bytes(read)
+                read = 0
+            yield line
+        on_bytes(read)
 
 
 def _layout_exceptions(log_path, style: candump.LogStyle, bus_map: dict[str, str]) -> dict[str, dict]:
@@ -60,10 +75,13 @@ def _layout_exceptions(log_path, style: candump.LogStyle, bus_map: dict[str, str
 
 
 def import_candump(log_path: str | Path, mcap_path: str | Path, *, bus_map: dict[str, str] | None = None,
-                   protocol=None, decode: bool = True, skip_invalid: bool = False) -> ImportStats:
+                   protocol=None, decode: bool = True, skip_invalid: bool = False,
+                   on_bytes: Callable[[int], None] | None = None) -> ImportStats:
     """Write the frames of a candump log to a capture file; devices become buses (renamed by
     `bus_map`, device -> bus). A log with invalid lines raises InvalidLinesError naming every one and
-    writes nothing, unless `skip_invalid`: then the valid frames are written and the rest counted."""
+    writes nothing, unless `skip_invalid`: then the valid frames are written and the rest counted.
+    `on_bytes(n)`: n more bytes of the log read, in the check and in the writing pass (the file's size
+    twice in all; a log laid out unevenly is read a third time, unreported)."""
     bus_map = dict(bus_map or {})
     # first pass: the file's layout and devices (and every invalid line, before a file is created)
     style = candump.LogStyle()
@@ -72,7 +90,7 @@ def import_candump(log_path: str | Path, mcap_path: str | Path, *, bus_map: dict
     skipped: list[int] = []
     alignments: dict[str, set[str]] = {}  # device -> the white space before it, as the lines show
     consistent = True  # every line as the style lays it out (the alignment checked below)
-    for fr, layout in candump.parse_lines(_lines(log_path), invalid, skipped):
+    for fr, layout in candump.parse_lines(_lines(log_path, on_bytes), invalid, skipped):
         style.learn(layout, fr.device)
         devices.setdefault(fr.device)
         alignments.setdefault(fr.device, set()).add(layout.before_device)
@@ -93,7 +111,7 @@ def import_candump(log_path: str | Path, mcap_path: str | Path, *, bus_map: dict
                            extra_metadata={candump.METADATA_RECORD: {**style.as_record(), "source": str(log_path)}},
                            sources={bus_map.get(d, d): f"candump:{d}" for d in devices})
     try:
-        for fr, _layout in candump.parse_lines(_lines(log_path), []):
+        for fr, _layout in candump.parse_lines(_lines(log_path, on_bytes), []):
             while writer.backlog > _BACKLOG_LIMIT:
                 time.sleep(0.001)
             writer.write_frame_ns(bus_map.get(fr.device, fr.device), fr.timestamp_ns, _message(fr))
@@ -104,12 +122,13 @@ def import_candump(log_path: str | Path, mcap_path: str | Path, *, bus_map: dict
 
 
 def export_candump(mcap_path: str | Path, log_path: str | Path, *, bus_map: dict[str, str] | None = None,
-                   style: candump.LogStyle | None = None) -> int:
+                   style: candump.LogStyle | None = None,
+                   on_frames: Callable[[int, int], None] | None = None) -> int:
     """Write the raw frames of a capture as a candump log in recording order; buses
     become devices (`bus_map`, bus -> device; default the device the bus was
     imported from, else the bus name). Returns the number of lines. The log is
     written beside `log_path` and renamed over it once complete: a failed export
-    leaves an existing file as it was."""
+    leaves an existing file as it was. `on_frames(done, total)`: progress in frames, every few thousand."""
     bus_map = dict(bus_map or {})
     log_path = Path(log_path)
     with CaptureReader(mcap_path) as reader:
@@ -125,6 +144,7 @@ def export_candump(mcap_path: str | Path, log_path: str | Path, *, bus_map: dict
             # not imported from a log: align the names as `candump -L` given these devices does
             style.device_width = max((len(d) for d in devices.values()), default=0)
         exceptions = style.exceptions
+        total = sum(reader.message_counts().get(ch.topic, 0) for ch in reader.raw_channels.values())
         n = 0
         tmp = log_path.with_name(f".{log_path.name}.{os.getpid()}.part")
         try:
@@ -139,6 +159,10 @@ def export_candump(mcap_path: str | Path, log_path: str | Path, *, bus_map: dict
                         layout = layout.updated(different)
                     out.write(candump.format_line(rec.log_time, device, fields_, style, layout) + "\n")
                     n += 1
+                    if on_frames is not None and n % _PROGRESS_EVERY == 0:
+                        on_frames(n, total)
+            if on_frames is not None:
+                on_frames(n, total)
             os.replace(tmp, log_path)
         finally:
             if tmp.exists():

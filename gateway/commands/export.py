@@ -6,6 +6,7 @@ import argparse
 
 from heavylift.gateway.capture.bus_spec import mapping_arg, merge
 from heavylift.gateway.cli_args import InputFile, OutputFile
+from heavylift.gateway.progress import Progress, add_progress
 
 
 def register(subparsers) -> None:
@@ -20,6 +21,7 @@ def register(subparsers) -> None:
                         "else the bus name); repeatable or comma separated")
     p.add_argument("--legacy-fd-flags", action="store_true",
                    help="write FD flags without CANFD_FDF (##1 for BRS, as can-utils before 2023)")
+    add_progress(p)
     p.set_defaults(handler=run)
 
 
@@ -33,6 +35,13 @@ def run(args: argparse.Namespace) -> int:
         with CaptureReader(args.file) as reader:
             style = LogStyle.from_record(reader.metadata().get(METADATA_RECORD))
         style.fd_flags_fdf = False
-    n = export_candump(args.file, args.candump, bus_map=merge(args.bus_map), style=style)
+    with Progress(0, mode=args.progress, desc="heavylift export", unit="frames") as progress:
+        progress.update(0.0)
+
+        def on_frames(done: int, total: int) -> None:
+            progress.total = float(total)  # from the capture's summary, known once it is open
+            progress.update(float(done))
+
+        n = export_candump(args.file, args.candump, bus_map=merge(args.bus_map), style=style, on_frames=on_frames)
     print(f"wrote {n} frames to {args.candump}")
     return 0

@@ -6,6 +6,7 @@ import argparse
 
 from heavylift.gateway.capture.bus_spec import mapping_arg, merge
 from heavylift.gateway.cli_args import InputFile, OutputFile
+from heavylift.gateway.progress import Progress, add_progress
 
 
 def register(subparsers) -> None:
@@ -22,13 +23,18 @@ def register(subparsers) -> None:
     p.add_argument("--skip-invalid", action="store_true",
                    help="write the valid frames of a log with invalid lines, and count the rest (default: write "
                         "nothing, name every invalid line)")
+    add_progress(p)
     p.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
     from heavylift.gateway.capture.candump_convert import import_candump
 
-    stats = import_candump(args.log, args.output, bus_map=merge(args.bus_map), decode=not args.no_decode,
-                           skip_invalid=args.skip_invalid)
+    # by the log's bytes: it is read twice (checked, then written), so the total is twice its size
+    with Progress(2 * args.log.stat().st_size / 1e6, mode=args.progress, desc="heavylift import", unit="MB",
+                  decimals=1) as progress:
+        progress.update(0.0)
+        stats = import_candump(args.log, args.output, bus_map=merge(args.bus_map), decode=not args.no_decode,
+                               skip_invalid=args.skip_invalid, on_bytes=lambda n: progress.advance(n / 1e6))
     print(stats.report())
     return 0

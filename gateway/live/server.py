@@ -16,7 +16,11 @@ from heavylift.gateway.live import LiveAddress
 
 log = logging.getLogger(__name__)
 
-_BATCH = 512  # records the server's thread encodes at a time, holding the GIL (tens of us compiled)
+# The server's thread holds the GIL while it encodes and logs: in short bursts, so the cycle's thread never
+# waits long for it. A burst is _BATCH records (about 0.1 ms), then _YIELD_S asleep (the GIL released):
+# up to ~50k records/s, 2.5x the gateway's traffic (frames and telemetry, ~20k/s).
+_BATCH = 32
+_YIELD_S = 0.0005
 _IDLE_SLEEP = 0.02  # the thread's sleep when nothing is queued: how late a record may reach a client
 _FORWARD_BYTES = 1 << 16  # encoded bytes gathered before they go to the channels (then the buffer is reused)
 # per client: messages the SDK queues before it drops that client's oldest (about 0.3 s of this traffic)
@@ -30,14 +34,17 @@ class _Subscriptions:
     def __init__(self):
         self._lock = threading.Lock()
         self._active: set[tuple[int, int]] = set()
+        self.channels: frozenset[int] = frozenset()  # the SDK's ids of the channels someone subscribes to
 
     def on_subscribe(self, client, channel) -> None:
         with self._lock:
             self._active.add((client.id, channel.id))
+            self.channels = frozenset(c for _, c in self._active)
 
     def on_unsubscribe(self, client, channel) -> None:
         with self._lock:
             self._active.discard((client.id, channel.id))
+            self.channels = frozenset(c for _, c in self._active)
 
     @property
     def count(self) -> int:
@@ -75,6 +82,8 @@ class LiveServer(Inbox):
         self.address = LiveAddress(address.host, self._server.port)
         self._plans = Plans(protocol)
         self._channels: list = [None]  # Foxglove channels by the recorder's channel id (0: none)
+        self._bases: list = [None]
+        self._sdk_ids: list = [-1]
         self._by_key: dict[tuple, int] = {}
         self._encoders: dict[str, TelemetryEncoder] = {}
         self._chunk = ChunkBuffer()
@@ -99,9 +108,11 @@ class LiveServer(Inbox):
         if cid is None:
             schema = self._foxglove.Schema(name=spec.schema_name, encoding=spec.schema_encoding,
                                            data=spec.schema_data)
-            self._channels.append(self._foxglove.Channel(spec.topic, schema=schema,
-                                                         message_encoding=spec.message_encoding,
-                                                         context=self._context, metadata=dict(spec.metadata)))
+            channel = self._foxglove.Channel(spec.topic, schema=schema, message_encoding=spec.message_encoding,
+                                             context=self._context, metadata=dict(spec.metadata))
+            self._channels.append(channel)
+            self._bases.append(channel.base)  # the SDK's own log(bytes, log_time, sink): no type checks a message
+            self._sdk_ids.append(channel.id())
             cid = self._by_key[key] = len(self._channels) - 1
         return cid
 
@@ -161,14 +172,18 @@ class LiveServer(Inbox):
         chunk = self._chunk
         view = chunk.records()
         pos, end = 0, chunk.size
-        channels_ = self._channels
+        bases, ids = self._bases, self._sdk_ids
+        wanted = self._subscriptions.channels  # a message nobody subscribes to is not handed to the SDK
+        logged = 0
         while pos < end:
             length = int.from_bytes(view[pos + 1:pos + 9], "little")
             cid = int.from_bytes(view[pos + 9:pos + 11], "little")
-            log_time = int.from_bytes(view[pos + 15:pos + 23], "little")
-            channels_[cid].log(bytes(view[pos + RECORD_HEAD:pos + 9 + length]), log_time=log_time)
+            if ids[cid] in wanted:
+                log_time = int.from_bytes(view[pos + 15:pos + 23], "little")
+                bases[cid].log(bytes(view[pos + RECORD_HEAD:pos + 9 + length]), log_time, None)
+                logged += 1
             pos += 9 + length
-        self.messages += chunk.count
+        self.messages += logged
         view.release()
         chunk.clear()
 
@@ -180,9 +195,12 @@ class LiveServer(Inbox):
                     if self._subscriptions.count:
                         self._recorder.write(items)
                         self._forward()
-                    else:
+                        time.sleep(_YIELD_S)
+                    else:  # nobody listens: the backlog is let go at once
+                        items += self.take(self.backlog)
                         self._advertise(items)
                         self.skipped += len(items)
+                        time.sleep(_IDLE_SLEEP)
                 elif self._stopping:
                     return
                 else:
