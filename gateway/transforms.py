@@ -10,8 +10,8 @@ Encoding: JSON with the schema name `foxglove.FrameTransforms`, which Foxglove's
 types for it.
 
 Rate: `TRANSFORM_RATE_HZ`, a sample every 20th cycle at 1 kHz. A display draws at 60 Hz at most, so 50 Hz
-looks continuous, and one forward-kinematics pass and a dict of nine links (about 30 us) on 1 cycle in 20
-keeps the cycle thread's cost per cycle near 1.5 us.
+looks continuous, and one forward-kinematics pass and a dict of nine links (about 0.1 ms) on 1 cycle in 20,
+after the setpoints are sent, costs the cycle's thread about 5 us per cycle on average.
 """
 
 from __future__ import annotations

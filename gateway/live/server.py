@@ -23,7 +23,7 @@ _BATCH = 32
 _YIELD_S = 0.0005
 _IDLE_SLEEP = 0.02  # the thread's sleep when nothing is queued: how late a record may reach a client
 _FORWARD_BYTES = 1 << 16  # encoded bytes gathered before they go to the channels (then the buffer is reused)
-# per client: messages the SDK queues before it drops that client's oldest (about 0.3 s of this traffic)
+# per client: messages the SDK queues before it drops that client's oldest (0.1 s of every channel's traffic)
 BACKLOG_MESSAGES = 4096
 QUEUE_CAPACITY = 65_536  # records waiting for the server's thread: about 3 s of the gateway's traffic
 

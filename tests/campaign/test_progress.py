@@ -111,3 +111,40 @@ def test_a_count_of_runs_shows_runs_per_minute():
     lines = stream.getvalue().splitlines()
     assert lines[0] == "e: 1/4 runs (25 %), 6.0 runs/min, 0:10 elapsed, 0:30 left"
     assert lines[-1].startswith("e: 4/4 runs (100 %)")
+
+
+def _big_log(path: Path, lines: int = 20_000) -> Path:
+    """A candump log of `lines` CAN FD frames on two devices."""
+    with open(path, "w") as f:
+        for i in range(lines):
+            f.write(f"({1700000000 + i / 1000:.6f}) vcan{i % 2} {0x100 + i % 7:03X}##1{(i % 256):02X}{'00' * 7}\n")
+    return path
+
+
+def test_import_and_export_in_a_pipe_print_progress_lines(tmp_path):
+    """`heavylift import` counts the log's bytes (read twice: checked, then written), `export` the frames."""
+    log = _big_log(tmp_path / "in.log")
+    size_mb = 2 * log.stat().st_size / 1e6
+    done = subprocess.run([str(BIN / "heavylift"), "import", str(log), "-o", str(tmp_path / "c.mcap")],
+                          capture_output=True, text=True, timeout=180)
+    assert done.returncode == 0, done.stderr
+    assert "\r" not in done.stderr and "\x1b" not in done.stderr
+    lines = [line for line in done.stderr.splitlines() if line.startswith("heavylift import: ")]
+    assert lines and lines[-1].startswith(f"heavylift import: {size_mb:.1f}/{size_mb:.1f} MB (100 %), "), done.stderr
+    assert "MB/min" in lines[-1]
+
+    done = subprocess.run([str(BIN / "heavylift"), "export", str(tmp_path / "c.mcap"), "--candump",
+                           str(tmp_path / "out.log")], capture_output=True, text=True, timeout=180)
+    assert done.returncode == 0, done.stderr
+    assert "\r" not in done.stderr
+    lines = [line for line in done.stderr.splitlines() if line.startswith("heavylift export: ")]
+    assert lines and lines[-1].startswith("heavylift export: 20000/20000 frames (100 %), "), done.stderr
+    assert (tmp_path / "out.log").read_text().count("\n") == 20_000
+
+
+def test_import_in_a_terminal_shows_a_bar(tmp_path):
+    log = _big_log(tmp_path / "in.log", 5_000)
+    code, text = _run_in_pty([str(BIN / "heavylift"), "import", str(log), "-o", str(tmp_path / "c.mcap"),
+                              "--progress", "bar"])
+    assert code == 0, text
+    assert "\r" in text and "heavylift import:" in text and " MB [" in text, text
