@@ -160,3 +160,40 @@ def test_live_addresses(text, expected):
 
     address = live_address(text)
     assert (address.host, address.port) == expected
+
+
+def _until(condition, what: str, timeout: float = 30.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not condition():
+        assert time.monotonic() < deadline, what
+        time.sleep(0.01)
+
+
+def test_records_are_encoded_only_while_a_client_subscribes():
+    """In process: nobody subscribed, the server lets records go unread; subscribed, it publishes the ones
+    asked for; the client gone (its subscriptions with it), it lets them go again."""
+    from heavylift.dbc.frame_flags import FLAG_BRS, FLAG_FD
+    from heavylift.gateway.live import LiveAddress
+    from heavylift.gateway.live.server import LiveServer
+
+    codec = load_protocol().by_name("FB_LA_A")
+    with LiveServer(LiveAddress("127.0.0.1", 0), ("base",)) as live:
+        def frames(n):
+            for i in range(n):
+                live.write_raw("base", i * 1e-3, codec.frame_id, bytes(codec.length), FLAG_FD | FLAG_BRS, True)
+
+        frames(100)
+        _until(lambda: live.skipped == 100, "records taken")
+        assert live.messages == 0
+        with connect(f"ws://127.0.0.1:{live.address.port}", subprotocols=SUBPROTOCOLS) as ws:
+            channels = _advertised(ws, ["/can/base/raw", "/can/base/FB_LA_A"])
+            _subscribe(ws, [channels["/can/base/raw"]])
+            _until(lambda: live._subscriptions.count == 1, "subscribed")
+            frames(100)
+            _until(lambda: live.messages == 100, "raw frames published (the decoded ones nobody asked for: not)")
+            got = [ws.recv(timeout=10) for _ in range(100)]
+            assert all(_message_data(m)[0] == channels["/can/base/raw"]["id"] for m in got)
+        _until(lambda: live._subscriptions.count == 0, "unsubscribed when the client left")
+        frames(50)
+        _until(lambda: live.skipped == 150, "records let go again")
+        assert live.messages == 100 and live.dropped == 0

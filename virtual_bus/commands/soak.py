@@ -45,6 +45,7 @@ def register(subparsers) -> None:
     g.add_argument("--gateway-cpus", default="auto", metavar="auto|none|LIST",
                    help="the gateway's CPUs, the buses and the plant on the others (default auto: the last CPU, "
                         "as the systemd unit's CPUAffinity; none: no pinning)")
+    add_progress(g)
     g.set_defaults(handler=run_gateway)
 
 
@@ -104,9 +105,11 @@ def run_gateway(args) -> int:
         raise SystemExit(f"heavylift soak gateway: {e}") from None
     out = args.out or Path("runs") / "soak-gateway"
     start = time.perf_counter()
-    results = soak_gateway(out, payload=args.payload, wall_seconds=args.wall_seconds, bench_seconds=args.bench_seconds,
-                           gateway_sched=gateway_sched, bus_sched=bus_sched, rotate_seconds=args.capture_rotate_seconds,
-                           gateway_cpus=args.gateway_cpus, progress=lambda line: print(line, flush=True))
+    with Progress(args.wall_seconds, mode=args.progress, desc="heavylift soak gateway", unit="s soaked") as progress:
+        results = soak_gateway(out, payload=args.payload, wall_seconds=args.wall_seconds,
+                               bench_seconds=args.bench_seconds, gateway_sched=gateway_sched, bus_sched=bus_sched,
+                               rotate_seconds=args.capture_rotate_seconds, gateway_cpus=args.gateway_cpus,
+                               progress=lambda line: print(line, flush=True), on_wall=progress.update)
     print(table(results))
     print(f"results in {out}/ ({time.perf_counter() - start:.0f} s wall in all)")
     return 0 if results["passed"] else 1

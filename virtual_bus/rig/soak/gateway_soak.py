@@ -214,7 +214,7 @@ def _benchmark(payload, seconds, Simulation, SimSetup, TASKS, RepresentativeTask
 class Harness:
     def __init__(self, out: Path, *, payload: str = "heavy", wall_seconds: float = 600.0, sample_s: float = 5.0,
                  bench_seconds: float = 5.0, gateway_sched: str = GATEWAY_SCHED, bus_sched: str = BUS_SCHED,
-                 rotate_seconds: float = ROTATE_S, gateway_cpus: str = GATEWAY_CPUS, progress=print):
+                 rotate_seconds: float = ROTATE_S, gateway_cpus: str = GATEWAY_CPUS, progress=print, on_wall=None):
         self.gateway_sched = gateway_sched
         self.bus_sched = bus_sched
         self.gateway_cpus, self.other_cpus = cpu_split(gateway_cpus)
@@ -225,6 +225,7 @@ class Harness:
         self.sample_s = sample_s
         self.bench_seconds = bench_seconds
         self.progress = progress or (lambda *_: None)
+        self.on_wall = on_wall  # on_wall(s): the soak's wall seconds so far, at every sample (a progress bar)
         self.t0 = time.monotonic()
         tag = f"hlsoak{os.getpid()}"
         self.channels = {b: f"{tag}-{b}" for b in BUSES}
@@ -358,6 +359,8 @@ class Harness:
             if t >= next_sample:
                 self._sample()
                 next_sample += self.sample_s
+                if self.on_wall is not None:
+                    self.on_wall(t - start)
             if t >= next_print:
                 row = self.run.rss[-1]
                 self.progress(f"  {t - start:6.0f} s of {self.wall_seconds:.0f}: RSS "
@@ -407,7 +410,8 @@ class Harness:
 
 def soak_gateway(out: Path, *, payload: str = "heavy", wall_seconds: float = 600.0, sample_s: float | None = None,
                  bench_seconds: float = 5.0, gateway_sched: str = GATEWAY_SCHED, bus_sched: str = BUS_SCHED,
-                 rotate_seconds: float | None = None, gateway_cpus: str = GATEWAY_CPUS, progress=print) -> dict:
+                 rotate_seconds: float | None = None, gateway_cpus: str = GATEWAY_CPUS, progress=print,
+                 on_wall=None) -> dict:
     """Run the soak and judge it; writes DIR/results.json and DIR/results.md; returns the results.
     `rotate_seconds`: the gateway's capture rotation (default `default_rotate_seconds(wall_seconds)`)."""
     from heavylift.virtual_bus.rig.soak.gateway_soak_verdict import judge, write_results
@@ -418,7 +422,7 @@ def soak_gateway(out: Path, *, payload: str = "heavy", wall_seconds: float = 600
         rotate_seconds = default_rotate_seconds(wall_seconds)
     run = Harness(out, payload=payload, wall_seconds=wall_seconds, sample_s=sample_s, bench_seconds=bench_seconds,
                   gateway_sched=gateway_sched, bus_sched=bus_sched, rotate_seconds=rotate_seconds,
-                  gateway_cpus=gateway_cpus, progress=progress).execute()
+                  gateway_cpus=gateway_cpus, progress=progress, on_wall=on_wall).execute()
     (Path(out) / "harness.json").write_text(json.dumps(run.as_dict(), indent=1) + "\n")
     results = judge(run)
     write_results(Path(out), results)
