@@ -4,7 +4,8 @@
 beside (or instead of) the capture: the same producer calls (`write_raw`, `add_telemetry`, from
 `capture.inbox.Inbox`), the same channels (`capture.channels`: `/can/<bus>/raw`, `/can/<bus>/<MESSAGE>`,
 `/controller/state`, `/tf`) with the same schemas and bytes, so a Foxglove layout works on a running
-machine and on a file alike. The server is foxglove-sdk's (`foxglove.websocket.v1`).
+machine and on a file alike. The server is foxglove-sdk's (the `foxglove.websocket.v1` messages; 0.30
+negotiates them under their new name, `foxglove.sdk.v1`).
 
 Never blocking the cycle: a producer call appends to a bounded FIFO and returns (the capture's `Inbox`,
 about 0.1 us); when the FIFO is full the record is refused and counted. A thread of the server's own
@@ -12,7 +13,7 @@ takes the records in batches and, only while some client is subscribed to someth
 the capture's recorder (`capture.recorder.Recorder` into a `ChunkBuffer`, the capture's exact bytes) and
 logs each to its Foxglove channel. The SDK queues at most `message_backlog_size` messages per client and
 drops a slow client's oldest ones (its control queue full, it disconnects the client): a client that
-never reads costs the cycle nothing.
+never reads makes nothing wait. What the live view costs in CPU: docs/live.md.
 
 foxglove is imported only when a server starts: the daemon without --live stays light.
 """

@@ -60,6 +60,7 @@ P99_FACTOR = 3.0  # the tail is the scheduler: preemption by the plant, the buse
 MEMORY_SLOPE_MIB_PER_MIN = 0.25
 WARMUP_S = 120.0  # ... or a quarter of the run if shorter: imports, first allocations, rings filling
 TELEMETRY_TOPIC = "/controller/state"
+TRANSFORMS_TOPIC = "/tf"  # the arm's links, every 20th cycle: telemetry records too, counted apart
 
 
 def warmup_s(wall_s: float) -> float:
@@ -109,6 +110,7 @@ def read_capture(paths: list[Path], snapshots: dict[str, list[float]]) -> dict:
     counts_at: dict[str, list[int]] = {}
     rx_times: dict[str, list[int]] = {}  # only near the thresholds, see below
     telemetry = 0
+    transforms = 0
     max_err = 0.0
     travel = np.zeros(6)
     last_q = None
@@ -131,6 +133,7 @@ def read_capture(paths: list[Path], snapshots: dict[str, list[float]]) -> dict:
                     "last_sequence": {}, "sequence_gaps": 0}
             files.append(info)
             topics = [c.topic for c in raw.values()] + [TELEMETRY_TOPIC]
+            transforms += reader.message_counts().get(TRANSFORMS_TOPIC, 0)
             for schema, channel, message in reader.iter_messages(topics, log_time_order=False):
                 if channel.topic == TELEMETRY_TOPIC:
                     telemetry += 1
@@ -169,7 +172,7 @@ def read_capture(paths: list[Path], snapshots: dict[str, list[float]]) -> dict:
     buses.sort()
     return {"buses": buses, "rx": rx, "tx": tx, "frames_by_bus": {b: rx[b] + tx[b] for b in buses},
             "frames": sum(rx.values()) + sum(tx.values()), "sequence_gaps": gaps, "rx_out_of_order": rx_backwards,
-            "rx_up_to": {b: dict(zip(thresholds[b], counts_at[b])) for b in buses}, "telemetry": telemetry,
+            "rx_up_to": {b: dict(zip(thresholds[b], counts_at[b])) for b in buses}, "telemetry": telemetry, "transforms": transforms,
             "max_tracking_error_m": max_err, "joint_travel": travel.tolist(), "moving_cycles": moving_cycles,
             "files": files}
 
@@ -339,9 +342,9 @@ def judge(run) -> dict:
             problems.append(f"sequence gaps {cap['sequence_gaps']}")
         if sum(cap["rx"].values()) != handled:
             problems.append(f"{sum(cap['rx'].values())} received frames in the file, the gateway handled {handled}")
-        if cap["telemetry"] != cycles or counters.get("telemetry") != cycles:
-            problems.append(f"telemetry {cap['telemetry']} in the file, {counters.get('telemetry')} written, "
-                            f"{cycles} cycles")
+        if cap["telemetry"] != cycles or counters.get("telemetry") != cycles + cap["transforms"]:
+            problems.append(f"telemetry {cap['telemetry']} state and {cap['transforms']} transform records in the "
+                            f"file, {counters.get('telemetry')} written, {cycles} cycles")
         if mismatches:
             problems.append(f"{len(mismatches)} of {checked} bus snapshots disagree: {mismatches[:2]}")
         if checked == 0:
