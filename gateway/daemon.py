@@ -222,8 +222,10 @@ class GatewayDaemon:
         self.buses = buses  # also their raw views (see the property)
         self.capture = capture  # a CaptureWriter, a live.LiveServer, or both (live.fan_out)
         self.on_cycle = on_cycle
-        # what the capture gets after each cycle: the controller's state, and the arm's links at 50 Hz
-        self._telemetry = CycleTelemetry(capture, cycle.controller.model, cycle.rate_hz) if capture is not None else None
+        # what the capture gets after each cycle: the controller's state, and the arm's links at 50 Hz (from the
+        # controller's model: a cycle without a controller, a test's stand-in, records the state alone)
+        model = getattr(getattr(cycle, "controller", None), "model", None)
+        self._telemetry = CycleTelemetry(capture, model, cycle.rate_hz) if capture is not None else None
         # overrun: the setpoints miss the next SYNC (dbc/cycle_deadline.py); the budget is
         # #4's target for the cycle's compute, a quarter of the period, counted beside it
         self.compute = ComputeTimes(deadline_s=compute_deadline_s(cycle.protocol, cycle.rate_hz),

@@ -81,8 +81,9 @@ class Progress:
     def __enter__(self) -> Progress:
         return self
 
-    def __exit__(self, *exc) -> None:
-        self.close()
+    def __exit__(self, exc_type, *exc) -> None:
+        # the work failed: its error is the last line (bad input is one line), not a last progress line
+        self.close(last_line=exc_type is None)
 
     def elapsed_s(self) -> float:
         return 0.0 if self._start is None else self.clock() - self._start
@@ -140,12 +141,12 @@ class Progress:
                 f"{'?' if left is None else _duration(left)} left" + (f", {self.note}" if self.note else ""))
         print(text, file=self.stream, flush=True)
 
-    def close(self) -> None:
+    def close(self, last_line: bool = True) -> None:
         if self._bar is not None:
             self._draw_bar()
             self._bar.refresh()  # the last state even of a run shorter than the bar's delay
             self._bar.close()
             self._bar = None
-        elif self.mode == "lines" and self.done > 0:
+        elif self.mode == "lines" and self.done > 0 and last_line:
             self._line()
         self.mode = "none"

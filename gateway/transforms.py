@@ -99,13 +99,14 @@ class CycleTelemetry:
     `cycle_hz / TRANSFORM_RATE_HZ` cycles, both stamped with the cycle's time."""
 
     def __init__(self, sink, rigid_model, cycle_hz: float):
+        """rigid_model None: no /tf."""
         self._sink = sink
-        self._arm = ArmTransforms(rigid_model)
+        self._arm = ArmTransforms(rigid_model) if rigid_model is not None else None
         self._every = max(1, round(cycle_hz / TRANSFORM_RATE_HZ))
 
     def add(self, result, cycle: int, timestamp_ns: int) -> None:
         sink = self._sink
         sink.add_telemetry(TOPIC, timestamp_ns, telemetry_values(result, cycle), SCHEMA)
-        if cycle % self._every == 0 and result.measurements is not None:
+        if self._arm is not None and cycle % self._every == 0 and result.measurements is not None:
             sink.add_telemetry(TF_TOPIC, timestamp_ns, self._arm.message(result.measurements.q, timestamp_ns),
                                FRAME_TRANSFORMS_SCHEMA)

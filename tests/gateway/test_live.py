@@ -197,3 +197,31 @@ def test_records_are_encoded_only_while_a_client_subscribes():
         frames(50)
         _until(lambda: live.skipped == 150, "records let go again")
         assert live.messages == 100 and live.dropped == 0
+
+
+def test_plant_live_publishes_the_true_poses_on_the_same_channel(tmp_path):
+    """`heavylift plant --live`: MuJoCo's bodies on /tf, the same links with the same names as the gateway's
+    (from the controller's model), and the frames the plant sends on the raw channels."""
+    port = _free_port()
+    argv = [str(BIN / "heavylift"), "plant", "--bus", "virtual:live-plant", "--duration", "3", "--wait", "0.001",
+            "--live", f"127.0.0.1:{port}"]
+    proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        with _connect(port, proc) as ws:
+            channels = _advertised(ws, ["/tf", "/can/base/raw"])
+            assert channels["/tf"]["schemaName"] == "foxglove.FrameTransforms"
+            wanted = _subscribe(ws, [channels["/tf"], channels["/can/base/raw"]])
+            got: dict[str, bytes] = {}
+            while len(got) < 2:
+                frame = ws.recv(timeout=30)
+                if isinstance(frame, bytes):
+                    sid, _, data = _message_data(frame)
+                    got.setdefault(wanted[sid]["topic"], data)
+    finally:
+        proc.communicate(timeout=120)
+    assert proc.returncode == 0
+    links = [(t["parent_frame_id"], t["child_frame_id"]) for t in json.loads(got["/tf"])["transforms"]]
+    chain = ["world", "base", "turret", "boom_root", "boom", "inner_boom", "wrist_pitch", "wrist_yaw", "tool", "payload"]
+    assert links == list(zip(chain, chain[1:]))
+    frame = ros1.Layout(channels["/can/base/raw"]["schema"]).decode(got["/can/base/raw"])
+    assert frame["id"] in {c.frame_id for c in load_protocol().on_bus("base")}
