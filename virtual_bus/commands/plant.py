@@ -92,7 +92,7 @@ def run(args) -> int:
         signal.signal(sig, lambda *_: stop.set())
     from heavylift.virtual_bus.rig.live_view import watch_plant
 
-    process = PlantProcess(host, watch_plant(live, host, buses), realtime=args.realtime, wait_s=args.wait)
+    process = PlantProcess(*watch_plant(live, host, buses), realtime=args.realtime, wait_s=args.wait)
     log.info("plant running: payload %s, friction %s, %s clock, task %s", args.payload, args.friction,
              "real-time" if args.realtime else "simulated", args.task or "none")
     try:

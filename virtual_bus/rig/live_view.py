@@ -77,24 +77,40 @@ class _TappedBus:
         return getattr(self._bus, name)
 
 
-def watch_plant(live, host, buses: dict) -> dict:
-    """The buses for the plant's process: tapped for `live` (a LiveServer), whose `/tf` then gets the
-    plant's true poses after every physics step at TRANSFORM_RATE_HZ; `buses` as they are without it."""
+class _WatchedHost:
+    """The plant host as its process sees it: the cycle's time on `clock` from its start (the SYNC and the
+    frames it sends), `after_step(now)` after every physics step. A wrapper: the host is compiled, its
+    methods cannot be replaced on the instance."""
+
+    def __init__(self, host, clock: _Clock, after_step):
+        self._host, self._clock, self._after_step = host, clock, after_step
+
+    def begin_cycle(self, now: float):
+        self._clock.now = now
+        return self._host.begin_cycle(now)
+
+    def physics_step(self, now: float) -> None:
+        self._host.physics_step(now)
+        self._after_step(now)
+
+    def __getattr__(self, name):
+        return getattr(self._host, name)
+
+
+def watch_plant(live, host, buses: dict) -> tuple:
+    """(host, buses) for the plant's process: with `live` (a LiveServer) the buses tapped for it and the host's
+    true poses on its `/tf` after every physics step at TRANSFORM_RATE_HZ; as they are without it."""
     if live is None:
-        return buses
+        return host, buses
     clock = _Clock()
     poses = PlantTransforms(host.plant)
     every = max(1, round(1.0 / (host.period * TRANSFORM_RATE_HZ)))
-    step = host.physics_step
     count = [0]
 
-    def physics_step(now: float) -> None:
-        clock.now = now
-        step(now)
+    def after_step(now: float) -> None:
         if count[0] % every == 0:
             ns = round(now * 1e9)
             live.add_telemetry(TF_TOPIC, ns, poses.message(ns), FRAME_TRANSFORMS_SCHEMA)
         count[0] += 1
 
-    host.physics_step = physics_step  # this host's instance only: its process calls it once a cycle
-    return {name: _TappedBus(name, bus, live, clock) for name, bus in buses.items()}
+    return _WatchedHost(host, clock, after_step), {name: _TappedBus(name, bus, live, clock) for name, bus in buses.items()}
