@@ -12,6 +12,7 @@ so the client offers both, as Foxglove does.
 from __future__ import annotations
 
 import json
+import signal
 import socket
 import struct
 import subprocess
@@ -203,7 +204,8 @@ def test_plant_live_publishes_the_true_poses_on_the_same_channel(tmp_path):
     """`heavylift plant --live`: MuJoCo's bodies on /tf, the same links with the same names as the gateway's
     (from the controller's model), and the frames the plant sends on the raw channels."""
     port = _free_port()
-    argv = [str(BIN / "heavylift"), "plant", "--bus", "virtual:live-plant", "--duration", "3", "--wait", "0.001",
+    # long enough for any machine to connect; stopped with SIGTERM once the messages are in
+    argv = [str(BIN / "heavylift"), "plant", "--bus", "virtual:live-plant", "--duration", "600", "--wait", "0.001",
             "--live", f"127.0.0.1:{port}"]
     proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
@@ -218,6 +220,7 @@ def test_plant_live_publishes_the_true_poses_on_the_same_channel(tmp_path):
                     sid, _, data = _message_data(frame)
                     got.setdefault(wanted[sid]["topic"], data)
     finally:
+        proc.send_signal(signal.SIGTERM)
         proc.communicate(timeout=120)
     assert proc.returncode == 0
     links = [(t["parent_frame_id"], t["child_frame_id"]) for t in json.loads(got["/tf"])["transforms"]]
