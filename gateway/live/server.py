@@ -5,6 +5,7 @@ from __future__ import annotations
 import logging
 import threading
 import time
+from pathlib import Path
 
 from heavylift.gateway.capture import channels, topics
 from heavylift.gateway.capture.chunk import RECORD_HEAD, ChunkBuffer
@@ -80,8 +81,8 @@ class LiveServer(Inbox):
             raise CommandError(f"--live {address}: cannot listen there ({error}); expected a free port on an "
                                f"address of this machine") from None
         self.address = LiveAddress(address.host, self._server.port)
-        self._plans = Plans(protocol)
-        self._channels: list = [None]  # Foxglove channels by the recorder's channel id (0: none)
+        self._plans = Plans(protocol, Path(protocol.path).name)  # as the writer's: the DBC's name is in the schemas
+        self._channels: list = [None]  # Foxglove channels by the recorder's channel id (0: none), kept open
         self._bases: list = [None]
         self._sdk_ids: list = [-1]
         self._by_key: dict[tuple, int] = {}

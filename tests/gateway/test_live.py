@@ -68,6 +68,18 @@ def _advertised(ws, topics, timeout: float = 60) -> dict[str, dict]:
     return channels
 
 
+def _advertised_all(ws, channels: dict, quiet_s: float = 1.0) -> dict:
+    """`channels` with whatever else is advertised until nothing new comes for `quiet_s`."""
+    channels = dict(channels)
+    while True:
+        try:
+            message = ws.recv(timeout=quiet_s)
+        except TimeoutError:
+            return channels
+        if isinstance(message, str) and json.loads(message)["op"] == "advertise":
+            channels.update({c["topic"]: c for c in json.loads(message)["channels"]})
+
+
 def _subscribe(ws, channels) -> dict[int, dict]:
     """Subscribe to `channels` (subscription id = channel id); by subscription id."""
     ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": c["id"], "channelId": c["id"]} for c in channels]}))
@@ -83,11 +95,12 @@ def _message_data(frame: bytes) -> tuple[int, int, bytes]:
 
 def test_sim_live_advertises_the_capture_channels_and_streams_them(tmp_path):
     port = _free_port()
-    proc = _start_sim(tmp_path, port, duration=3.0)
+    proc = _start_sim(tmp_path, port, duration=5.0)
     try:
         with _connect(port, proc) as ws:
             assert ws.subprotocol in SUBPROTOCOLS
             channels = _advertised(ws, EXPECTED)
+            channels = _advertised_all(ws, channels)
             raw = channels["/can/base/raw"]
             assert (raw["encoding"], raw["schemaName"], raw["schemaEncoding"]) == ("ros1", "heavylift/CanFrame", "ros1msg")
             assert channels["/tf"]["schemaName"] == "foxglove.FrameTransforms"
@@ -112,7 +125,7 @@ def test_sim_live_advertises_the_capture_channels_and_streams_them(tmp_path):
     assert frame["id"] in base_ids and not frame["extended"] and not frame["error"] and not frame["remote"]
     assert frame["fd"] and len(frame["data"]) == base_ids[frame["id"]].length and 0 <= frame["dlc"] <= 15
     # log times are the simulation's: 1 ms cycles from 0
-    assert all(0 <= t <= 3.0e9 for t, _ in got["/can/base/raw"])
+    assert all(0 <= t <= 5.0e9 for t, _ in got["/can/base/raw"])
     feedback = ros1.Layout(channels["/can/base/FB_LA_A"]["schema"]).decode(got["/can/base/FB_LA_A"][0][1])
     assert set(feedback) >= {s.name for s in protocol.by_name("FB_LA_A").signals}
     state = ros1.Layout(channels["/controller/state"]["schema"]).decode(got["/controller/state"][-1][1])
@@ -120,6 +133,18 @@ def test_sim_live_advertises_the_capture_channels_and_streams_them(tmp_path):
     tf = json.loads(got["/tf"][0][1])
     names = [(t["parent_frame_id"], t["child_frame_id"]) for t in tf["transforms"]]
     assert names[0] == ("world", "base") and ("tool", "payload") in names and len(names) == 9
+    # the channels are the capture's: the same topics with the same schemas, byte for byte
+    from mcap.reader import make_reader
+
+    with open(tmp_path / "run" / "capture.mcap", "rb") as f:
+        summary = make_reader(f).get_summary()
+    captured = {c.topic: summary.schemas[c.schema_id] for c in summary.channels.values()}
+    assert set(captured) == set(channels)
+    for topic, schema in captured.items():
+        live = channels[topic]
+        assert (live["schemaName"], live["schema"], live["encoding"]) == (
+            schema.name, schema.data.decode(), summary.channels[next(
+                i for i, c in summary.channels.items() if c.topic == topic)].message_encoding), topic
     stamps = sorted(t for t, _ in got["/tf"])
     assert all(b - a >= 20_000_000 for a, b in zip(stamps, stamps[1:]))  # 50 Hz at most: every 20th cycle
 
