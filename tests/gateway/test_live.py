@@ -253,3 +253,22 @@ def test_plant_live_publishes_the_true_poses_on_the_same_channel(tmp_path):
     assert links == list(zip(chain, chain[1:]))
     frame = ros1.Layout(channels["/can/base/raw"]["schema"]).decode(got["/can/base/raw"])
     assert frame["id"] in {c.frame_id for c in load_protocol().on_bus("base")}
+
+
+def test_gateway_live_advertises_its_buses_and_stops_cleanly(tmp_path):
+    """The daemon with --live on three python-can virtual buses (no plant: nothing arrives): its buses' raw
+    and decoded channels are advertised at once, and SIGTERM stops it (safe hold, exit 0) with the server."""
+    port = _free_port()
+    argv = [str(BIN / "heavylift"), "gateway", "--bus", "base=virtual:live-gw-a", "--bus", "end=virtual:live-gw-b",
+            "--bus", "tool=virtual:live-gw-c", "--stats", str(tmp_path / "stats.json"), "--live", str(port)]
+    proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        with _connect(port, proc) as ws:
+            channels = _advertised(ws, ["/can/base/raw", "/can/end/raw", "/can/tool/raw", "/can/end/FB_DD_J4"])
+            assert channels["/can/end/FB_DD_J4"]["schemaName"] == "heavylift_dbc/FB_DD_J4"
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 0, err[-2000:]
+    assert "live view on 127.0.0.1:%d stopped" % port in err
+    assert json.loads((tmp_path / "stats.json").read_text())["cycles"] == 0
