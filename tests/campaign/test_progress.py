@@ -85,12 +85,15 @@ def test_lines_come_every_interval_with_rate_and_time_left():
     assert lines[0] == "x: 10.0/100.0 s simulated (10 %), 2.00x real time, 0:05 elapsed, 0:45 left"
 
 
-def test_the_gateway_imports_neither_dask_nor_tqdm_nor_matplotlib(tmp_path):
-    """`heavylift gateway` (its parser registers every command, the campaign's too) runs without them."""
+def test_the_gateway_imports_neither_dask_nor_tqdm_nor_matplotlib_nor_foxglove(tmp_path):
+    """`heavylift gateway` (its parser registers every command, the campaign's too, and --live) runs without
+    them: foxglove and the live server only when --live is given."""
     config = Path(__file__).parents[2] / "gateway" / "deploy" / "heavylift.toml"
     code = ("import sys, json\nfrom heavylift.gateway.cli import main\n"
             f"rc = main(['gateway', '--check-config', {str(config)!r}])\n"
-            "heavy = sorted({m.split('.')[0] for m in sys.modules} & {'dask', 'distributed', 'tqdm', 'matplotlib'})\n"
+            "heavy = sorted({m.split('.')[0] for m in sys.modules} & {'dask', 'distributed', 'tqdm', 'matplotlib', 'foxglove'})\n"
+            "import heavylift.gateway.daemon  # the daemon's own imports: the cycle, the capture's producer side\n"
+            "heavy += [m for m in ('heavylift.gateway.live.server',) if m in sys.modules]\n"
             "print(json.dumps({'rc': rc, 'heavy': heavy}))\n")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     result = json.loads(done.stdout.strip().splitlines()[-1])
@@ -108,3 +111,40 @@ def test_a_count_of_runs_shows_runs_per_minute():
     lines = stream.getvalue().splitlines()
     assert lines[0] == "e: 1/4 runs (25 %), 6.0 runs/min, 0:10 elapsed, 0:30 left"
     assert lines[-1].startswith("e: 4/4 runs (100 %)")
+
+
+def _big_log(path: Path, lines: int = 20_000) -> Path:
+    """A candump log of `lines` CAN FD frames on two devices."""
+    with open(path, "w") as f:
+        for i in range(lines):
+            f.write(f"({1700000000 + i / 1000:.6f}) vcan{i % 2} {0x100 + i % 7:03X}##1{(i % 256):02X}{'00' * 7}\n")
+    return path
+
+
+def test_import_and_export_in_a_pipe_print_progress_lines(tmp_path):
+    """`heavylift import` counts the log's bytes (read twice: checked, then written), `export` the frames."""
+    log = _big_log(tmp_path / "in.log")
+    size_mb = 2 * log.stat().st_size / 1e6
+    done = subprocess.run([str(BIN / "heavylift"), "import", str(log), "-o", str(tmp_path / "c.mcap")],
+                          capture_output=True, text=True, timeout=180)
+    assert done.returncode == 0, done.stderr
+    assert "\r" not in done.stderr and "\x1b" not in done.stderr
+    lines = [line for line in done.stderr.splitlines() if line.startswith("heavylift import: ")]
+    assert lines and lines[-1].startswith(f"heavylift import: {size_mb:.1f}/{size_mb:.1f} MB (100 %), "), done.stderr
+    assert "MB/min" in lines[-1]
+
+    done = subprocess.run([str(BIN / "heavylift"), "export", str(tmp_path / "c.mcap"), "--candump",
+                           str(tmp_path / "out.log")], capture_output=True, text=True, timeout=180)
+    assert done.returncode == 0, done.stderr
+    assert "\r" not in done.stderr
+    lines = [line for line in done.stderr.splitlines() if line.startswith("heavylift export: ")]
+    assert lines and lines[-1].startswith("heavylift export: 20000/20000 frames (100 %), "), done.stderr
+    assert (tmp_path / "out.log").read_text().count("\n") == 20_000
+
+
+def test_import_in_a_terminal_shows_a_bar(tmp_path):
+    log = _big_log(tmp_path / "in.log", 5_000)
+    code, text = _run_in_pty([str(BIN / "heavylift"), "import", str(log), "-o", str(tmp_path / "c.mcap"),
+                              "--progress", "bar"])
+    assert code == 0, text
+    assert "\r" in text and "heavylift import:" in text and " MB [" in text, text
