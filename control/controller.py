@@ -522,8 +522,16 @@ class Controller:
         # every cycle the gateway is not running, when the drives brake or re-enable and
         # the torque they report is not what moved the joint.
         qd_des_array = to_numpy(qd_des, 0, 6)
+        # Contact in position mode (it freezes the learning) is what the estimate reads beyond its
+        # tare, what free space reads (as insertion measures it): a payload 3 % heavier than its
+        # model reads 400 N of weight as contact, and from zero the observer never learned.
+        contact_force = 0.0
+        beyond_tare = tare is not None and tare.primed and mode is not Mode.INSERTION
+        for i in range(3):
+            c = contact[i] - tare.y[i] if beyond_tare else contact[i]
+            contact_force += c * c
         tau_fc = self.friction.torque(
-            now, mode is Mode.INSERTION, math.sqrt(dot(contact, 0, contact, 0, 3)), np.asarray(meas.qd, dtype=float),
+            now, mode is Mode.INSERTION, math.sqrt(contact_force), np.asarray(meas.qd, dtype=float),
             to_numpy(self._tau_applied, 0, 3), to_numpy(inertia, 0, 6),
             np.asarray(meas.motor_torques, dtype=float), to_numpy(v_ref, 0, 6), to_numpy(tau_other, 0, 6),
             qd_des_array, learning=mode is Mode.POSITION,
