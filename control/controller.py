@@ -523,8 +523,8 @@ class Controller:
         # the torque they report is not what moved the joint.
         qd_des_array = to_numpy(qd_des, 0, 6)
         # Contact in position mode (it freezes the learning) is what the estimate reads beyond its
-        # tare, what free space reads (as insertion measures it): a payload 3 % heavier than its
-        # model reads 400 N of weight as contact, and from zero the observer never learned.
+        # tare, what free space reads (as insertion measures it): else a heavy payload 3 % heavier
+        # than its model reads its extra 360 N of weight as contact (200 N) and never learns.
         contact_force = 0.0
         beyond_tare = tare is not None and tare.primed and mode is not Mode.INSERTION
         for i in range(3):

@@ -253,6 +253,16 @@ class LevelObserver:
         if not self._learned[i]:
             self._levels[i] = min(max(float(level), self.lower), self.gains.a_max)
 
+    def rebase(self, velocity_factor: float) -> None:
+        """The level becomes a correction over a new model (its a1 known): both directions start at
+        0, may go negative, and count as learned (no breakaway torque seeds them)."""
+        if not velocity_factor >= 0:
+            raise ValueError(f"velocity_factor (a1) must be >= 0 s/rad, got {velocity_factor}")
+        self.a1 = float(velocity_factor)
+        self.lower = -math.inf
+        self._levels = [0.0, 0.0]
+        self._learned = [True, True]
+
     def factor(self, qd: float) -> float:
         return 1.0 + self.a1 * abs(qd)
 

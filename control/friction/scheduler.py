@@ -92,6 +92,10 @@ class SchedulerConfig:
     # correction's rate and bound take: the observer knows only a sliding level, if any, and
     # that does not bound the level at rest. None: the observer's level alone.
     unknown_level_scale: tuple[float, ...] | None = None
+    # A joint with no commissioned model takes each usable refit as its model in position mode:
+    # learning as it goes. The observer alone (a1 = 0) learns the whole magnitude at the speed it
+    # slid at, viscous part included, and applies it at rest, too high by a1|qd|.
+    adopt_fits: bool = True
 
     def __post_init__(self):
         if not 0 <= self.contact_off <= self.contact_on:
@@ -136,7 +140,8 @@ class FrictionScheduler:
         self.config = config
         n = len(config.observer_gains)
         prior = config.prior or (None,) * n
-        self.prior = prior
+        self.prior = list(prior)  # a joint's model: commissioned, or (adopt_fits) its latest usable refit
+        self._commissioned = [p is not None for p in prior]
         self.observers = [LevelObserver(g, p.a1 if p is not None else 0.0, 0.0, -np.inf if p is not None else 0.0,
                                         directional=config.directional_levels)
                           for g, p in zip(config.observer_gains, prior)]
@@ -376,5 +381,11 @@ class FrictionScheduler:
             self.last_fits[i] = res
             if res.usable:
                 self.feedforward[i] = FrictionFeedforward(res.params, self.config.feedforward_smoothing)
+                fp = res.params
+                if self.config.adopt_fits and not self._commissioned[i] and min(fp.a1, fp.a2, fp.a3) >= 0.0:
+                    # the fit is of these very estimates: the observer goes on as a correction over it
+                    # (not a fit that is no friction at all: a negative level, slope or speed factor)
+                    self.prior[i] = res.params
+                    self.observers[i].rebase(res.params.a1)
             results.append(res)
         return results

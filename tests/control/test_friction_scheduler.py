@@ -261,3 +261,24 @@ def test_a_learned_level_is_not_reseeded_by_a_later_breakaway():
     learned = obs.level_toward(1.0)
     obs.seed_level(1.0, 10.0)
     assert obs.learned(1.0) and obs.level_toward(1.0) == learned
+
+
+def test_an_uncommissioned_joint_takes_its_usable_refit_as_its_model_a_commissioned_one_keeps_its_own():
+    from heavylift.control.friction.models import TABLE_I_ACTUAL, direct_drive_friction_magnitude
+
+    commissioned = DirectDriveFrictionParams(a1=9.0, a2=300.0, a3=0.2, a4=0.0)
+    sched = FrictionScheduler(SchedulerConfig((GAINS, GAINS), prior=(None, commissioned), recorder_decimation=1))
+    rng = np.random.default_rng(2)
+    for k in range(6000):  # eq. (2) estimates over speeds and loads that excite it
+        t = k * 0.01
+        qd = 0.13 * math.sin(2 * math.pi * t / 7.0) + 0.1 * math.sin(2 * math.pi * t / 2.3)
+        tau = 1500.0 + 1300.0 * math.sin(2 * math.pi * t / 11.0 + 0.3)
+        est = float(direct_drive_friction_magnitude(TABLE_I_ACTUAL, qd, tau)) * (1 + 0.002 * rng.standard_normal())
+        for rec in sched.recorders:
+            rec.record(t, est, tau, qd)
+    results = sched.refit(60.0)
+    assert all(r.usable for r in results), [r.reason for r in results]
+    assert sched.prior[0] == results[0].params and sched.observers[0].a1 == results[0].params.a1
+    assert sched.observers[0].learned(1.0) and sched.observers[0].level_toward(-1.0) == 0.0
+    assert sched.prior[1] == commissioned  # the commissioned model stays; its fit feeds insertion only
+    assert sched.feedforward[1] is not None
