@@ -179,6 +179,33 @@ def test_the_varied_plant_has_the_drawn_payload_mass_stiffness_and_friction(payl
                                                 zip(v[moving], tau[moving])], rtol=1e-3)
 
 
+def test_a_varied_heavy_plant_held_by_its_drives_stays_at_rest_and_reads_its_own_weight():
+    # Frictionless, so nothing but the hold forces keeps it still: a plant placed or balanced for the
+    # nominal payload would sag here. As built (its nominal pose) and placed at the task's start, as a run is.
+    from heavylift.virtual_bus.plant.tasks import TASKS
+
+    var = dataclasses.replace(PlantVariation.draw(4, MACHINE), stiffness=1.0)
+    weights = []
+    for variation, start_q in ((None, None), (var, None), (None, TASKS["heavy"]().start_q), (var, TASKS["heavy"]().start_q)):
+        plant = build_plant("heavy", "none", variation=variation, noise=False)
+        if start_q is not None:
+            plant.set_state(np.array(start_q))
+        tau = plant.hold_torques()
+        p0 = plant.truth().payload_pos.copy()
+        t, ft = 0.0, []
+        for _ in range(500):  # 0.5 s of HOLD
+            plant.step(t, tau)
+            t += plant.timestep
+            tr = plant.truth()
+            ft.append(np.linalg.norm(tr.ft_wrench[:3]))
+        assert np.abs(tr.qd).max() < 1e-5
+        assert np.linalg.norm(tr.payload_pos - p0) < 1e-6
+        assert np.ptp(ft) < 1.0  # no growing F/T reading (N)
+        weights.append(ft[-1])
+    assert weights[1] / weights[0] == pytest.approx(var.payload_mass, rel=1e-4)
+    assert weights[3] / weights[2] == pytest.approx(var.payload_mass, rel=1e-4)
+
+
 def test_the_variation_composes_with_a_file_and_leaves_the_runs_random_streams_alone(tmp_path):
     ff = FrictionFile({}, {"DD_J6": J6}, PlantSection(drift={"coulomb_walk": 0.05, "viscous_walk": 0.05}))
     var = PlantVariation.draw(2, MACHINE)
