@@ -22,6 +22,12 @@ class DirectDriveFrictionParams:
     def as_array(self) -> np.ndarray:
         return np.array([self.a1, self.a2, self.a3, self.a4])
 
+    @property
+    def is_friction(self) -> bool:
+        """A level, load slope and speed factor all >= 0 (a4 may take either sign): a fit that
+        is not is no friction at all, and is not adopted as a model."""
+        return min(self.a1, self.a2, self.a3) >= 0.0
+
     @classmethod
     def from_array(cls, values) -> "DirectDriveFrictionParams":
         a1, a2, a3, a4 = (float(v) for v in values)

@@ -381,10 +381,8 @@ class FrictionScheduler:
             self.last_fits[i] = res
             if res.usable:
                 self.feedforward[i] = FrictionFeedforward(res.params, self.config.feedforward_smoothing)
-                fp = res.params
-                if self.config.adopt_fits and not self._commissioned[i] and min(fp.a1, fp.a2, fp.a3) >= 0.0:
+                if self.config.adopt_fits and not self._commissioned[i] and res.params.is_friction:
                     # the fit is of these very estimates: the observer goes on as a correction over it
-                    # (not a fit that is no friction at all: a negative level, slope or speed factor)
                     self.prior[i] = res.params
                     self.observers[i].rebase(res.params.a1)
             results.append(res)

@@ -66,12 +66,6 @@ class JointCommissioning:
     def final(self) -> JointPass:
         return self.passes[-1]
 
-    @property
-    def params(self) -> DirectDriveFrictionParams | None:
-        """The commissioned model: the final pass's fit if usable."""
-        final = self.final
-        return DirectDriveFrictionParams(**final.fit) if final.usable else None
-
 
 def _moved(a: dict, b: dict) -> float:
     return max(abs(a[k] - b[k]) / max(abs(b[k]), 1e-12) for k in ("a1", "a2", "a3"))
@@ -152,11 +146,12 @@ def commission_joint(setup: CommissionSetup, joint_index: int, on_pass=None, on_
             on_pass(joint_index, n, result)
         # A fit refused by a usability check still starts the next pass (it only gives the observer
         # its model; the file takes a usable final fit), unless it is not a friction at all.
-        if result.fit is None or min(result.fit[k] for k in ("a1", "a2", "a3")) < 0.0:
+        fitted = None if result.fit is None else DirectDriveFrictionParams(**result.fit)
+        if fitted is None or not fitted.is_friction:
             break  # the next pass would start from the same knowledge
         converged = (result.usable and len(passes) > 1 and passes[-2].usable
                      and _moved(result.fit, passes[-2].fit) < CONVERGED)
-        prior = DirectDriveFrictionParams(**result.fit)
+        prior = fitted
         if converged:
             break
     return JointCommissioning(joint_index, passes, truth)
